@@ -1,0 +1,11 @@
+# The executables: thin wiring of io/, render/ and ui/.
+add_executable(dovetail
+  main.cpp
+  command_line.cpp
+  render_command.cpp
+  stats_output.cpp)
+target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json::nlohmann_json)
+if(DOVETAIL_BUILD_UI)
+  target_link_libraries(dovetail PRIVATE dovetail_ui)
+  target_compile_definitions(dovetail PRIVATE DOVETAIL_HAS_UI)
+endif()

@@ -1,0 +1,50 @@
+#include "app/command_line.h"
+
+namespace dovetail {
+
+CommandLine CommandLine::parse(const std::vector<std::string>& words, const std::set<std::string>& valued,
+                               const std::set<std::string>& switches) {
+    CommandLine line;
+    for (size_t i = 0; i < words.size(); ++i) {
+        const std::string& word = words[i];
+        if (word.size() > 1 && word[0] == '-') {
+            std::string name = word;
+            if (name == "-o") name = "--output";
+            if (valued.count(name)) {
+                if (i + 1 >= words.size()) throw UsageError(name + " needs a value");
+                line.values[name] = words[++i];
+            } else if (switches.count(name)) {
+                line.flags.insert(name);
+            } else {
+                throw UsageError("unknown option " + word);
+            }
+        } else {
+            line.positionals.push_back(word);
+        }
+    }
+    return line;
+}
+
+std::optional<std::string> CommandLine::value(const std::string& name) const {
+    auto it = values.find(name);
+    if (it == values.end()) return std::nullopt;
+    return it->second;
+}
+
+std::optional<int> CommandLine::integer(const std::string& name, int low, int high) const {
+    std::optional<std::string> text = value(name);
+    if (!text) return std::nullopt;
+    size_t used = 0;
+    long v = 0;
+    try {
+        v = std::stol(*text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text->size() || v < low || v > high)
+        throw UsageError(name + ": expected an integer from " + std::to_string(low) + " to " +
+                         std::to_string(high) + ", got '" + *text + "'");
+    return static_cast<int>(v);
+}
+
+}  // namespace dovetail

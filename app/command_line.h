@@ -1,0 +1,31 @@
+#pragma once
+// A small long-option parser: `--name value` and `--flag`, positionals in order.
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dovetail {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct CommandLine {
+    std::vector<std::string> positionals;
+    std::map<std::string, std::string> values;
+    std::set<std::string> flags;
+
+    // `valued` options take the next word; `switches` take none; others are errors.
+    static CommandLine parse(const std::vector<std::string>& words, const std::set<std::string>& valued,
+                             const std::set<std::string>& switches);
+    bool has(const std::string& name) const { return values.count(name) || flags.count(name); }
+    std::optional<std::string> value(const std::string& name) const;
+    // An integer option within [low, high], or nothing when absent.
+    std::optional<int> integer(const std::string& name, int low, int high) const;
+};
+
+}  // namespace dovetail

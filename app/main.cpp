@@ -1,0 +1,40 @@
+// dovetail: the command-line entry point. Each command lives in its own file.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/render_command.h"
+#ifdef DOVETAIL_HAS_UI
+#include "ui/viewer.h"
+#endif
+
+namespace {
+const char* const kUsage =
+    "usage: dovetail COMMAND [arguments]\n"
+    "commands:\n"
+    "  render SCENE.json -o OUT.png   render a scene offscreen (see dovetail render --help)\n"
+    "  view SCENE.json                open the interactive viewer\n";
+}
+
+int main(int argc, char** argv) {
+    std::vector<std::string> words(argv + 1, argv + argc);
+    if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+        std::cout << kUsage;
+        return words.empty() ? 2 : 0;
+    }
+    std::string command = words[0];
+    std::vector<std::string> rest(words.begin() + 1, words.end());
+    bool wantsHelp = !rest.empty() && (rest[0] == "--help" || rest[0] == "-h");
+    if (command == "render") {
+        if (wantsHelp) {
+            std::cout << dovetail::kRenderUsage;
+            return 0;
+        }
+        return dovetail::runRenderCommand(rest);
+    }
+#ifdef DOVETAIL_HAS_UI
+    if (command == "view") return dovetail::runViewer(rest);
+#endif
+    std::cerr << "dovetail: unknown command '" << command << "'\n\n" << kUsage;
+    return 2;
+}

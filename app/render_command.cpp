@@ -1,0 +1,138 @@
+#include "app/render_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/command_line.h"
+#include "app/stats_output.h"
+#include "io/image_file.h"
+#include "io/input_error.h"
+#include "io/scene_file.h"
+#include "render/gl_context.h"
+#include "render/slab_renderer.h"
+
+namespace dovetail {
+
+const char* const kRenderUsage =
+    "dovetail render SCENE.json -o OUT.png|OUT.pfm [options]\n"
+    "  --width W --height H   image size (overrides render.width/height)\n"
+    "  --slices N             slice count (overrides render.slices)\n"
+    "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16\n"
+    "  --order none           intra-slab order (overrides render.intra_slab_order)\n"
+    "  --stats FILE.json      frame time split, slice and triangle counts\n"
+    "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"
+    "  --backend NAME         auto, osmesa, egl or glfw (default auto: osmesa, then egl)\n"
+    "  --verbose              print the GL renderer\n";
+
+namespace {
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void applyOverrides(const CommandLine& line, RenderSettings& settings) {
+    if (auto w = line.integer("--width", 1, 16384)) settings.width = *w;
+    if (auto h = line.integer("--height", 1, 16384)) settings.height = *h;
+    if (auto s = line.integer("--slices", 1, 16384)) settings.slices = *s;
+    if (auto m = line.integer("--msaa", 1, 16)) {
+        if (*m & (*m - 1)) throw UsageError("--msaa: expected 1, 2, 4, 8 or 16");
+        settings.msaa = *m;
+    }
+    if (auto order = line.value("--order"))
+        if (!parseIntraSlabOrder(*order, settings.intraSlabOrder))
+            throw UsageError("--order: unknown order '" + *order + "' (valid: none)");
+}
+
+void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
+    for (int i = 0; i < 3; ++i) renderer.render(scene);
+    std::vector<double> total, bucketing, upload, drawing;
+    for (int i = 0; i < frames; ++i) {
+        renderer.render(scene);
+        const FrameStats& s = renderer.stats();
+        total.push_back(s.frameMs());
+        bucketing.push_back(s.bucketingMs);
+        upload.push_back(s.uploadMs);
+        drawing.push_back(s.drawingMs);
+    }
+    const FrameStats& s = renderer.stats();
+    double frame = median(total);
+    std::printf("bench: %dx%d, %d slices, msaa %d, %zu translucent triangles (%zu drawn, ratio %.2f)\n",
+                scene.render.width, scene.render.height, s.slices, scene.render.msaa,
+                s.translucentTriangles, s.trianglesDrawn, s.drawnRatio());
+    std::printf("frame: median %.2f ms (%.1f frames/s), min %.2f, max %.2f over %d frames\n", frame,
+                1000.0 / frame, *std::min_element(total.begin(), total.end()),
+                *std::max_element(total.begin(), total.end()), frames);
+    std::printf("stages (median ms): bucketing %.3f, upload %.3f, drawing %.2f\n", median(bucketing),
+                median(upload), median(drawing));
+    if (s.translucentTriangles)
+        std::printf("bucketing per 10k triangles: %.3f ms\n",
+                    median(bucketing) * 10000.0 / s.translucentTriangles);
+}
+
+}  // namespace
+
+int runRenderCommand(const std::vector<std::string>& arguments) {
+    CommandLine line;
+    Scene scene;
+    std::string output;
+    try {
+        line = CommandLine::parse(arguments,
+                                  {"--output", "--width", "--height", "--slices", "--msaa", "--order",
+                                   "--stats", "--bench", "--backend"},
+                                  {"--verbose"});
+        if (line.positionals.size() != 1) throw UsageError("expected one scene file");
+        if (!line.value("--output") && !line.value("--bench"))
+            throw UsageError("expected -o OUT.png or OUT.pfm (or --bench N)");
+        output = line.value("--output").value_or("");
+        if (!output.empty()) {
+            std::string extension = std::filesystem::path(output).extension().string();
+            if (extension != ".png" && extension != ".pfm")
+                throw UsageError("-o " + output + ": expected a .png or .pfm file");
+        }
+        scene = loadSceneFile(line.positionals[0]);
+        applyOverrides(line, scene.render);
+        line.integer("--bench", 1, 100000);
+    } catch (const UsageError& error) {
+        std::cerr << "dovetail render: " << error.what() << "\n\n" << kRenderUsage;
+        return 2;
+    } catch (const InputError& error) {
+        std::cerr << "dovetail render: " << error.what() << "\n";
+        return 2;
+    }
+
+    std::unique_ptr<GLContext> context;
+    try {
+        context = createContext(line.value("--backend").value_or("auto"));
+    } catch (const BackendError& error) {
+        std::cerr << "dovetail render: " << error.what() << "\n";
+        return 2;
+    }
+    if (line.has("--verbose"))
+        std::cerr << "backend " << context->backendName() << ", GL_RENDERER " << context->rendererName() << "\n";
+
+    try {
+        SlabRenderer renderer;
+        renderer.setScene(scene);
+        if (auto frames = line.integer("--bench", 1, 100000)) runBench(renderer, scene, *frames);
+        renderer.render(scene);
+        if (!output.empty()) {
+            Image image;
+            renderer.readImage(image);
+            writeImage(image, output);
+        }
+        if (auto stats = line.value("--stats")) writeTextFile(*stats, statsJson(renderer.stats()));
+    } catch (const InputError& error) {
+        std::cerr << "dovetail render: " << error.what() << "\n";
+        return 2;
+    } catch (const std::exception& error) {
+        std::cerr << "dovetail render: " << error.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace dovetail

@@ -1,0 +1,44 @@
+#include "app/stats_output.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/input_error.h"
+
+namespace dovetail {
+
+std::string statsJson(const FrameStats& stats) {
+    nlohmann::json j;
+    j["frame_ms"] = stats.frameMs();
+    j["bucketing_ms"] = stats.bucketingMs;
+    j["upload_ms"] = stats.uploadMs;
+    j["drawing_ms"] = stats.drawingMs;
+    j["slices"] = stats.slices;
+    j["translucent_triangles"] = stats.translucentTriangles;
+    j["opaque_triangles"] = stats.opaqueTriangles;
+    j["triangles_drawn"] = stats.trianglesDrawn;
+    j["drawn_ratio"] = stats.drawnRatio();
+    j["gl_renderer"] = stats.renderer;
+    return j.dump(2) + "\n";
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    std::filesystem::path target(path);
+    std::filesystem::path temporary = target.parent_path() / ("." + target.filename().string() + ".partial");
+    {
+        std::ofstream out(temporary, std::ios::binary);
+        out << text;
+        if (!out) {
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            throw InputError(path, "", "cannot write the file");
+        }
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary, target, error);
+    if (error) throw InputError(path, "", "cannot write the file");
+}
+
+}  // namespace dovetail

@@ -1,0 +1,11 @@
+# Files to plain data and back: scene JSON, meshes, images. No OpenGL.
+add_library(dovetail_io
+  input_error.cpp
+  json_fields.cpp
+  scene_file.cpp
+  mesh_file.cpp
+  image_file.cpp)
+target_link_libraries(dovetail_io PUBLIC dovetail_scene
+  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore ${OpenCV_LIBS})
+target_include_directories(dovetail_io PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(dovetail_io PRIVATE _USE_MATH_DEFINES)

@@ -1,0 +1,12 @@
+#pragma once
+#include <string>
+
+#include "scene/mesh.h"
+
+namespace dovetail {
+
+// STL (ASCII and binary), OBJ, PLY and OFF through OpenMesh. Positions are
+// multiplied by `unitScale` (1000 for metres). Throws InputError.
+Mesh readMeshFile(const std::string& path, double unitScale);
+
+}  // namespace dovetail

@@ -1,0 +1,293 @@
+#include "io/scene_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/input_error.h"
+#include "io/json_fields.h"
+#include "io/mesh_file.h"
+#include "scene/procedural.h"
+#include "scene/transform.h"
+
+namespace dovetail {
+namespace {
+
+// A volume's voxels are held in RAM once as float: cap what a scene may ask for.
+constexpr double kMaxVoxels = 1024.0 * 1024.0 * 512.0;
+
+struct SceneReader {
+    std::string label;
+    std::filesystem::path baseDirectory;
+
+    std::string resolve(const std::string& name) const {
+        std::filesystem::path p(name);
+        return p.is_absolute() ? p.string() : (baseDirectory / p).string();
+    }
+
+    glm::dmat4 transform(const JsonFields& node) const {
+        const nlohmann::json& value = node.value();
+        if (value.is_array()) {
+            double m[16];
+            if (value.size() == 16) {
+                for (int i = 0; i < 16; ++i) m[i] = node.element(i).number();
+            } else if (value.size() == 4) {
+                for (int row = 0; row < 4; ++row) {
+                    JsonFields r = node.element(row);
+                    if (r.arraySize() != 4) r.fail("expected 4 numbers");
+                    for (int column = 0; column < 4; ++column)
+                        m[row * 4 + column] = r.element(column).number();
+                }
+            } else {
+                node.fail("expected a 4x4 row-major matrix (16 numbers or 4 rows of 4)");
+            }
+            glm::dmat4 result = matrixFromRowMajor(m);
+            if (std::abs(glm::determinant(result)) < 1e-300) node.fail("matrix is singular");
+            return result;
+        }
+        node.expectObject({"translate", "rotate_deg", "scale"});
+        glm::dvec3 scale = node.vec3Or("scale", glm::dvec3(1.0));
+        if (scale.x == 0 || scale.y == 0 || scale.z == 0) node.child("scale").fail("scale of 0");
+        return composeTransform(node.vec3Or("translate", glm::dvec3(0.0)),
+                                node.vec3Or("rotate_deg", glm::dvec3(0.0)), scale);
+    }
+
+    TransferFunction transferFunction(const JsonFields& node) const {
+        node.expectObject({"points", "unit_distance"});
+        TransferFunction function;
+        if (node.has("unit_distance")) function.unitDistance = node.child("unit_distance").positiveNumber();
+        JsonFields points = node.child("points");
+        size_t count = points.arraySize();
+        if (count == 0) points.fail("expected at least one point");
+        for (size_t i = 0; i < count; ++i) {
+            JsonFields p = points.element(i);
+            if (!p.value().is_array() || p.value().size() != 5)
+                p.fail("expected 5 numbers [scalar, r, g, b, a]");
+            TransferPoint point;
+            point.scalar = p.element(0).number();
+            for (int c = 0; c < 4; ++c) {
+                double v = p.element(c + 1).number();
+                if (v < 0 || v > 1) p.element(c + 1).fail("expected a number from 0 to 1");
+                point.rgba[c] = v;
+            }
+            if (!function.points.empty() && point.scalar <= function.points.back().scalar)
+                p.element(0).fail("scalars must increase from point to point");
+            function.points.push_back(point);
+        }
+        return function;
+    }
+
+    void proceduralVolume(const JsonFields& node, Volume& volume) const {
+        node.expectObject({"kind", "dims", "spacing", "value", "seed", "radius", "thickness",
+                           "feature_size"});
+        ProceduralVolume d;
+        JsonFields kind = node.child("kind");
+        std::string name = kind.string();
+        if (name == "box") d.shape = VolumeShape::Box;
+        else if (name == "sphere") d.shape = VolumeShape::Sphere;
+        else if (name == "shell") d.shape = VolumeShape::Shell;
+        else if (name == "noise") d.shape = VolumeShape::Noise;
+        else kind.fail("unknown kind '" + name + "' (expected box, sphere, shell or noise)");
+        JsonFields dims = node.child("dims");
+        if (dims.arraySize() != 3) dims.fail("expected 3 integers");
+        for (int i = 0; i < 3; ++i) d.dims[i] = dims.element(i).integer(1, 4096);
+        if (double(d.dims.x) * d.dims.y * d.dims.z > kMaxVoxels)
+            dims.fail("too many voxels (at most 2^29)");
+        d.spacing = node.vec3Or("spacing", glm::dvec3(1.0));
+        for (int i = 0; i < 3; ++i)
+            if (!(d.spacing[i] > 0)) node.child("spacing").element(i).fail("expected a number greater than 0");
+        d.value = node.numberOr("value", 1.0);
+        if (node.has("seed")) d.seed = static_cast<uint64_t>(node.child("seed").integer(0, 2147483647));
+        if (node.has("radius")) d.radius = node.child("radius").positiveNumber();
+        if (node.has("thickness")) d.thickness = node.child("thickness").positiveNumber();
+        if (node.has("feature_size")) d.featureSize = node.child("feature_size").positiveNumber();
+        generateVolume(d, volume);
+    }
+
+    Volume volume(const JsonFields& node, size_t index) const {
+        node.expectObject({"name", "file", "procedural", "transform", "transfer_function"});
+        Volume volume;
+        volume.name = node.has("name") ? node.child("name").string() : "volume" + std::to_string(index);
+        if (node.has("file") == node.has("procedural"))
+            node.fail("expected exactly one of 'file' or 'procedural'");
+        if (node.has("file"))
+            node.child("file").fail("volume files (DICOM, NIfTI, image stacks) are not supported yet; "
+                                    "use 'procedural'");
+        proceduralVolume(node.child("procedural"), volume);
+        if (node.has("transform")) volume.transform = transform(node.child("transform"));
+        volume.transfer = transferFunction(node.child("transfer_function"));
+        return volume;
+    }
+
+    void proceduralMesh(const JsonFields& node, Mesh& mesh) const {
+        node.expectObject({"kind", "size", "radius", "tube_radius", "height", "segments", "rings"});
+        ProceduralMesh d;
+        JsonFields kind = node.child("kind");
+        std::string name = kind.string();
+        if (name == "quad") d.shape = MeshShape::Quad;
+        else if (name == "box") d.shape = MeshShape::Box;
+        else if (name == "sphere") d.shape = MeshShape::Sphere;
+        else if (name == "cylinder") d.shape = MeshShape::Cylinder;
+        else if (name == "torus") d.shape = MeshShape::Torus;
+        else kind.fail("unknown kind '" + name + "' (expected quad, box, sphere, cylinder or torus)");
+        if (node.has("size")) {
+            JsonFields size = node.child("size");
+            size_t n = size.arraySize();
+            if (n != 2 && n != 3) size.fail("expected 2 or 3 numbers");
+            for (size_t i = 0; i < n; ++i) d.size[i] = size.element(i).positiveNumber();
+        }
+        if (node.has("radius")) d.radius = node.child("radius").positiveNumber();
+        if (node.has("tube_radius")) d.tubeRadius = node.child("tube_radius").positiveNumber();
+        if (node.has("height")) d.height = node.child("height").positiveNumber();
+        if (node.has("segments")) d.segments = node.child("segments").integer(3, 4096);
+        if (node.has("rings")) d.rings = node.child("rings").integer(2, 4096);
+        generateMesh(d, mesh);
+    }
+
+    void triangles(const JsonFields& node, Mesh& mesh) const {
+        size_t count = node.arraySize();
+        if (count % 3 != 0) node.fail("expected a multiple of 3 vertices (three per triangle)");
+        for (size_t i = 0; i < count; ++i) {
+            JsonFields vertex = node.element(i);
+            const nlohmann::json& v = vertex.value();
+            if (!v.is_array() || v.size() != 3) vertex.fail("expected 3 numbers");
+            glm::dvec3 p;
+            for (int c = 0; c < 3; ++c) {
+                if (!v[c].is_number()) vertex.fail("expected 3 numbers");
+                p[c] = v[c].get<double>();
+                if (!std::isfinite(p[c]))
+                    vertex.fail("triangle " + std::to_string(i / 3) + " of mesh '" + mesh.name +
+                                "' has a non-finite vertex");
+            }
+            mesh.positions.push_back(p);
+        }
+    }
+
+    Mesh mesh(const JsonFields& node, size_t index) const {
+        node.expectObject({"name", "file", "triangles", "procedural", "transform", "color", "lit", "units"});
+        Mesh mesh;
+        mesh.name = node.has("name") ? node.child("name").string() : "mesh" + std::to_string(index);
+        int sources = node.has("file") + node.has("triangles") + node.has("procedural");
+        if (sources != 1) node.fail("expected exactly one of 'file', 'triangles' or 'procedural'");
+        if (node.has("units") && !node.has("file")) node.child("units").fail("only meshes read from a file have units");
+        if (node.has("file")) {
+            double scale = 1.0;
+            if (node.has("units")) {
+                JsonFields units = node.child("units");
+                std::string u = units.string();
+                if (u == "mm") scale = 1.0;
+                else if (u == "cm") scale = 10.0;
+                else if (u == "m") scale = 1000.0;
+                else units.fail("unknown unit '" + u + "' (expected mm, cm or m)");
+            }
+            std::string name = mesh.name;
+            mesh = readMeshFile(resolve(node.child("file").string()), scale);
+            mesh.name = name;
+        } else if (node.has("triangles")) {
+            triangles(node.child("triangles"), mesh);
+        } else {
+            proceduralMesh(node.child("procedural"), mesh);
+        }
+        if (node.has("transform")) mesh.transform = transform(node.child("transform"));
+        if (node.has("color")) {
+            JsonFields color = node.child("color");
+            glm::dvec4 c = color.vec4();
+            for (int i = 0; i < 4; ++i)
+                if (c[i] < 0 || c[i] > 1) color.element(i).fail("expected a number from 0 to 1");
+            mesh.color = glm::vec4(c);
+        }
+        if (node.has("lit")) mesh.lit = node.child("lit").boolean();
+        if (mesh.lit && mesh.normals.empty()) computeSmoothNormals(mesh);
+        return mesh;
+    }
+
+    Camera camera(const JsonFields& node) const {
+        node.expectObject({"eye", "center", "up", "fov_deg", "ortho_height"});
+        Camera camera;
+        camera.eye = node.child("eye").vec3();
+        camera.center = node.child("center").vec3();
+        camera.up = node.vec3Or("up", glm::dvec3(0, 1, 0));
+        if (glm::length(camera.center - camera.eye) <= 0) node.child("center").fail("equals the eye");
+        if (glm::length(camera.up) <= 0) node.child("up").fail("is a zero vector");
+        if (node.has("fov_deg") && node.has("ortho_height"))
+            node.fail("expected one of 'fov_deg' or 'ortho_height', not both");
+        if (node.has("ortho_height")) {
+            camera.projection = Projection::Orthographic;
+            camera.orthoHeight = node.child("ortho_height").positiveNumber();
+        } else if (node.has("fov_deg")) {
+            JsonFields fov = node.child("fov_deg");
+            camera.fovDegrees = fov.number();
+            if (!(camera.fovDegrees > 0 && camera.fovDegrees < 180)) fov.fail("expected degrees between 0 and 180");
+        }
+        return camera;
+    }
+
+    RenderSettings render(const JsonFields& node) const {
+        node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order"});
+        RenderSettings settings;
+        if (node.has("width")) settings.width = node.child("width").integer(1, 16384);
+        if (node.has("height")) settings.height = node.child("height").integer(1, 16384);
+        if (node.has("slices")) settings.slices = node.child("slices").integer(1, 16384);
+        if (node.has("msaa")) {
+            JsonFields msaa = node.child("msaa");
+            settings.msaa = msaa.integer(1, 16);
+            if (settings.msaa & (settings.msaa - 1)) msaa.fail("expected 1, 2, 4, 8 or 16");
+        }
+        if (node.has("intra_slab_order")) {
+            JsonFields order = node.child("intra_slab_order");
+            if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))
+                order.fail("unknown order '" + order.string() + "' (expected none)");
+        }
+        return settings;
+    }
+
+    Scene scene(const JsonFields& root) const {
+        root.expectObject({"volumes", "meshes", "camera", "background", "render"});
+        Scene scene;
+        if (root.has("volumes")) {
+            JsonFields list = root.child("volumes");
+            for (size_t i = 0; i < list.arraySize(); ++i) scene.volumes.push_back(volume(list.element(i), i));
+        }
+        if (root.has("meshes")) {
+            JsonFields list = root.child("meshes");
+            for (size_t i = 0; i < list.arraySize(); ++i) scene.meshes.push_back(mesh(list.element(i), i));
+        }
+        scene.camera = camera(root.child("camera"));
+        if (root.has("background")) {
+            JsonFields background = root.child("background");
+            scene.background = background.vec3();
+            for (int i = 0; i < 3; ++i)
+                if (scene.background[i] < 0 || scene.background[i] > 1)
+                    background.element(i).fail("expected a number from 0 to 1");
+        }
+        if (root.has("render")) scene.render = render(root.child("render"));
+        return scene;
+    }
+};
+
+}  // namespace
+
+Scene parseSceneText(const std::string& text, const std::string& label,
+                     const std::string& baseDirectory) {
+    nlohmann::json root;
+    try {
+        root = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& error) {
+        throw InputError(label, "", std::string("not valid JSON: ") + error.what());
+    }
+    SceneReader reader{label, baseDirectory};
+    return reader.scene(JsonFields(root, "", label));
+}
+
+Scene loadSceneFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "cannot open the scene file");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return parseSceneText(buffer.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace dovetail

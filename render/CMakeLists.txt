@@ -1,0 +1,31 @@
+# OpenGL, the slab algorithm and the GL contexts. Takes a scene in memory.
+set(shader_sources polygon.vert polygon.frag slice.vert slice.frag)
+set(shader_headers)
+foreach(shader ${shader_sources})
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/shaders/${shader}.h)
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader} -DOUTPUT=${output}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shader.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shader.cmake)
+  list(APPEND shader_headers ${output})
+endforeach()
+
+add_library(dovetail_render
+  ${shader_headers}
+  gl_functions.cpp
+  context/context_factory.cpp
+  context/osmesa_context.cpp
+  context/egl_context.cpp
+  context/glfw_context.cpp
+  frame_view.cpp
+  slab_layout.cpp
+  slab_buckets.cpp
+  slice_polygons.cpp
+  shader_program.cpp
+  render_target.cpp
+  volume_textures.cpp
+  mesh_buffers.cpp
+  slab_renderer.cpp)
+target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(dovetail_render PUBLIC dovetail_scene
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW)

@@ -1,0 +1,24 @@
+#pragma once
+#include <cstddef>
+#include <string>
+
+namespace dovetail {
+
+// What one frame cost and did. Times are wall-clock milliseconds on the CPU;
+// drawing ends with glFinish, so it includes the GPU's work.
+struct FrameStats {
+    double bucketingMs = 0.0;
+    double uploadMs = 0.0;
+    double drawingMs = 0.0;
+    double frameMs() const { return bucketingMs + uploadMs + drawingMs; }
+    int slices = 0;
+    size_t translucentTriangles = 0;
+    size_t opaqueTriangles = 0;
+    size_t trianglesDrawn = 0;  // the sum of the bucket sizes
+    double drawnRatio() const {
+        return translucentTriangles ? double(trianglesDrawn) / translucentTriangles : 0.0;
+    }
+    std::string renderer;
+};
+
+}  // namespace dovetail

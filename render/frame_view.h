@@ -1,0 +1,32 @@
+#pragma once
+// Camera matrices for one frame. Everything the GPU sees is in eye coordinates,
+// computed in double on the CPU, so scenes far from the world origin (DICOM
+// patient space) keep full float precision near the camera.
+#include <glm/glm.hpp>
+
+#include "scene/scene.h"
+
+namespace dovetail {
+
+struct FrameView {
+    glm::dmat4 eyeFromWorld{1.0};  // GL convention: the camera looks down -z
+    glm::dmat4 projection{1.0};
+    double nearDepth = 0.1;
+    double farDepth = 1000.0;
+    bool orthographic = false;
+    int width = 1;
+    int height = 1;
+
+    // Depth in front of the eye (positive ahead) of a world point.
+    double depth(const glm::dvec3& world) const {
+        return -(eyeFromWorld * glm::dvec4(world, 1.0)).z;
+    }
+};
+
+// Near and far planes are fitted around every volume and mesh of the scene.
+FrameView makeFrameView(const Scene& scene, int width, int height);
+
+// The eight corners of a mesh's bounding box in world space.
+void meshWorldCorners(const Mesh& mesh, glm::dvec3 corners[8]);
+
+}  // namespace dovetail

@@ -1,0 +1,49 @@
+#pragma once
+// Every mesh's triangles on the GPU in its own frame (a storage buffer the
+// polygon shader reads by gl_VertexID), plus float copies on the CPU for
+// bucketing. Moving a mesh changes only its record, never these buffers.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/gl_functions.h"
+#include "scene/mesh.h"
+
+namespace dovetail {
+
+// Matches MeshRecord in polygon.vert (std430).
+struct MeshRecord {
+    glm::mat4 eyeFromMesh;
+    glm::mat4 normalFromMesh;
+    glm::vec4 color;
+    glm::vec4 options;  // x: lit
+};
+
+class MeshBuffers {
+public:
+    MeshBuffers();
+    ~MeshBuffers();
+    MeshBuffers(const MeshBuffers&) = delete;
+    MeshBuffers& operator=(const MeshBuffers&) = delete;
+
+    void upload(const std::vector<Mesh>& meshes);
+    // Per frame: the meshes' placement and colour, and the bucket entries.
+    void uploadRecords(const std::vector<MeshRecord>& records);
+    void uploadEntries(const std::vector<uint32_t>& entries);
+    void bind() const;
+
+    size_t meshCount() const { return firstTriangle_.size(); }
+    uint32_t firstTriangle(size_t mesh) const { return firstTriangle_[mesh]; }
+    uint32_t triangleCount(size_t mesh) const { return triangleCount_[mesh]; }
+    // Mesh-frame positions, three per triangle, as the GPU has them.
+    const std::vector<glm::vec3>& positions() const { return positions_; }
+
+private:
+    GLuint vertexBuffer_ = 0, entryBuffer_ = 0, recordBuffer_ = 0;
+    size_t entryCapacity_ = 0, recordCapacity_ = 0;
+    std::vector<uint32_t> firstTriangle_, triangleCount_;
+    std::vector<glm::vec3> positions_;
+};
+
+}  // namespace dovetail

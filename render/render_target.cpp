@@ -1,0 +1,69 @@
+#include "render/render_target.h"
+
+#include <stdexcept>
+
+namespace dovetail {
+
+RenderTarget::~RenderTarget() { release(); }
+
+void RenderTarget::release() {
+    if (drawFramebuffer_) gl::DeleteFramebuffers(1, &drawFramebuffer_);
+    if (resolvedFramebuffer_) gl::DeleteFramebuffers(1, &resolvedFramebuffer_);
+    GLuint buffers[] = {colorBuffer_, depthBuffer_, resolvedColor_};
+    for (GLuint b : buffers)
+        if (b) gl::DeleteRenderbuffers(1, &b);
+    drawFramebuffer_ = resolvedFramebuffer_ = colorBuffer_ = depthBuffer_ = resolvedColor_ = 0;
+}
+
+void RenderTarget::resize(int width, int height, int samples) {
+    int sampleCount = samples > 1 ? samples : 0;
+    if (width == width_ && height == height_ && sampleCount == samples_ && drawFramebuffer_) return;
+    release();
+    width_ = width;
+    height_ = height;
+    samples_ = sampleCount;
+    auto storage = [&](GLuint& buffer, GLenum format, int count) {
+        gl::GenRenderbuffers(1, &buffer);
+        gl::BindRenderbuffer(GL_RENDERBUFFER, buffer);
+        gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, count, format, width, height);
+    };
+    storage(colorBuffer_, GL_RGBA32F, sampleCount);
+    storage(depthBuffer_, GL_DEPTH_COMPONENT32F, sampleCount);
+    gl::GenFramebuffers(1, &drawFramebuffer_);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colorBuffer_);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depthBuffer_);
+    if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("the float render target is not supported with " +
+                                 std::to_string(samples) + " samples");
+    storage(resolvedColor_, GL_RGBA32F, 0);
+    gl::GenFramebuffers(1, &resolvedFramebuffer_);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, resolvedFramebuffer_);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolvedColor_);
+    if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("the resolve target is not supported");
+}
+
+void RenderTarget::bindForDrawing() const {
+    gl::BindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
+    gl::Viewport(0, 0, width_, height_);
+}
+
+void RenderTarget::resolve() const {
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer_);
+    gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolvedFramebuffer_);
+    gl::BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void RenderTarget::readResolved(Image& image) const {
+    if (image.width != width_ || image.height != height_) image = Image(width_, height_);
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, resolvedFramebuffer_);
+    gl::ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl::PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl::ReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.pixels.data());
+    // GL's row 0 is the bottom; an Image's is the top.
+    for (int y = 0; y < height_ / 2; ++y)
+        for (int x = 0; x < width_; ++x) std::swap(image.at(x, y), image.at(x, height_ - 1 - y));
+}
+
+}  // namespace dovetail

@@ -1,0 +1,34 @@
+#pragma once
+// The accumulation target: RGBA 32-bit float colour (never 8-bit: a thousand
+// faint slices must not band) with 32-bit float depth, multisampled when asked,
+// so volume samples composite into polygon edges per sample; resolved at the end.
+#include "render/gl_functions.h"
+#include "scene/image.h"
+
+namespace dovetail {
+
+class RenderTarget {
+public:
+    RenderTarget() = default;
+    ~RenderTarget();
+    RenderTarget(const RenderTarget&) = delete;
+    RenderTarget& operator=(const RenderTarget&) = delete;
+
+    // Reallocates only when the size or sample count changes.
+    void resize(int width, int height, int samples);
+    void bindForDrawing() const;
+    // Averages the samples into the single-sample target.
+    void resolve() const;
+    void readResolved(Image& image) const;
+    GLuint resolvedFramebuffer() const { return resolvedFramebuffer_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    void release();
+    int width_ = 0, height_ = 0, samples_ = 0;
+    GLuint drawFramebuffer_ = 0, colorBuffer_ = 0, depthBuffer_ = 0;
+    GLuint resolvedFramebuffer_ = 0, resolvedColor_ = 0;
+};
+
+}  // namespace dovetail

@@ -1,0 +1,70 @@
+#version 450 core
+// Mesh triangles fetched by gl_VertexID from storage buffers, so a slab bucket
+// is drawn as one list of triangle indices with no index buffer.
+struct Vertex {
+    vec4 position;  // mesh frame; w holds the mesh index
+    vec4 normal;
+};
+struct MeshRecord {
+    mat4 eyeFromMesh;
+    mat4 normalFromMesh;
+    vec4 color;    // not premultiplied
+    vec4 options;  // x: lit
+};
+layout(std430, binding = 0) readonly buffer Vertices { Vertex vertices[]; };
+layout(std430, binding = 1) readonly buffer Entries { uint entries[]; };
+layout(std430, binding = 2) readonly buffer Meshes { MeshRecord meshes[]; };
+
+uniform mat4 projection;
+uniform bool useEntries;     // false: gl_VertexID / 3 is the triangle itself
+uniform bool clipToSlab;
+uniform vec2 slabRange;      // [near, far) in eye depth
+uniform float clipMargin;    // the least margin around the slab, in depth
+uniform vec2 viewportSize;   // pixels
+
+sample out float eyeDepth;
+out vec3 eyePosition;
+out vec3 eyeNormal;
+flat out vec4 meshColor;
+flat out float lit;
+out float gl_ClipDistance[2];
+
+// How far in depth the triangle's surface moves across one and a half pixels.
+// Clipping may cut a fragment's samples by a pixel's worth of depth away from
+// where its depth is evaluated, so the clip planes stand that far outside the
+// slab; the exact test in the fragment shader does the rest.
+float pixelDepthMargin(vec4 eye[3]) {
+    vec3 screen[3];
+    for (int i = 0; i < 3; ++i) {
+        vec4 clip = projection * eye[i];
+        if (clip.w <= 0.0) return 3.0e38;
+        screen[i] = vec3(clip.xy / clip.w * 0.5 * viewportSize, -eye[i].z);
+    }
+    vec3 n = cross(screen[1] - screen[0], screen[2] - screen[0]);
+    if (abs(n.z) < 1e-12 * (abs(n.x) + abs(n.y))) return 3.0e38;
+    return 1.5 * length(n.xy) / abs(n.z);
+}
+
+void main() {
+    uint slot = uint(gl_VertexID) / 3u;
+    uint triangle = useEntries ? entries[slot] : slot;
+    uint corner = uint(gl_VertexID) % 3u;
+    Vertex v = vertices[3u * triangle + corner];
+    MeshRecord mesh = meshes[int(v.position.w)];
+    vec4 eye = mesh.eyeFromMesh * vec4(v.position.xyz, 1.0);
+    float margin = clipMargin;
+    if (clipToSlab) {
+        vec4 corners[3];
+        for (uint i = 0u; i < 3u; ++i)
+            corners[i] = mesh.eyeFromMesh * vec4(vertices[3u * triangle + i].position.xyz, 1.0);
+        margin = max(margin, pixelDepthMargin(corners));
+    }
+    eyePosition = eye.xyz;
+    eyeDepth = -eye.z;
+    eyeNormal = mat3(mesh.normalFromMesh) * v.normal.xyz;
+    meshColor = mesh.color;
+    lit = mesh.options.x;
+    gl_ClipDistance[0] = clipToSlab ? eyeDepth - (slabRange.x - margin) : 1.0;
+    gl_ClipDistance[1] = clipToSlab ? (slabRange.y + margin) - eyeDepth : 1.0;
+    gl_Position = projection * eye;
+}

@@ -1,0 +1,291 @@
+#include "render/slab_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "shaders/polygon.frag.h"
+#include "shaders/polygon.vert.h"
+#include "shaders/slice.frag.h"
+#include "shaders/slice.vert.h"
+
+namespace dovetail {
+namespace {
+
+// Depths beyond any scene, standing in for the infinite ends of the outer buckets.
+constexpr float kFarAway = 3.0e38f;
+
+float finiteOrFar(double depth) {
+    if (depth >= kFarAway) return kFarAway;
+    if (depth <= -kFarAway) return -kFarAway;
+    return static_cast<float>(depth);
+}
+
+double milliseconds(std::chrono::steady_clock::duration d) {
+    return std::chrono::duration<double, std::milli>(d).count();
+}
+
+}  // namespace
+
+SlabRenderer::SlabRenderer() : polygonProgram_(k_polygon_vert, k_polygon_frag) {
+    gl::GenVertexArrays(1, &emptyArray_);
+    gl::GenVertexArrays(1, &sliceArray_);
+    gl::GenBuffers(1, &sliceBuffer_);
+    gl::BindVertexArray(sliceArray_);
+    gl::BindBuffer(GL_ARRAY_BUFFER, sliceBuffer_);
+    gl::EnableVertexAttribArray(0);
+    gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    gl::BindVertexArray(0);
+    const ShaderProgram& p = polygonProgram_;
+    polygonUniforms_ = {p.location("projection"), p.location("useEntries"), p.location("clipToSlab"),
+                        p.location("slabRange"),  p.location("opaquePass"), p.location("clipMargin"),
+                        p.location("viewportSize")};
+    stats_.renderer = reinterpret_cast<const char*>(gl::GetString(GL_RENDERER));
+}
+
+SlabRenderer::~SlabRenderer() {
+    gl::DeleteVertexArrays(1, &emptyArray_);
+    gl::DeleteVertexArrays(1, &sliceArray_);
+    gl::DeleteBuffers(1, &sliceBuffer_);
+}
+
+void SlabRenderer::setScene(const Scene& scene) {
+    GLint units = 0;
+    gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    if (2 * static_cast<GLint>(scene.volumes.size()) > units)
+        throw std::runtime_error("this GL renderer can sample at most " + std::to_string(units / 2) +
+                                 " volumes at once");
+    volumes_.upload(scene.volumes);
+    meshes_.upload(scene.meshes);
+
+    // The slice shader is built for exactly the scene's volume count: unused
+    // volumes cost nothing.
+    int count = std::max<int>(1, static_cast<int>(scene.volumes.size()));
+    sliceProgram_ = ShaderProgram(k_slice_vert, k_slice_frag,
+                                  "#define VOLUME_COUNT " + std::to_string(count) + "\n");
+    const ShaderProgram& p = sliceProgram_;
+    sliceUniforms_.projection = p.location("projection");
+    sliceUniforms_.sliceSpacing = p.location("sliceSpacing");
+    sliceUniforms_.orthographic = p.location("orthographic");
+    sliceUniforms_.textureFromEye.clear();
+    sliceUniforms_.transferMapping.clear();
+    p.use();
+    for (int i = 0; i < count; ++i) {
+        std::string index = "[" + std::to_string(i) + "]";
+        sliceUniforms_.textureFromEye.push_back(p.location(("textureFromEye" + index).c_str()));
+        sliceUniforms_.transferMapping.push_back(p.location(("transferMapping" + index).c_str()));
+        setUniform(p.location(("voxels" + index).c_str()), 2 * i);
+        setUniform(p.location(("transfer" + index).c_str()), 2 * i + 1);
+    }
+    records_.resize(scene.meshes.size());
+}
+
+void SlabRenderer::updateTransferFunctions(const Scene& scene) {
+    volumes_.uploadTransferFunctions(scene.volumes);
+}
+
+void SlabRenderer::prepareSlices(const Scene& scene) {
+    if (scene.volumes.empty()) {
+        layout_.rebuild(0.0, 0.0, 0);
+        return;
+    }
+    double low = std::numeric_limits<double>::max(), high = -low;
+    for (const Volume& volume : scene.volumes)
+        for (const glm::dvec3& corner : volume.worldCorners()) {
+            double d = view_.depth(corner);
+            low = std::min(low, d);
+            high = std::max(high, d);
+        }
+    // A camera inside the volumes sees only what lies beyond the near plane.
+    double front = view_.orthographic ? low : std::max(low, view_.nearDepth * (1.0 + 1e-6));
+    layout_.rebuild(front, high, scene.render.slices);
+
+    // Proxy: the first volume's box, grown to hold every other volume.
+    glm::dmat4 worldToIndex = glm::inverse(scene.volumes[0].indexToWorld());
+    glm::dvec3 boxLow = glm::dvec3(-0.5), boxHigh = glm::dvec3(scene.volumes[0].dims) - 0.5;
+    for (size_t v = 1; v < scene.volumes.size(); ++v)
+        for (const glm::dvec3& corner : scene.volumes[v].worldCorners()) {
+            glm::dvec3 index(worldToIndex * glm::dvec4(corner, 1.0));
+            boxLow = glm::min(boxLow, index);
+            boxHigh = glm::max(boxHigh, index);
+        }
+    glm::dmat4 eyeFromIndex = view_.eyeFromWorld * scene.volumes[0].indexToWorld();
+    BoxCorners eyeCorners;
+    for (int i = 0; i < 8; ++i) {
+        glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
+                         (i & 4) ? boxHigh.z : boxLow.z);
+        eyeCorners[i] = glm::dvec3(eyeFromIndex * glm::dvec4(index, 1.0));
+    }
+    slicePolygons_.build(layout_, eyeCorners);
+}
+
+void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
+    vertexDepths_.clear();
+    translucentToGlobal_.clear();
+    stats_.translucentTriangles = stats_.opaqueTriangles = 0;
+    const std::vector<glm::vec3>& positions = meshes_.positions();
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        glm::dmat4 eyeFromMesh = view_.eyeFromWorld * mesh.transform;
+        MeshRecord& record = records_[m];
+        record.eyeFromMesh = glm::mat4(eyeFromMesh);
+        record.normalFromMesh = glm::mat4(glm::inverseTranspose(glm::dmat3(eyeFromMesh)));
+        record.color = mesh.color;
+        record.options = glm::vec4(mesh.lit ? 1.0f : 0.0f, 0, 0, 0);
+        uint32_t first = meshes_.firstTriangle(m), count = meshes_.triangleCount(m);
+        if (!mesh.translucent()) {
+            stats_.opaqueTriangles += count;
+            continue;
+        }
+        stats_.translucentTriangles += count;
+        // Depth is minus the eye z: the third row of eyeFromMesh, negated.
+        glm::dvec4 row(-eyeFromMesh[0][2], -eyeFromMesh[1][2], -eyeFromMesh[2][2], -eyeFromMesh[3][2]);
+        for (uint32_t t = first; t < first + count; ++t) {
+            translucentToGlobal_.push_back(t);
+            for (int corner = 0; corner < 3; ++corner) {
+                const glm::vec3& p = positions[3 * t + corner];
+                vertexDepths_.push_back(static_cast<float>(row.x * p.x + row.y * p.y + row.z * p.z + row.w));
+            }
+        }
+    }
+    // Wide enough for float rounding of depths on the CPU and the GPU.
+    double tolerance = 1e-3 * layout_.spacing + 1e-6 * (std::abs(layout_.back) + 1.0);
+    buckets_.build(layout_, vertexDepths_, {}, tolerance);
+    stats_.trianglesDrawn = buckets_.totalEntries();
+    stats_.slices = layout_.sliceCount;
+}
+
+void SlabRenderer::render(const Scene& scene) {
+    using Clock = std::chrono::steady_clock;
+    const RenderSettings& settings = scene.render;
+    Clock::time_point start = Clock::now();
+    view_ = makeFrameView(scene, settings.width, settings.height);
+    prepareSlices(scene);
+    bucketTranslucentTriangles(scene);
+    Clock::time_point bucketed = Clock::now();
+
+    meshes_.uploadRecords(records_);
+    const std::vector<uint32_t>& entries = buckets_.entries();
+    uploadEntries_.resize(entries.size());
+    for (size_t i = 0; i < entries.size(); ++i) uploadEntries_[i] = translucentToGlobal_[entries[i]];
+    meshes_.uploadEntries(uploadEntries_);
+    const std::vector<glm::vec3>& sliceVertices = slicePolygons_.vertices();
+    size_t sliceBytes = sliceVertices.size() * sizeof(glm::vec3);
+    gl::BindBuffer(GL_ARRAY_BUFFER, sliceBuffer_);
+    if (sliceBytes > sliceBufferCapacity_ || sliceBufferCapacity_ == 0) {
+        sliceBufferCapacity_ = std::max({sliceBytes, 2 * sliceBufferCapacity_, size_t(1024)});
+        gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sliceBufferCapacity_), nullptr, GL_DYNAMIC_DRAW);
+    }
+    if (sliceBytes) gl::BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(sliceBytes), sliceVertices.data());
+    Clock::time_point uploaded = Clock::now();
+
+    draw(scene);
+    gl::Finish();
+    Clock::time_point drawn = Clock::now();
+    stats_.bucketingMs = milliseconds(bucketed - start);
+    stats_.uploadMs = milliseconds(uploaded - bucketed);
+    stats_.drawingMs = milliseconds(drawn - uploaded);
+}
+
+void SlabRenderer::draw(const Scene& scene) {
+    const RenderSettings& settings = scene.render;
+    target_.resize(settings.width, settings.height, settings.msaa);
+    target_.bindForDrawing();
+    gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl::DepthMask(GL_TRUE);
+    gl::ClearColor(static_cast<float>(scene.background.r), static_cast<float>(scene.background.g),
+                   static_cast<float>(scene.background.b), 1.0f);
+    gl::ClearDepth(1.0);
+    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl::Enable(GL_DEPTH_TEST);
+    gl::DepthFunc(GL_LESS);
+    gl::Enable(GL_CLIP_DISTANCE0);
+    gl::Enable(GL_CLIP_DISTANCE1);
+    glm::mat4 projection(view_.projection);
+
+    // (a) opaque meshes write depth; everything after only tests against it.
+    meshes_.bind();
+    gl::BindVertexArray(emptyArray_);
+    polygonProgram_.use();
+    setUniform(polygonUniforms_.projection, projection);
+    setUniform(polygonUniforms_.useEntries, 0);
+    setUniform(polygonUniforms_.clipToSlab, 0);
+    setUniform(polygonUniforms_.opaquePass, 1);
+    gl::Disable(GL_BLEND);
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+        if (!scene.meshes[m].translucent() && meshes_.triangleCount(m))
+            gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * meshes_.firstTriangle(m)),
+                           static_cast<GLsizei>(3 * meshes_.triangleCount(m)));
+
+    // (b) to (d): premultiplied over, back to front.
+    gl::Enable(GL_BLEND);
+    gl::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl::DepthMask(GL_FALSE);
+    setUniform(polygonUniforms_.useEntries, 1);
+    setUniform(polygonUniforms_.clipToSlab, layout_.sliceCount > 0 ? 1 : 0);
+    setUniform(polygonUniforms_.opaquePass, 0);
+    // Covers float rounding of depth between clipping and the fragment test.
+    setUniform(polygonUniforms_.clipMargin, static_cast<float>(0.01 * layout_.spacing));
+    setUniform(polygonUniforms_.viewportSize, glm::vec2(settings.width, settings.height));
+
+    if (layout_.sliceCount > 0) {
+        sliceProgram_.use();
+        setUniform(sliceUniforms_.projection, projection);
+        setUniform(sliceUniforms_.sliceSpacing, static_cast<float>(layout_.spacing));
+        setUniform(sliceUniforms_.orthographic, view_.orthographic ? 1 : 0);
+        glm::dmat4 worldFromEye = glm::inverse(view_.eyeFromWorld);
+        for (size_t i = 0; i < scene.volumes.size(); ++i) {
+            glm::dmat4 textureFromEye = volumes_.textureFromIndex(i) *
+                                        glm::inverse(scene.volumes[i].indexToWorld()) * worldFromEye;
+            setUniform(sliceUniforms_.textureFromEye[i], glm::mat4(textureFromEye));
+            setUniform(sliceUniforms_.transferMapping[i], volumes_.transferMapping(i));
+        }
+        volumes_.bind();
+    }
+    currentProgram_ = 0;
+    for (int b = 0; b < layout_.bucketCount(); ++b) {
+        drawBucket(b);
+        if (b < layout_.sliceCount) drawSlice(b);
+    }
+    gl::BindVertexArray(0);
+    target_.resolve();
+}
+
+void SlabRenderer::drawBucket(int bucket) {
+    uint32_t size = buckets_.bucketSize(bucket);
+    if (size == 0) return;
+    if (currentProgram_ != polygonProgram_.id()) {
+        polygonProgram_.use();
+        gl::BindVertexArray(emptyArray_);
+        currentProgram_ = polygonProgram_.id();
+    }
+    double low, high;
+    layout_.bucketRange(bucket, low, high);
+    // Hardware clipping cuts the geometry a little outside the slab; the exact
+    // half-open test in the fragment shader then decides each fragment.
+    setUniform(polygonUniforms_.slabRange, glm::vec2(finiteOrFar(low), finiteOrFar(high)));
+    gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * buckets_.bucketBegin(bucket)),
+                   static_cast<GLsizei>(3 * size));
+}
+
+void SlabRenderer::drawSlice(int slice) {
+    int count = slicePolygons_.count(slice);
+    if (count == 0) return;
+    if (currentProgram_ != sliceProgram_.id()) {
+        sliceProgram_.use();
+        gl::BindVertexArray(sliceArray_);
+        currentProgram_ = sliceProgram_.id();
+    }
+    gl::DrawArrays(GL_TRIANGLES, slicePolygons_.first(slice), count);
+}
+
+void SlabRenderer::readImage(Image& image) const {
+    target_.readResolved(image);
+    for (glm::vec4& p : image.pixels) p.a = 1.0f;
+}
+
+}  // namespace dovetail

@@ -1,0 +1,81 @@
+#pragma once
+// The method of Kreeger and Kaufman (1999), in the paper's order:
+//   (a) opaque meshes with the Z-buffer;
+//   (b) translucent triangles behind every slice;
+//   (c) back to front: volume slice k, then the translucent triangles of the thin
+//       slab in front of it, clipped to the slab, depth-tested against the opaque
+//       depth without writing it;
+//   (d) translucent triangles in front of every slice.
+// (b) and (d) are the first and last slab buckets (see slab_layout.h).
+#include <memory>
+#include <vector>
+
+#include "render/frame_stats.h"
+#include "render/frame_view.h"
+#include "render/mesh_buffers.h"
+#include "render/render_target.h"
+#include "render/shader_program.h"
+#include "render/slab_buckets.h"
+#include "render/slice_polygons.h"
+#include "render/volume_textures.h"
+#include "scene/image.h"
+#include "scene/scene.h"
+
+namespace dovetail {
+
+class SlabRenderer {
+public:
+    // Needs a current GL context (see gl_context.h).
+    SlabRenderer();
+    ~SlabRenderer();
+
+    // Uploads the volumes, transfer functions and mesh triangles.
+    void setScene(const Scene& scene);
+    // After a transfer function changed.
+    void updateTransferFunctions(const Scene& scene);
+    // One frame of the scene given to setScene. Camera, render settings, and the
+    // transforms and colours of meshes and volumes are read anew each frame.
+    void render(const Scene& scene);
+    // The last frame, resolved, linear RGB (alpha 1).
+    void readImage(Image& image) const;
+    const FrameStats& stats() const { return stats_; }
+    const SlabLayout& layout() const { return layout_; }
+    const SlabBuckets& buckets() const { return buckets_; }
+    GLuint resolvedFramebuffer() const { return target_.resolvedFramebuffer(); }
+
+private:
+    void prepareSlices(const Scene& scene);
+    void bucketTranslucentTriangles(const Scene& scene);
+    void draw(const Scene& scene);
+    void drawBucket(int bucket);
+    void drawSlice(int slice);
+
+    ShaderProgram polygonProgram_;
+    ShaderProgram sliceProgram_;
+    VolumeTextures volumes_;
+    MeshBuffers meshes_;
+    RenderTarget target_;
+    GLuint sliceArray_ = 0, sliceBuffer_ = 0, emptyArray_ = 0;
+    size_t sliceBufferCapacity_ = 0;
+
+    FrameView view_;
+    SlabLayout layout_;
+    SlabBuckets buckets_;
+    SlicePolygons slicePolygons_;
+    std::vector<MeshRecord> records_;
+    std::vector<float> vertexDepths_;
+    std::vector<uint32_t> translucentToGlobal_;
+    std::vector<uint32_t> uploadEntries_;
+    FrameStats stats_;
+    GLuint currentProgram_ = 0;
+
+    struct PolygonUniforms {
+        GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize;
+    } polygonUniforms_{};
+    struct SliceUniforms {
+        GLint projection, sliceSpacing, orthographic;
+        std::vector<GLint> textureFromEye, transferMapping;
+    } sliceUniforms_{};
+};
+
+}  // namespace dovetail

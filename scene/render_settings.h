@@ -1,0 +1,21 @@
+#pragma once
+#include <string>
+
+namespace dovetail {
+
+// How translucent triangles inside one slab are ordered before drawing.
+enum class IntraSlabOrder { None };
+
+const char* intraSlabOrderName(IntraSlabOrder order);
+// Returns false for an unknown name.
+bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order);
+
+struct RenderSettings {
+    int width = 512;
+    int height = 512;
+    int slices = 256;
+    int msaa = 1;  // samples per pixel; 1 disables multisampling
+    IntraSlabOrder intraSlabOrder = IntraSlabOrder::None;
+};
+
+}  // namespace dovetail

@@ -1,0 +1,38 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/transfer_function.h"
+
+namespace dovetail {
+
+// A scalar grid. Voxel centres sit at integer indices; the bounds reach half a
+// voxel beyond them. Inside the bounds sampling is trilinear, clamped at the
+// edge; outside them the volume is empty.
+struct Volume {
+    std::string name;
+    glm::ivec3 dims{0};
+    std::vector<float> voxels;           // x fastest, then y, then z
+    glm::dmat4 indexToLocal{1.0};        // from the file or from the spacing
+    glm::dmat4 transform{1.0};           // the scene's placement
+    TransferFunction transfer;
+
+    glm::dmat4 indexToWorld() const { return transform * indexToLocal; }
+    float voxel(int x, int y, int z) const {
+        return voxels[(static_cast<size_t>(z) * dims.y + y) * dims.x + x];
+    }
+    // Trilinear sample at a continuous index; `inside` is false beyond the bounds.
+    double sampleIndex(const glm::dvec3& index, bool& inside) const;
+    // The eight corners of the bounds in world space.
+    std::array<glm::dvec3, 8> worldCorners() const;
+    // Smallest and largest voxel value.
+    glm::dvec2 scalarRange() const;
+};
+
+// Index-to-local for a grid of this spacing whose bounds start at the origin.
+glm::dmat4 indexToLocalFromSpacing(const glm::dvec3& spacing);
+
+}  // namespace dovetail

@@ -1,0 +1,53 @@
+#include "ui/scene_panel.h"
+
+#include <imgui.h>
+
+#include "scene/transform.h"
+
+namespace dovetail {
+
+ScenePanel::ScenePanel(const Scene& scene) {
+    for (const Mesh& mesh : scene.meshes) placements_.push_back({mesh.transform});
+}
+
+bool ScenePanel::draw(Scene& scene, double frameMs) {
+    bool changed = false;
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Dovetail");
+    ImGui::Text("%.1f ms per frame", frameMs);
+    changed |= ImGui::SliderInt("slices", &scene.render.slices, 8, 1024);
+    int msaa = scene.render.msaa;
+    const char* sampleNames[] = {"1", "2", "4", "8"};
+    int sampleIndex = msaa >= 8 ? 3 : msaa >= 4 ? 2 : msaa >= 2 ? 1 : 0;
+    if (ImGui::Combo("msaa", &sampleIndex, sampleNames, 4)) {
+        scene.render.msaa = 1 << sampleIndex;
+        changed = true;
+    }
+    if (!scene.meshes.empty()) {
+        ImGui::Separator();
+        if (ImGui::BeginCombo("mesh", scene.meshes[selected_].name.c_str())) {
+            for (int i = 0; i < static_cast<int>(scene.meshes.size()); ++i)
+                if (ImGui::Selectable(scene.meshes[i].name.c_str(), i == selected_)) selected_ = i;
+            ImGui::EndCombo();
+        }
+        Mesh& mesh = scene.meshes[selected_];
+        MeshPlacement& placement = placements_[selected_];
+        bool moved = ImGui::DragFloat3("move (mm)", &placement.translate.x, 0.5f);
+        moved |= ImGui::DragFloat3("turn (deg)", &placement.rotateDegrees.x, 0.5f);
+        changed |= ImGui::ColorEdit4("colour", &mesh.color.x);
+        if (moved) {
+            // Turn about the mesh's own origin, then move in world axes.
+            glm::dmat4 edit = composeTransform(glm::dvec3(placement.translate),
+                                               glm::dvec3(placement.rotateDegrees), glm::dvec3(1.0));
+            glm::dvec3 origin(placement.base[3]);
+            glm::dmat4 toOrigin = composeTransform(-origin, glm::dvec3(0.0), glm::dvec3(1.0));
+            glm::dmat4 back = composeTransform(origin, glm::dvec3(0.0), glm::dvec3(1.0));
+            mesh.transform = back * edit * toOrigin * placement.base;
+            changed = true;
+        }
+    }
+    ImGui::End();
+    return changed;
+}
+
+}  // namespace dovetail

@@ -1,0 +1,28 @@
+#pragma once
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/scene.h"
+
+namespace dovetail {
+
+// The ImGui panel: render settings and, for each mesh, its colour and a
+// translation and rotation on top of the placement the scene file gave.
+class ScenePanel {
+public:
+    explicit ScenePanel(const Scene& scene);
+    // Draws the panel; returns true when the scene changed.
+    bool draw(Scene& scene, double frameMs);
+
+private:
+    struct MeshPlacement {
+        glm::dmat4 base;
+        glm::vec3 translate{0.0f};
+        glm::vec3 rotateDegrees{0.0f};
+    };
+    std::vector<MeshPlacement> placements_;
+    int selected_ = 0;
+};
+
+}  // namespace dovetail
