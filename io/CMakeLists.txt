@@ -4,6 +4,7 @@ add_library(dovetail_io
   json_fields.cpp
   scene_file.cpp
   mesh_file.cpp
+  stl_file.cpp
   image_file.cpp)
 target_link_libraries(dovetail_io PUBLIC dovetail_scene
   PRIVATE nlohmann_json::nlohmann_json OpenMeshCore ${OpenCV_LIBS})

@@ -7,6 +7,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include "io/input_error.h"
+#include "io/stl_file.h"
 
 namespace dovetail {
 namespace {
@@ -24,6 +25,7 @@ Mesh readMeshFile(const std::string& path, double unitScale) {
     if (extension != ".stl" && extension != ".obj" && extension != ".ply" && extension != ".off")
         throw InputError(path, "", "unsupported mesh format '" + extension +
                                        "' (expected .stl, .obj, .ply or .off)");
+    if (extension == ".stl") return readStlFile(path, unitScale);
     TriangleMesh source;
     OpenMesh::IO::Options options;
     if (!OpenMesh::IO::read_mesh(source, path, options))

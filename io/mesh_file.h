@@ -5,7 +5,7 @@
 
 namespace dovetail {
 
-// STL (ASCII and binary), OBJ, PLY and OFF through OpenMesh. Positions are
+// STL (ASCII and binary, stl_file.h); OBJ, PLY and OFF through OpenMesh. Positions are
 // multiplied by `unitScale` (1000 for metres). Throws InputError.
 Mesh readMeshFile(const std::string& path, double unitScale);
 

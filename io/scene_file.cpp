@@ -200,6 +200,12 @@ struct SceneReader {
             mesh.color = glm::vec4(c);
         }
         if (node.has("lit")) mesh.lit = node.child("lit").boolean();
+        for (size_t i = 0; i < mesh.positions.size(); ++i) {
+            glm::dvec4 world = mesh.transform * glm::dvec4(mesh.positions[i], 1.0);
+            if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z))
+                node.fail("triangle " + std::to_string(i / 3) + " of mesh '" + mesh.name +
+                          "' has a non-finite vertex (after its transform)");
+        }
         if (mesh.lit && mesh.normals.empty()) computeSmoothNormals(mesh);
         return mesh;
     }
@@ -275,7 +281,7 @@ Scene parseSceneText(const std::string& text, const std::string& label,
     nlohmann::json root;
     try {
         root = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& error) {
+    } catch (const nlohmann::json::exception& error) {
         throw InputError(label, "", std::string("not valid JSON: ") + error.what());
     }
     SceneReader reader{label, baseDirectory};

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include "io/input_error.h"
+#include "io/scene_file.h"
+
+using namespace dovetail;
+
+namespace {
+std::string errorOf(const std::string& text) {
+    try {
+        parseSceneText(text, "scene.json", ".");
+    } catch (const InputError& error) {
+        return error.what();
+    }
+    return "";
+}
+const std::string kCamera = R"("camera": {"eye": [0, 0, 10], "center": [0, 0, 0]})";
+}  // namespace
+
+TEST(SceneFile, DefaultsForEveryRenderKeyLeftOut) {
+    Scene scene = parseSceneText("{" + kCamera + "}", "scene.json", ".");
+    EXPECT_EQ(scene.render.width, 512);
+    EXPECT_EQ(scene.render.slices, 256);
+    EXPECT_EQ(scene.render.msaa, 1);
+    EXPECT_EQ(scene.render.intraSlabOrder, IntraSlabOrder::None);
+    EXPECT_EQ(scene.camera.projection, Projection::Perspective);
+}
+
+TEST(SceneFile, ReadsVolumesMeshesAndTransforms) {
+    Scene scene = parseSceneText(R"({
+      "volumes": [{"name": "ct", "procedural": {"kind": "box", "dims": [4, 5, 6], "spacing": [1, 2, 3]},
+                   "transform": [[1,0,0,10],[0,1,0,20],[0,0,1,30],[0,0,0,1]],
+                   "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 0.5]], "unit_distance": 2}}],
+      "meshes": [{"name": "q", "procedural": {"kind": "quad", "size": [2, 4]},
+                  "transform": {"translate": [1, 2, 3], "rotate_deg": [0, 0, 90], "scale": [2, 2, 2]},
+                  "color": [1, 0, 0, 0.5], "lit": false}],
+      "camera": {"eye": [0, 0, 10], "center": [0, 0, 0], "ortho_height": 50},
+      "background": [0.1, 0.2, 0.3],
+      "render": {"width": 64, "height": 32, "slices": 10, "msaa": 4, "intra_slab_order": "none"}
+    })", "scene.json", ".");
+    ASSERT_EQ(scene.volumes.size(), 1u);
+    const Volume& v = scene.volumes[0];
+    EXPECT_EQ(v.dims, glm::ivec3(4, 5, 6));
+    auto corners = v.worldCorners();
+    EXPECT_NEAR(corners[7].x, 14.0, 1e-12);   // 10 + 4 * 1
+    EXPECT_NEAR(corners[7].y, 30.0, 1e-12);   // 20 + 5 * 2
+    EXPECT_NEAR(corners[7].z, 48.0, 1e-12);   // 30 + 6 * 3
+    EXPECT_DOUBLE_EQ(v.transfer.unitDistance, 2.0);
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const Mesh& m = scene.meshes[0];
+    EXPECT_EQ(m.triangleCount(), 2u);
+    glm::dvec3 p(m.transform * glm::dvec4(1, 0, 0, 1));  // x turned to y, doubled, moved
+    EXPECT_NEAR(p.x, 1.0, 1e-12);
+    EXPECT_NEAR(p.y, 4.0, 1e-12);
+    EXPECT_NEAR(p.z, 3.0, 1e-12);
+    EXPECT_TRUE(m.translucent());
+    EXPECT_FALSE(m.lit);
+    EXPECT_EQ(scene.camera.projection, Projection::Orthographic);
+    EXPECT_EQ(scene.render.msaa, 4);
+}
+
+TEST(SceneFile, ErrorsNameTheJsonPath) {
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "meshes": [{"triangles": []}, {"triangles": []}, {"triangles": [], "color": [1, 0]}]})"),
+              "scene.json: meshes[2].color: expected 4 numbers");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"width": "wide"}})"), "scene.json: render.width: expected an integer");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"msaa": 3}})"), "scene.json: render.msaa: expected 1, 2, 4, 8 or 16");
+    EXPECT_EQ(errorOf(R"({"camera": {"eye": [0, 0, 10]}})"), "scene.json: camera.center: missing");
+    EXPECT_NE(errorOf("{" + kCamera + R"(, "colour": 1})").find("colour: unknown key"), std::string::npos);
+    EXPECT_NE(errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "box", "dims": [100000, 4, 4]}, "transfer_function": {"points": [[0,0,0,0,0]]}}]})")
+                  .find("volumes[0].procedural.dims[0]: expected an integer from 1 to 4096"),
+              std::string::npos);
+    EXPECT_NE(errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "box", "dims": [4096, 4096, 4096]}, "transfer_function": {"points": [[0,0,0,0,0]]}}]})")
+                  .find("too many voxels"),
+              std::string::npos);
+    EXPECT_NE(errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "box", "dims": [4, 4, 4]}, "transfer_function": {"points": [[1,0,0,0,0], [0,0,0,0,0]]}}]})")
+                  .find("scalars must increase"),
+              std::string::npos);
+    EXPECT_NE(errorOf("{" + kCamera + R"(, "meshes": [{"triangles": [[0,0,0],[1,0,0]]}]})").find("multiple of 3"),
+              std::string::npos);
+}
+
+TEST(SceneFile, NotJsonIsAnErrorNotACrash) {
+    EXPECT_NE(errorOf("{\"camera\": ").find("scene.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(errorOf("[1, 2, 3]").find("expected an object"), std::string::npos);
+    EXPECT_NE(errorOf("").find("not valid JSON"), std::string::npos);
+}
+
+TEST(SceneFile, MissingFileNamesIt) {
+    try {
+        loadSceneFile("no/such/scene.json");
+        FAIL();
+    } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()), "no/such/scene.json: cannot open the scene file");
+    }
+}
