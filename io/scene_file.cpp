@@ -62,6 +62,8 @@ struct SceneReader {
         JsonFields points = node.child("points");
         size_t count = points.arraySize();
         if (count == 0) points.fail("expected at least one point");
+        if (count > static_cast<size_t>(kMaxTransferPoints))
+            points.fail("expected at most " + std::to_string(kMaxTransferPoints) + " points");
         for (size_t i = 0; i < count; ++i) {
             JsonFields p = points.element(i);
             if (!p.value().is_array() || p.value().size() != 5)

@@ -20,7 +20,9 @@ add_library(dovetail_render
   frame_view.cpp
   slab_layout.cpp
   slab_buckets.cpp
+  brick_occupancy.cpp
   slice_polygons.cpp
+  slice_shader.cpp
   shader_program.cpp
   render_target.cpp
   volume_textures.cpp

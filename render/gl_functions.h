@@ -42,6 +42,8 @@
     X(PFNGLUNIFORM3FPROC, Uniform3f)                                        \
     X(PFNGLUNIFORM4FPROC, Uniform4f)                                        \
     X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                          \
+    X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                      \
+    X(PFNGLUNIFORM4FVPROC, Uniform4fv)                                      \
     X(PFNGLGENBUFFERSPROC, GenBuffers)                                      \
     X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                \
     X(PFNGLBINDBUFFERPROC, BindBuffer)                                      \

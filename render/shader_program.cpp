@@ -32,9 +32,13 @@ GLuint compile(GLenum type, const char* source, const std::string& prelude) {
 }  // namespace
 
 ShaderProgram::ShaderProgram(const char* vertexSource, const char* fragmentSource,
-                             const std::string& prelude) {
-    GLuint vertex = compile(GL_VERTEX_SHADER, vertexSource, prelude);
-    GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentSource, prelude);
+                             const std::string& prelude)
+    : ShaderProgram(vertexSource, fragmentSource, prelude, prelude) {}
+
+ShaderProgram::ShaderProgram(const char* vertexSource, const char* fragmentSource,
+                             const std::string& vertexPrelude, const std::string& fragmentPrelude) {
+    GLuint vertex = compile(GL_VERTEX_SHADER, vertexSource, vertexPrelude);
+    GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentSource, fragmentPrelude);
     program_ = gl::CreateProgram();
     gl::AttachShader(program_, vertex);
     gl::AttachShader(program_, fragment);

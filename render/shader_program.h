@@ -13,6 +13,9 @@ class ShaderProgram {
 public:
     ShaderProgram() = default;
     ShaderProgram(const char* vertexSource, const char* fragmentSource, const std::string& prelude = "");
+    // Separate preludes for the two stages.
+    ShaderProgram(const char* vertexSource, const char* fragmentSource, const std::string& vertexPrelude,
+                  const std::string& fragmentPrelude);
     ~ShaderProgram();
     ShaderProgram(ShaderProgram&& other) noexcept;
     ShaderProgram& operator=(ShaderProgram&& other) noexcept;

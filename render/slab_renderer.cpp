@@ -12,6 +12,7 @@
 #include "shaders/polygon.vert.h"
 #include "shaders/slice.frag.h"
 #include "shaders/slice.vert.h"
+#include "render/slice_shader.h"
 
 namespace dovetail {
 namespace {
@@ -61,31 +62,60 @@ void SlabRenderer::setScene(const Scene& scene) {
                                  " volumes at once");
     volumes_.upload(scene.volumes);
     meshes_.upload(scene.meshes);
+    if (scene.volumes.size() == 1) bricks_.build(scene.volumes[0]);
 
-    // The slice shader is built for exactly the scene's volume count: unused
-    // volumes cost nothing.
+    // The slice shader is built for exactly the scene's volumes and transfer
+    // point counts: unused volumes cost nothing.
     int count = std::max<int>(1, static_cast<int>(scene.volumes.size()));
+    int points = 1;
+    std::vector<int> pointCounts;
+    for (const Volume& volume : scene.volumes) {
+        pointCounts.push_back(static_cast<int>(volume.transfer.points.size()));
+        points = std::max(points, pointCounts.back());
+    }
+    // The vertex shader needs only the counts; the fragment shader the rest.
     sliceProgram_ = ShaderProgram(k_slice_vert, k_slice_frag,
-                                  "#define VOLUME_COUNT " + std::to_string(count) + "\n");
+                                  "#define VOLUME_COUNT " + std::to_string(count) + "\n",
+                                  sliceShaderPrelude(pointCounts));
+    pointCapacity_ = points;
     const ShaderProgram& p = sliceProgram_;
+    sliceUniforms_ = SliceUniforms{};
     sliceUniforms_.projection = p.location("projection");
     sliceUniforms_.sliceSpacing = p.location("sliceSpacing");
     sliceUniforms_.orthographic = p.location("orthographic");
-    sliceUniforms_.textureFromEye.clear();
-    sliceUniforms_.transferMapping.clear();
+    sliceUniforms_.transferSegment = p.location("transferSegment");
+    sliceUniforms_.transferDelta = p.location("transferDelta");
     p.use();
     for (int i = 0; i < count; ++i) {
         std::string index = "[" + std::to_string(i) + "]";
         sliceUniforms_.textureFromEye.push_back(p.location(("textureFromEye" + index).c_str()));
-        sliceUniforms_.transferMapping.push_back(p.location(("transferMapping" + index).c_str()));
-        setUniform(p.location(("voxels" + index).c_str()), 2 * i);
-        setUniform(p.location(("transfer" + index).c_str()), 2 * i + 1);
+        sliceUniforms_.valueToScalar.push_back(p.location(("valueToScalar" + index).c_str()));
+        sliceUniforms_.unitDistance.push_back(p.location(("unitDistance" + index).c_str()));
+        setUniform(p.location(("voxels" + index).c_str()), i);
     }
+    updateTransferFunctions(scene);
     records_.resize(scene.meshes.size());
 }
 
 void SlabRenderer::updateTransferFunctions(const Scene& scene) {
-    volumes_.uploadTransferFunctions(scene.volumes);
+    if (scene.volumes.size() == 1) bricks_.classify(scene.volumes[0].transfer);
+    sliceProgram_.use();
+    std::vector<glm::vec2> segments(scene.volumes.size() * pointCapacity_, glm::vec2(0.0f));
+    std::vector<glm::vec4> deltas(segments.size(), glm::vec4(0.0f));
+    for (size_t i = 0; i < scene.volumes.size(); ++i) {
+        TransferUniforms u = transferUniforms(scene.volumes[i].transfer);
+        if (u.pointCount > pointCapacity_)
+            throw std::runtime_error("transfer function of '" + scene.volumes[i].name +
+                                     "' gained points: call setScene again");
+        std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * pointCapacity_);
+        std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
+        setUniform(sliceUniforms_.unitDistance[i], u.unitDistance);
+        setUniform(sliceUniforms_.valueToScalar[i], volumes_.valueToScalar(i));
+    }
+    if (!segments.empty()) {
+        gl::Uniform2fv(sliceUniforms_.transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
+        gl::Uniform4fv(sliceUniforms_.transferDelta, static_cast<GLsizei>(deltas.size()), &deltas[0].x);
+    }
 }
 
 void SlabRenderer::prepareSlices(const Scene& scene) {
@@ -104,23 +134,41 @@ void SlabRenderer::prepareSlices(const Scene& scene) {
     double front = view_.orthographic ? low : std::max(low, view_.nearDepth * (1.0 + 1e-6));
     layout_.rebuild(front, high, scene.render.slices);
 
-    // Proxy: the first volume's box, grown to hold every other volume.
-    glm::dmat4 worldToIndex = glm::inverse(scene.volumes[0].indexToWorld());
-    glm::dvec3 boxLow = glm::dvec3(-0.5), boxHigh = glm::dvec3(scene.volumes[0].dims) - 0.5;
-    for (size_t v = 1; v < scene.volumes.size(); ++v)
-        for (const glm::dvec3& corner : scene.volumes[v].worldCorners()) {
-            glm::dvec3 index(worldToIndex * glm::dvec4(corner, 1.0));
-            boxLow = glm::min(boxLow, index);
-            boxHigh = glm::max(boxHigh, index);
-        }
     glm::dmat4 eyeFromIndex = view_.eyeFromWorld * scene.volumes[0].indexToWorld();
-    BoxCorners eyeCorners;
-    for (int i = 0; i < 8; ++i) {
-        glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
-                         (i & 4) ? boxHigh.z : boxLow.z);
-        eyeCorners[i] = glm::dvec3(eyeFromIndex * glm::dvec4(index, 1.0));
+    if (scene.volumes.size() == 1) {
+        // One volume: the box around its visible bricks. (One cell per brick
+        // skips more empty space but multiplies the slice triangles; on
+        // llvmpipe that measured twice as slow, docs/performance.md.)
+        glm::dvec3 boxLow, boxHigh;
+        bool visible = bricks_.visibleBounds(scene.volumes[0].dims, boxLow, boxHigh);
+        proxy_.cells = glm::ivec3(1);
+        proxy_.occupied.assign(visible ? 1 : 0, 0);
+        proxy_.eyeVertices.resize(8);
+        for (int i = 0; i < 8; ++i) {
+            glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
+                             (i & 4) ? boxHigh.z : boxLow.z);
+            proxy_.eyeVertices[i] = glm::dvec3(eyeFromIndex * glm::dvec4(index, 1.0));
+        }
+    } else {
+        // Several volumes: the first volume's box, grown to hold every other.
+        glm::dmat4 worldToIndex = glm::inverse(scene.volumes[0].indexToWorld());
+        glm::dvec3 boxLow = glm::dvec3(-0.5), boxHigh = glm::dvec3(scene.volumes[0].dims) - 0.5;
+        for (size_t v = 1; v < scene.volumes.size(); ++v)
+            for (const glm::dvec3& corner : scene.volumes[v].worldCorners()) {
+                glm::dvec3 index(worldToIndex * glm::dvec4(corner, 1.0));
+                boxLow = glm::min(boxLow, index);
+                boxHigh = glm::max(boxHigh, index);
+            }
+        proxy_.cells = glm::ivec3(1);
+        proxy_.occupied.assign(1, 0);
+        proxy_.eyeVertices.resize(8);
+        for (int i = 0; i < 8; ++i) {
+            glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
+                             (i & 4) ? boxHigh.z : boxLow.z);
+            proxy_.eyeVertices[i] = glm::dvec3(eyeFromIndex * glm::dvec4(index, 1.0));
+        }
     }
-    slicePolygons_.build(layout_, eyeCorners);
+    slicePolygons_.build(layout_, proxy_);
 }
 
 void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
@@ -242,7 +290,6 @@ void SlabRenderer::draw(const Scene& scene) {
             glm::dmat4 textureFromEye = volumes_.textureFromIndex(i) *
                                         glm::inverse(scene.volumes[i].indexToWorld()) * worldFromEye;
             setUniform(sliceUniforms_.textureFromEye[i], glm::mat4(textureFromEye));
-            setUniform(sliceUniforms_.transferMapping[i], volumes_.transferMapping(i));
         }
         volumes_.bind();
     }

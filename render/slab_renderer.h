@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "render/brick_occupancy.h"
 #include "render/frame_stats.h"
 #include "render/frame_view.h"
 #include "render/mesh_buffers.h"
@@ -62,19 +63,22 @@ private:
     SlabLayout layout_;
     SlabBuckets buckets_;
     SlicePolygons slicePolygons_;
+    BrickOccupancy bricks_;
+    ProxyGrid proxy_;
     std::vector<MeshRecord> records_;
     std::vector<float> vertexDepths_;
     std::vector<uint32_t> translucentToGlobal_;
     std::vector<uint32_t> uploadEntries_;
     FrameStats stats_;
     GLuint currentProgram_ = 0;
+    int pointCapacity_ = 1;
 
     struct PolygonUniforms {
         GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize;
     } polygonUniforms_{};
     struct SliceUniforms {
-        GLint projection, sliceSpacing, orthographic;
-        std::vector<GLint> textureFromEye, transferMapping;
+        GLint projection = -1, sliceSpacing = -1, orthographic = -1, transferSegment = -1, transferDelta = -1;
+        std::vector<GLint> textureFromEye, valueToScalar, unitDistance;
     } sliceUniforms_{};
 };
 

@@ -1,5 +1,7 @@
 #include "render/volume_textures.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -7,34 +9,57 @@
 
 namespace dovetail {
 
+TransferUniforms transferUniforms(const TransferFunction& function) {
+    TransferUniforms u;
+    u.unitDistance = static_cast<float>(function.unitDistance);
+    u.pointCount = static_cast<int>(function.points.size());
+    for (int j = 0; j < u.pointCount; ++j) {
+        const TransferPoint& p = function.points[j];
+        if (j == 0) {
+            u.segments.emplace_back(0.0f, 0.0f);
+            u.deltas.emplace_back(p.rgba);
+            continue;
+        }
+        const TransferPoint& previous = function.points[j - 1];
+        u.segments.emplace_back(previous.scalar, 1.0 / (p.scalar - previous.scalar));
+        u.deltas.emplace_back(p.rgba - previous.rgba);
+    }
+    return u;
+}
+
 VolumeTextures::~VolumeTextures() { release(); }
 
 void VolumeTextures::release() {
-    if (!voxelTextures_.empty()) gl::DeleteTextures(static_cast<GLsizei>(voxelTextures_.size()), voxelTextures_.data());
-    if (!transferTextures_.empty())
-        gl::DeleteTextures(static_cast<GLsizei>(transferTextures_.size()), transferTextures_.data());
-    voxelTextures_.clear();
-    transferTextures_.clear();
+    if (!textures_.empty()) gl::DeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    textures_.clear();
 }
 
 void VolumeTextures::upload(const std::vector<Volume>& volumes) {
     release();
     GLint maxSize = 0;
     gl::GetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-    voxelTextures_.resize(volumes.size());
-    transferTextures_.resize(volumes.size());
+    textures_.resize(volumes.size());
     textureFromIndex_.resize(volumes.size());
-    gl::GenTextures(static_cast<GLsizei>(volumes.size()), voxelTextures_.data());
-    gl::GenTextures(static_cast<GLsizei>(volumes.size()), transferTextures_.data());
+    valueToScalar_.resize(volumes.size());
+    gl::GenTextures(static_cast<GLsizei>(volumes.size()), textures_.data());
     gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (size_t i = 0; i < volumes.size(); ++i) {
         const Volume& v = volumes[i];
         if (v.dims.x > maxSize || v.dims.y > maxSize || v.dims.z > maxSize)
             throw std::runtime_error("volume '" + v.name + "' exceeds the largest 3D texture (" +
                                      std::to_string(maxSize) + " voxels a side)");
-        gl::BindTexture(GL_TEXTURE_3D, voxelTextures_[i]);
-        gl::TexImage3D(GL_TEXTURE_3D, 0, GL_R32F, v.dims.x, v.dims.y, v.dims.z, 0, GL_RED, GL_FLOAT,
-                       v.voxels.data());
+        // 16 bits normalised over the volume's own range: half the memory of
+        // float and faster to filter on llvmpipe; the scalar is off by at most
+        // range / 131070 (docs/design.md).
+        glm::dvec2 range = v.scalarRange();
+        double width = range.y - range.x;
+        valueToScalar_[i] = glm::vec2(width, range.x);
+        quantized_.resize(v.voxels.size());
+        for (size_t j = 0; j < v.voxels.size(); ++j)
+            quantized_[j] = width > 0 ? static_cast<uint16_t>(std::lround((v.voxels[j] - range.x) / width * 65535.0)) : 0;
+        gl::BindTexture(GL_TEXTURE_3D, textures_[i]);
+        gl::TexImage3D(GL_TEXTURE_3D, 0, GL_R16, v.dims.x, v.dims.y, v.dims.z, 0, GL_RED, GL_UNSIGNED_SHORT,
+                       quantized_.data());
         gl::TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         gl::TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
@@ -43,33 +68,14 @@ void VolumeTextures::upload(const std::vector<Volume>& volumes) {
         glm::dvec3 dims(v.dims);
         textureFromIndex_[i] = glm::translate(glm::scale(glm::dmat4(1.0), 1.0 / dims), glm::dvec3(0.5));
     }
-    uploadTransferFunctions(volumes);
-}
-
-void VolumeTextures::uploadTransferFunctions(const std::vector<Volume>& volumes) {
-    transferMappings_.resize(volumes.size());
-    for (size_t i = 0; i < volumes.size(); ++i) {
-        TransferTable table = buildTransferTable(volumes[i].transfer);
-        gl::BindTexture(GL_TEXTURE_1D, transferTextures_[i]);
-        gl::TexImage1D(GL_TEXTURE_1D, 0, GL_RGBA32F, TransferTable::kSize, 0, GL_RGBA, GL_FLOAT,
-                       table.entries.data());
-        gl::TexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        gl::TexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        gl::TexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        // Matches TransferTable::textureCoordinate: entry j at (j + 0.5) / size.
-        double n = TransferTable::kSize;
-        double scale = (n - 1) / (n * (table.scalarMax - table.scalarMin));
-        double offset = (0.5 - table.scalarMin * (n - 1) / (table.scalarMax - table.scalarMin)) / n;
-        transferMappings_[i] = glm::vec2(scale, offset);
-    }
+    quantized_.clear();
+    quantized_.shrink_to_fit();
 }
 
 void VolumeTextures::bind() const {
-    for (size_t i = 0; i < voxelTextures_.size(); ++i) {
-        gl::ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(2 * i));
-        gl::BindTexture(GL_TEXTURE_3D, voxelTextures_[i]);
-        gl::ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(2 * i + 1));
-        gl::BindTexture(GL_TEXTURE_1D, transferTextures_[i]);
+    for (size_t i = 0; i < textures_.size(); ++i) {
+        gl::ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(i));
+        gl::BindTexture(GL_TEXTURE_3D, textures_[i]);
     }
     gl::ActiveTexture(GL_TEXTURE0);
 }

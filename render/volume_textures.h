@@ -1,6 +1,8 @@
 #pragma once
-// Every volume of the scene on the GPU: its voxels as one 32-bit float 3D
-// texture (trilinear, clamped at the edge) and its transfer table as a 1D texture.
+// Every volume of the scene on the GPU: its voxels as one 16-bit normalised 3D
+// texture (trilinear, clamped at the edge), and its transfer function as the
+// uniforms that let the slice shader evaluate it exactly (piecewise linear).
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -10,6 +12,18 @@
 
 namespace dovetail {
 
+// A transfer function as a telescoping sum, branch-free on the GPU:
+//   rgba(s) = delta[0] + sum_j delta[j] * clamp((s - start[j]) * inverseWidth[j], 0, 1)
+// with delta[j] the change of rgba over segment j.
+struct TransferUniforms {
+    int pointCount = 0;
+    std::vector<glm::vec2> segments;  // start scalar, 1 / segment width
+    std::vector<glm::vec4> deltas;
+    float unitDistance = 1.0f;
+};
+
+TransferUniforms transferUniforms(const TransferFunction& function);
+
 class VolumeTextures {
 public:
     VolumeTextures() = default;
@@ -18,21 +32,20 @@ public:
     VolumeTextures& operator=(const VolumeTextures&) = delete;
 
     void upload(const std::vector<Volume>& volumes);
-    void uploadTransferFunctions(const std::vector<Volume>& volumes);
-    // Binds volume i's voxels to unit 2i and its transfer table to unit 2i + 1.
+    // Binds volume i's voxels to texture unit i.
     void bind() const;
-    size_t count() const { return voxelTextures_.size(); }
-    // scalar * x + y gives the transfer texture coordinate.
-    glm::vec2 transferMapping(size_t i) const { return transferMappings_[i]; }
+    size_t count() const { return textures_.size(); }
+    // scalar = texture value * x + y.
+    glm::vec2 valueToScalar(size_t i) const { return valueToScalar_[i]; }
     // From continuous voxel index to 3D texture coordinate.
     glm::dmat4 textureFromIndex(size_t i) const { return textureFromIndex_[i]; }
 
 private:
     void release();
-    std::vector<GLuint> voxelTextures_;
-    std::vector<GLuint> transferTextures_;
-    std::vector<glm::vec2> transferMappings_;
+    std::vector<GLuint> textures_;
+    std::vector<glm::vec2> valueToScalar_;
     std::vector<glm::dmat4> textureFromIndex_;
+    std::vector<uint16_t> quantized_;
 };
 
 }  // namespace dovetail

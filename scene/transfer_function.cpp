@@ -17,40 +17,19 @@ glm::dvec4 TransferFunction::evaluate(double scalar) const {
     return a.rgba + (b.rgba - a.rgba) * t;
 }
 
-TransferTable buildTransferTable(const TransferFunction& function) {
-    TransferTable table;
-    if (!function.points.empty()) {
-        table.scalarMin = function.points.front().scalar;
-        table.scalarMax = function.points.back().scalar;
-    }
-    if (table.scalarMax <= table.scalarMin) {
-        // A single point (or all at one scalar): a constant function over any range.
-        table.scalarMin -= 0.5;
-        table.scalarMax += 0.5;
-    }
-    table.entries.resize(TransferTable::kSize);
-    for (int i = 0; i < TransferTable::kSize; ++i) {
-        double scalar = table.scalarMin +
-                        (table.scalarMax - table.scalarMin) * i / (TransferTable::kSize - 1);
-        glm::dvec4 rgba = function.evaluate(scalar);
-        double alpha = std::clamp(rgba.a, 0.0, kMaxOpacity);
-        double sigma = -std::log1p(-alpha) / function.unitDistance;
-        table.entries[i] = glm::vec4(glm::dvec3(rgba), sigma);
-    }
-    return table;
+double extinctionFromOpacity(double alpha, double unitDistance) {
+    return -std::log1p(-std::clamp(alpha, 0.0, kMaxOpacity)) / unitDistance;
 }
 
-double TransferTable::textureCoordinate(double scalar) const {
-    double u = std::clamp((scalar - scalarMin) / (scalarMax - scalarMin), 0.0, 1.0);
-    return (0.5 + u * (kSize - 1)) / kSize;
+double TransferFunction::maxOpacity(double low, double high) const {
+    double most = std::max(evaluate(low).a, evaluate(high).a);
+    for (const TransferPoint& p : points)
+        if (p.scalar > low && p.scalar < high) most = std::max(most, p.rgba.a);
+    return most;
 }
 
-glm::dvec4 TransferTable::lookup(double scalar) const {
-    double position = std::clamp((scalar - scalarMin) / (scalarMax - scalarMin), 0.0, 1.0) *
-                      (kSize - 1);
-    int index = std::min(static_cast<int>(position), kSize - 2);
-    double t = position - index;
-    return glm::dvec4(entries[index]) * (1.0 - t) + glm::dvec4(entries[index + 1]) * t;
+double TransferFunction::extinction(double scalar) const {
+    return extinctionFromOpacity(evaluate(scalar).a, unitDistance);
 }
 
 }  // namespace dovetail

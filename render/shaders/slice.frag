@@ -2,13 +2,9 @@
 // One slice through every volume. Extinctions add; emission mixes in
 // proportion to extinction; the sample's opacity is corrected for the length
 // of the ray between two slice planes at this pixel.
-// VOLUME_COUNT is defined when the program is built for a scene.
+// VOLUME_COUNT, POINT_COUNT (the most transfer points of any volume), the
+// functions accumulate<i> and ACCUMULATE_VOLUMES come from slice_shader.cpp.
 in vec3 eyePosition;
-
-uniform sampler3D voxels[VOLUME_COUNT];
-uniform sampler1D transfer[VOLUME_COUNT];
-uniform mat4 textureFromEye[VOLUME_COUNT];
-uniform vec2 transferMapping[VOLUME_COUNT];  // scalar * x + y = texture coordinate
 uniform float sliceSpacing;
 uniform bool orthographic;
 
@@ -17,14 +13,9 @@ out vec4 fragmentColor;
 void main() {
     float extinction = 0.0;
     vec3 emission = vec3(0.0);
-    for (int i = 0; i < VOLUME_COUNT; ++i) {
-        vec3 coordinate = (textureFromEye[i] * vec4(eyePosition, 1.0)).xyz;
-        if (any(lessThan(coordinate, vec3(0.0))) || any(greaterThan(coordinate, vec3(1.0)))) continue;
-        float scalar = texture(voxels[i], coordinate).r;
-        vec4 entry = texture(transfer[i], scalar * transferMapping[i].x + transferMapping[i].y);
-        extinction += entry.a;
-        emission += entry.a * entry.rgb;
-    }
+    // Generated for the scene (slice_shader.cpp): one accumulate<i> per volume,
+    // unrolled, so every uniform index is a constant.
+    ACCUMULATE_VOLUMES
     if (extinction <= 0.0) discard;
     float rayLength = orthographic ? sliceSpacing
                                    : sliceSpacing / dot(normalize(eyePosition), vec3(0.0, 0.0, -1.0));

@@ -1,0 +1,57 @@
+#include "render/slice_shader.h"
+
+#include <algorithm>
+
+namespace dovetail {
+
+std::string sliceShaderPrelude(const std::vector<int>& pointCounts) {
+    int volumes = std::max<int>(1, static_cast<int>(pointCounts.size()));
+    int points = 1;
+    for (int count : pointCounts) points = std::max(points, count);
+    std::string text = "#define VOLUME_COUNT " + std::to_string(volumes) + "\n#define POINT_COUNT " +
+                       std::to_string(points) + "\n";
+    text += R"glsl(
+in vec3 textureCoordinate[VOLUME_COUNT];
+uniform sampler3D voxels[VOLUME_COUNT];
+uniform vec2 valueToScalar[VOLUME_COUNT];       // scalar = value * x + y
+// Transfer functions as telescoping sums (volume_textures.h).
+uniform vec2 transferSegment[VOLUME_COUNT * POINT_COUNT];
+uniform vec4 transferDelta[VOLUME_COUNT * POINT_COUNT];
+uniform float unitDistance[VOLUME_COUNT];
+
+const float kMaxOpacity = 1.0 - 1e-7;
+
+// -ln(1 - a) without losing the digits of small a.
+float opticalDepth(float a) {
+    a = clamp(a, 0.0, kMaxOpacity);
+    float series = a * (1.0 + a * (0.5 + a * (1.0 / 3.0 + a * 0.25)));
+    return a < 0.01 ? series : -log(1.0 - a);
+}
+)glsl";
+    std::string calls;
+    for (size_t i = 0; i < pointCounts.size(); ++i) {
+        std::string v = std::to_string(i);
+        int base = static_cast<int>(i) * points;
+        text += "void accumulate" + v + "(inout float extinction, inout vec3 emission) {\n"
+                "    vec3 coordinate = textureCoordinate[" + v + "];\n"
+                "    float inside = float(all(greaterThanEqual(coordinate, vec3(0.0))) &&\n"
+                "                         all(lessThanEqual(coordinate, vec3(1.0))));\n"
+                "    // An explicit level of detail spares llvmpipe derivatives (no mipmaps).\n"
+                "    float scalar = textureLod(voxels[" + v + "], coordinate, 0.0).r * valueToScalar[" + v +
+                "].x + valueToScalar[" + v + "].y;\n"
+                "    vec4 rgba = transferDelta[" + std::to_string(base) + "];\n";
+        for (int j = 1; j < pointCounts[i]; ++j) {
+            std::string k = std::to_string(base + j);
+            text += "    rgba += transferDelta[" + k + "] * clamp((scalar - transferSegment[" + k +
+                    "].x) * transferSegment[" + k + "].y, 0.0, 1.0);\n";
+        }
+        text += "    float sigma = inside * opticalDepth(rgba.a) / unitDistance[" + v + "];\n"
+                "    extinction += sigma;\n"
+                "    emission += sigma * rgba.rgb;\n}\n";
+        calls += " accumulate" + v + "(extinction, emission);";
+    }
+    text += "#define ACCUMULATE_VOLUMES" + calls + "\n";
+    return text;
+}
+
+}  // namespace dovetail
