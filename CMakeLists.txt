@@ -33,6 +33,7 @@ if(DOVETAIL_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+add_subdirectory(bench)
 
 if(DOVETAIL_BUILD_TESTS)
   enable_testing()

@@ -25,3 +25,17 @@ target_link_libraries(gl_tests PRIVATE dovetail_render)
 
 dovetail_test(cli_tests app/cli_test.cpp)
 add_dependencies(cli_tests dovetail)
+
+# The window under a virtual X server, as a user would open it.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME Viewer.OpensUnderXvfbAndTakesAScreenshot
+    COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DDOVETAIL=$<TARGET_FILE:dovetail>
+            -DSCENE=${PROJECT_SOURCE_DIR}/sample_data/scenes/quad_in_gel.json
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/viewer_screenshot_test.cmake)
+endif()
+
+# Its own program: it replaces the global operator new to count allocations.
+dovetail_test(allocation_tests render/allocation_test.cpp)
+target_link_libraries(allocation_tests PRIVATE dovetail_render)

@@ -13,6 +13,7 @@ ScenePanel::ScenePanel(const Scene& scene) {
 bool ScenePanel::draw(Scene& scene, double frameMs) {
     bool changed = false;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("Dovetail");
     ImGui::Text("%.1f ms per frame", frameMs);
     changed |= ImGui::SliderInt("slices", &scene.render.slices, 8, 1024);

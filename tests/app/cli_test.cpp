@@ -142,6 +142,20 @@ TEST(Cli, VerbosePrintsTheRenderer) {
     EXPECT_TRUE(fs::exists(folder / "v.pfm"));
 }
 
+// The EGL backend renders the same image as OSMesa where both are llvmpipe.
+TEST(Cli, EglBackendMatchesOsmesa) {
+    fs::path folder = temporaryFolder();
+    fs::path scene = writeScene(folder, "good.json", kGoodScene);
+    Result osmesa = run("render " + scene.string() + " -o " + (folder / "o.pfm").string() + " --backend osmesa");
+    Result egl = run("render " + scene.string() + " -o " + (folder / "e.pfm").string() + " --backend egl --verbose");
+    ASSERT_EQ(osmesa.code, 0) << osmesa.output;
+    if (egl.code != 0) GTEST_SKIP() << "no EGL display here: " << egl.output;
+    if (egl.output.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "EGL is not llvmpipe here";
+    std::ifstream a(folder / "o.pfm", std::ios::binary), b(folder / "e.pfm", std::ios::binary);
+    std::string bytesA((std::istreambuf_iterator<char>(a)), {}), bytesB((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_EQ(bytesA, bytesB);
+}
+
 TEST(Cli, EverySampleSceneRenders) {
     fs::path folder = temporaryFolder();
     int scenes = 0;

@@ -1,0 +1,5 @@
+# Google Benchmark targets: CPU parts of a frame, apart from the GL work.
+find_package(benchmark REQUIRED)
+add_executable(bucketing_benchmark bucketing_benchmark.cpp)
+target_link_libraries(bucketing_benchmark PRIVATE dovetail_render benchmark::benchmark)
+target_include_directories(bucketing_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Regenerates the figures of docs/performance.md: `./run bench`.
+# Each setting is run RUNS times (20 timed frames each, after 3 warm-up
+# frames); the table gives the median over runs of each run's median.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+DOVETAIL=build/app/dovetail
+SCENE=sample_data/scenes/bench_paper.json
+RUNS=${RUNS:-5}
+
+median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
+
+setting() {  # label, extra arguments
+  local label=$1; shift
+  local frames=() drawing=() bucketing=()
+  for _ in $(seq "$RUNS"); do
+    out=$("$DOVETAIL" render "$SCENE" --bench 20 "$@")
+    frames+=("$(sed -n 's/^frame: median \([0-9.]*\) ms.*/\1/p' <<<"$out")")
+    bucketing+=("$(sed -n 's/^stages (median ms): bucketing \([0-9.]*\),.*/\1/p' <<<"$out")")
+    drawing+=("$(sed -n 's/.*drawing \([0-9.]*\)$/\1/p' <<<"$out")")
+    ratio=$(sed -n 's/.*ratio \([0-9.]*\)).*/\1/p' <<<"$out")
+  done
+  f=$(printf '%s\n' "${frames[@]}" | median)
+  b=$(printf '%s\n' "${bucketing[@]}" | median)
+  d=$(printf '%s\n' "${drawing[@]}" | median)
+  printf '| %s | %s | %.1f | %s | %s | %s |\n' "$label" "$f" "$(awk "BEGIN {print 1000 / $f}")" "$b" "$d" "$ratio"
+}
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "renderer: $("$DOVETAIL" render "$SCENE" --bench 1 --verbose 2>&1 >/dev/null | sed 's/.*GL_RENDERER //')"
+echo
+echo "| setting | frame ms | frames/s | bucketing ms | drawing ms | drawn / scene triangles |"
+echo "|---|---|---|---|---|---|"
+setting "300x300, 100 slices, MSAA off (paper)" --width 300 --height 300 --slices 100 --msaa 1
+setting "300x300, 100 slices, MSAA 4" --width 300 --height 300 --slices 100 --msaa 4
+setting "512x512, 256 slices, MSAA off" --width 512 --height 512 --slices 256 --msaa 1
+echo
+build/bench/bucketing_benchmark --benchmark_repetitions="$RUNS" --benchmark_report_aggregates_only=true \
+  2>/dev/null | grep -E "_median"
