@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "app/compare_command.h"
 #include "app/render_command.h"
 #ifdef DOVETAIL_HAS_UI
 #include "ui/viewer.h"
@@ -13,6 +14,7 @@ const char* const kUsage =
     "usage: dovetail COMMAND [arguments]\n"
     "commands:\n"
     "  render SCENE.json -o OUT.png   render a scene offscreen (see dovetail render --help)\n"
+    "  compare A B                    error metrics between two images (see dovetail compare --help)\n"
     "  view SCENE.json                open the interactive viewer\n";
 }
 
@@ -31,6 +33,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         return dovetail::runRenderCommand(rest);
+    }
+    if (command == "compare") {
+        if (wantsHelp) {
+            std::cout << dovetail::kCompareUsage;
+            return 0;
+        }
+        return dovetail::runCompareCommand(rest);
     }
 #ifdef DOVETAIL_HAS_UI
     if (command == "view") return dovetail::runViewer(rest);

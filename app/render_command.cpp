@@ -1,6 +1,8 @@
 #include "app/render_command.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,7 +12,9 @@
 #include "io/image_file.h"
 #include "io/input_error.h"
 #include "io/scene_file.h"
+#include "render/error_metrics.h"
 #include "render/gl_context.h"
+#include "render/reference/reference_renderer.h"
 #include "render/slab_renderer.h"
 
 namespace dovetail {
@@ -24,7 +28,12 @@ const char* const kRenderUsage =
     "  --stats FILE.json      frame time split, slice and triangle counts\n"
     "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"
     "  --backend NAME         auto, osmesa, egl or glfw (default auto: osmesa, then egl)\n"
-    "  --verbose              print the GL renderer\n";
+    "  --verbose              print the GL renderer\n"
+    "  --reference exact|slab render with the CPU reference instead of OpenGL\n"
+    "  --error-vs exact|slab  render with OpenGL and the reference; print both times and the error\n"
+    "  --step-fraction F      exact reference step as a fraction of the slice spacing (default 0.125)\n"
+    "  --threads N            reference threads (default: one per core)\n"
+    "  --json                 with --error-vs: print the result as JSON too\n";
 
 namespace {
 
@@ -73,17 +82,54 @@ void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
                     median(bucketing) * 10000.0 / s.translucentTriangles);
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int renderWithReference(const Scene& scene, const ReferenceOptions& options, const std::string& output) {
+    try {
+        auto start = std::chrono::steady_clock::now();
+        Image image = renderReference(scene, options);
+        std::printf("reference (%s): %.2f s\n", options.mode == ReferenceMode::Exact ? "exact" : "slab",
+                    secondsSince(start));
+        if (!output.empty()) writeImage(image, output);
+    } catch (const InputError& error) {
+        std::cerr << "dovetail render: " << error.what() << "\n";
+        return 2;
+    }
+    return 0;
+}
+
+void reportError(const Scene& scene, const ReferenceOptions& options, const FrameStats& stats, const Image& image,
+                 bool json) {
+    auto start = std::chrono::steady_clock::now();
+    Image referenceImage = renderReference(scene, options);
+    double seconds = secondsSince(start);
+    ErrorMetrics error = compareImages(image, referenceImage);
+    const char* mode = options.mode == ReferenceMode::Exact ? "exact" : "slab";
+    std::printf("gl (order %s): %.2f ms; reference (%s): %.2f s\n", intraSlabOrderName(scene.render.intraSlabOrder),
+                stats.frameMs(), mode, seconds);
+    std::printf("error vs %s: %s\n", mode, error.line().c_str());
+    if (json)
+        std::printf("{\"order\": \"%s\", \"gl_frame_ms\": %.4g, \"reference\": \"%s\", \"reference_s\": %.4g, "
+                    "\"error\": %s}\n",
+                    intraSlabOrderName(scene.render.intraSlabOrder), stats.frameMs(), mode, seconds,
+                    error.json().c_str());
+}
+
 }  // namespace
 
 int runRenderCommand(const std::vector<std::string>& arguments) {
     CommandLine line;
     Scene scene;
     std::string output;
+    ReferenceOptions reference;
     try {
         line = CommandLine::parse(arguments,
                                   {"--output", "--width", "--height", "--slices", "--msaa", "--order",
-                                   "--stats", "--bench", "--backend"},
-                                  {"--verbose"});
+                                   "--stats", "--bench", "--backend", "--reference", "--error-vs",
+                                   "--step-fraction", "--threads"},
+                                  {"--verbose", "--json"});
         if (line.positionals.size() != 1) throw UsageError("expected one scene file");
         if (!line.value("--output") && !line.value("--bench"))
             throw UsageError("expected -o OUT.png or OUT.pfm (or --bench N)");
@@ -96,6 +142,20 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         scene = loadSceneFile(line.positionals[0]);
         applyOverrides(line, scene.render);
         line.integer("--bench", 1, 100000);
+        line.integer("--threads", 1, 256);
+        for (const char* option : {"--reference", "--error-vs"})
+            if (auto mode = line.value(option))
+                if (!parseReferenceMode(*mode, reference.mode))
+                    throw UsageError(std::string(option) + ": unknown reference '" + *mode + "' (valid: exact, slab)");
+        if (line.value("--reference") && line.value("--error-vs"))
+            throw UsageError("--reference and --error-vs exclude each other");
+        if (auto fraction = line.value("--step-fraction")) {
+            char* end = nullptr;
+            reference.stepFraction = std::strtod(fraction->c_str(), &end);
+            if (*end != '\0' || !(reference.stepFraction > 0 && reference.stepFraction <= 1))
+                throw UsageError("--step-fraction: expected a number in (0, 1], got '" + *fraction + "'");
+        }
+        reference.threads = line.integer("--threads", 1, 256).value_or(0);
     } catch (const UsageError& error) {
         std::cerr << "dovetail render: " << error.what() << "\n\n" << kRenderUsage;
         return 2;
@@ -103,6 +163,8 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         std::cerr << "dovetail render: " << error.what() << "\n";
         return 2;
     }
+
+    if (line.value("--reference")) return renderWithReference(scene, reference, output);
 
     std::unique_ptr<GLContext> context;
     try {
@@ -119,11 +181,10 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         renderer.setScene(scene);
         if (auto frames = line.integer("--bench", 1, 100000)) runBench(renderer, scene, *frames);
         renderer.render(scene);
-        if (!output.empty()) {
-            Image image;
-            renderer.readImage(image);
-            writeImage(image, output);
-        }
+        Image image;
+        renderer.readImage(image);
+        if (!output.empty()) writeImage(image, output);
+        if (line.value("--error-vs")) reportError(scene, reference, renderer.stats(), image, line.has("--json"));
         if (auto stats = line.value("--stats")) writeTextFile(*stats, statsJson(renderer.stats()));
     } catch (const InputError& error) {
         std::cerr << "dovetail render: " << error.what() << "\n";

@@ -27,7 +27,10 @@ add_library(dovetail_render
   render_target.cpp
   volume_textures.cpp
   mesh_buffers.cpp
-  slab_renderer.cpp)
+  slab_renderer.cpp
+  error_metrics.cpp
+  reference/triangle_bvh.cpp
+  reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(dovetail_render PUBLIC dovetail_scene
-  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW)
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW Threads::Threads)

@@ -44,7 +44,7 @@ SlabRenderer::SlabRenderer() : polygonProgram_(k_polygon_vert, k_polygon_frag) {
     const ShaderProgram& p = polygonProgram_;
     polygonUniforms_ = {p.location("projection"), p.location("useEntries"), p.location("clipToSlab"),
                         p.location("slabRange"),  p.location("opaquePass"), p.location("clipMargin"),
-                        p.location("viewportSize")};
+                        p.location("viewportSize"), p.location("inverseProjection")};
     stats_.renderer = reinterpret_cast<const char*>(gl::GetString(GL_RENDERER));
 }
 
@@ -260,6 +260,7 @@ void SlabRenderer::draw(const Scene& scene) {
     gl::BindVertexArray(emptyArray_);
     polygonProgram_.use();
     setUniform(polygonUniforms_.projection, projection);
+    setUniform(polygonUniforms_.inverseProjection, glm::mat4(glm::inverse(view_.projection)));
     setUniform(polygonUniforms_.useEntries, 0);
     setUniform(polygonUniforms_.clipToSlab, 0);
     setUniform(polygonUniforms_.opaquePass, 1);

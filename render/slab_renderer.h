@@ -74,7 +74,7 @@ private:
     int pointCapacity_ = 1;
 
     struct PolygonUniforms {
-        GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize;
+        GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;
     } polygonUniforms_{};
     struct SliceUniforms {
         GLint projection = -1, sliceSpacing = -1, orthographic = -1, transferSegment = -1, transferDelta = -1;

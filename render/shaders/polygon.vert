@@ -22,8 +22,13 @@ uniform vec2 slabRange;      // [near, far) in eye depth
 uniform float clipMargin;    // the least margin around the slab, in depth
 uniform vec2 viewportSize;   // pixels
 
-sample out float eyeDepth;
-out vec3 eyePosition;
+out float eyeDepth;
+sample out vec3 eyePosition;
+// The unclipped triangle's plane (n, n . p) and depth range in eye space: the
+// fragment shader takes each sample's depth from them, so it does not depend
+// on how clipping cut the triangle (see polygon.frag).
+flat out vec4 trianglePlane;
+flat out vec2 triangleDepthRange;
 out vec3 eyeNormal;
 flat out vec4 meshColor;
 flat out float lit;
@@ -53,12 +58,14 @@ void main() {
     MeshRecord mesh = meshes[int(v.position.w)];
     vec4 eye = mesh.eyeFromMesh * vec4(v.position.xyz, 1.0);
     float margin = clipMargin;
-    if (clipToSlab) {
-        vec4 corners[3];
-        for (uint i = 0u; i < 3u; ++i)
-            corners[i] = mesh.eyeFromMesh * vec4(vertices[3u * triangle + i].position.xyz, 1.0);
-        margin = max(margin, pixelDepthMargin(corners));
-    }
+    vec4 corners[3];
+    for (uint i = 0u; i < 3u; ++i)
+        corners[i] = mesh.eyeFromMesh * vec4(vertices[3u * triangle + i].position.xyz, 1.0);
+    if (clipToSlab) margin = max(margin, pixelDepthMargin(corners));
+    vec3 normal = cross(corners[1].xyz - corners[0].xyz, corners[2].xyz - corners[0].xyz);
+    trianglePlane = vec4(normal, dot(normal, corners[0].xyz));
+    triangleDepthRange = vec2(-max(max(corners[0].z, corners[1].z), corners[2].z),
+                              -min(min(corners[0].z, corners[1].z), corners[2].z));
     eyePosition = eye.xyz;
     eyeDepth = -eye.z;
     eyeNormal = mat3(mesh.normalFromMesh) * v.normal.xyz;

@@ -1,0 +1,41 @@
+#pragma once
+// An independent CPU reference (it shares the scene model, the camera model
+// and the transfer functions, none of the GL path's slab code). Per sample ray
+// it finds every triangle hit through a BVH, orders the hits by exact distance
+// (ties by mesh, then triangle), integrates the volumes and composites exactly,
+// front to back, in double precision. Multi-threaded over rows.
+//
+//   exact: volumes integrated with a fine step (stepFraction of the GL slice
+//          spacing), polygons at their true depth: the converged image.
+//   slab:  volumes sampled at the GL renderer's slice planes with its opacity
+//          correction, polygons at their true depth: isolates the error of
+//          the intra-slab order from the error of slicing.
+#include <string>
+
+#include "scene/image.h"
+#include "scene/scene.h"
+
+namespace dovetail {
+
+enum class ReferenceMode { Exact, Slab };
+bool parseReferenceMode(const std::string& name, ReferenceMode& mode);
+
+struct ReferenceOptions {
+    ReferenceMode mode = ReferenceMode::Exact;
+    double stepFraction = 1.0 / 8.0;  // exact: step = this * slice spacing
+    int threads = 0;                  // 0: one per core
+    // Rays stop once less than this much light can still arrive from behind.
+    double transmittanceCutoff = 1e-7;
+    // Moves every sample by this many pixels (tests use it to find the pixels
+    // whose coverage depends on rasterisation precision).
+    glm::dvec2 sampleOffset{0.0};
+};
+
+// Sample positions inside a pixel, in [0, 1)^2 from its top-left corner, for
+// an MSAA sample count: the centre for 1, the standard pattern for 4, a
+// regular grid otherwise.
+std::vector<glm::dvec2> samplePositions(int samples);
+
+Image renderReference(const Scene& scene, const ReferenceOptions& options);
+
+}  // namespace dovetail

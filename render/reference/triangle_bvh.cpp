@@ -1,0 +1,108 @@
+#include "render/reference/triangle_bvh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dovetail {
+
+void TriangleBvh::build(const std::vector<glm::dvec3>& vertices) {
+    vertices_ = vertices;
+    size_t count = vertices.size() / 3;
+    order_.resize(count);
+    centroids_.resize(count);
+    for (size_t t = 0; t < count; ++t) {
+        order_[t] = static_cast<uint32_t>(t);
+        centroids_[t] = (vertices[3 * t] + vertices[3 * t + 1] + vertices[3 * t + 2]) / 3.0;
+    }
+    nodes_.clear();
+    nodes_.reserve(2 * count + 1);
+    if (count) buildNode(0, static_cast<uint32_t>(count));
+}
+
+uint32_t TriangleBvh::buildNode(uint32_t first, uint32_t count) {
+    uint32_t index = static_cast<uint32_t>(nodes_.size());
+    nodes_.push_back({});
+    Node node;
+    node.low = glm::dvec3(std::numeric_limits<double>::max());
+    node.high = -node.low;
+    glm::dvec3 centroidLow = node.low, centroidHigh = node.high;
+    for (uint32_t i = first; i < first + count; ++i) {
+        uint32_t t = order_[i];
+        for (int c = 0; c < 3; ++c) {
+            node.low = glm::min(node.low, vertices_[3 * t + c]);
+            node.high = glm::max(node.high, vertices_[3 * t + c]);
+        }
+        centroidLow = glm::min(centroidLow, centroids_[t]);
+        centroidHigh = glm::max(centroidHigh, centroids_[t]);
+    }
+    if (count <= 4) {
+        node.first = first;
+        node.count = count;
+        nodes_[index] = node;
+        return index;
+    }
+    glm::dvec3 extent = centroidHigh - centroidLow;
+    int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    uint32_t middle = first + count / 2;
+    std::nth_element(order_.begin() + first, order_.begin() + middle, order_.begin() + first + count,
+                     [&](uint32_t a, uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
+    node.left = buildNode(first, middle - first);
+    node.right = buildNode(middle, first + count - middle);
+    nodes_[index] = node;
+    return index;
+}
+
+void TriangleBvh::intersectAll(const glm::dvec3& origin, const glm::dvec3& direction, double tMin, double tMax,
+                               std::vector<RayHit>& hits) const {
+    if (nodes_.empty()) return;
+    glm::dvec3 inverse = 1.0 / direction;  // infinities for axis-parallel rays are fine here
+    uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        // Slab test against the node's box.
+        double near = tMin, far = tMax;
+        bool missed = false;
+        for (int a = 0; a < 3 && !missed; ++a) {
+            double t0 = (node.low[a] - origin[a]) * inverse[a];
+            double t1 = (node.high[a] - origin[a]) * inverse[a];
+            if (std::isnan(t0) || std::isnan(t1)) {  // origin on a flat box's plane, parallel ray
+                if (origin[a] < node.low[a] || origin[a] > node.high[a]) missed = true;
+                continue;
+            }
+            if (t0 > t1) std::swap(t0, t1);
+            near = std::max(near, t0);
+            far = std::min(far, t1 * (1.0 + 1e-12));
+            if (near > far) missed = true;
+        }
+        if (missed) continue;
+        if (node.count == 0) {
+            stack[top++] = node.left;
+            stack[top++] = node.right;
+            continue;
+        }
+        for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+            uint32_t t = order_[i];
+            // Moller-Trumbore in double.
+            const glm::dvec3& p0 = vertices_[3 * t];
+            glm::dvec3 e1 = vertices_[3 * t + 1] - p0, e2 = vertices_[3 * t + 2] - p0;
+            glm::dvec3 p = glm::cross(direction, e2);
+            double determinant = glm::dot(e1, p);
+            double scale = glm::length(e1) * glm::length(e2);
+            if (!(std::abs(determinant) > 1e-14 * scale)) continue;
+            double inverseDeterminant = 1.0 / determinant;
+            glm::dvec3 s = origin - p0;
+            double u = glm::dot(s, p) * inverseDeterminant;
+            if (u < 0.0 || u > 1.0) continue;
+            glm::dvec3 q = glm::cross(s, e1);
+            double v = glm::dot(direction, q) * inverseDeterminant;
+            if (v < 0.0 || u + v > 1.0) continue;
+            double distance = glm::dot(e2, q) * inverseDeterminant;
+            if (distance > tMin && distance < tMax) hits.push_back({distance, t, u, v});
+        }
+    }
+}
+
+}  // namespace dovetail

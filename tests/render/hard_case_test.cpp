@@ -1,0 +1,123 @@
+// The hard cases of tests/scenes/ against the slab reference (same slices,
+// exact per-pixel polygon order). What may differ, and why:
+//  - the intra-slab order: storage order (`none`) errs, per pixel, by at most
+//    the sum over pairs of polygon layers sharing a slab of a_i a_j |C_i - C_j|
+//    (the paper's term; any order is a sequence of swaps of inverted pairs);
+//    `orderBound` below is that sum for the case's meshes;
+//  - float32 arithmetic: each of the N slices costs at most 4 roundings of a
+//    value at most 1 (its alpha and colour, and the blend), N 2^-22 in all
+//    (4.9e-4 at 2048 slices), with 1e-4 for the rest (lighting, projection)
+//    and 16-bit voxel quantisation (range / 131070 in the scalar);
+//  - coverage: llvmpipe snaps vertices to 1/256 pixel, so a pixel whose centre
+//    lies that close to an edge may or may not be covered. Such pixels are
+//    found by moving the reference's samples by 1/128 pixel diagonally and are
+//    left out (they are counted, and few).
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "io/scene_file.h"
+#include "render/error_metrics.h"
+#include "render/reference/reference_renderer.h"
+#include "tests/render/gl_test_support.h"
+
+using namespace dovetail;
+using namespace dovetail::testing;
+
+namespace {
+
+double floatBound(const Scene& scene) { return scene.render.slices * std::ldexp(1.0, -22) + 1e-4; }
+
+struct HardCase {
+    const char* name;
+    double orderBound;  // see above; 0 where no two differently coloured layers share a slab
+};
+
+// Pairs with different colours that can share a slab, a_i a_j max|C_i - C_j|:
+const HardCase kCases[] = {
+    {"vertices_on_slice_planes", 0.0},        // one unlit mesh: one colour
+    {"coplanar_with_slices", 0.0},            // 30 slabs apart
+    {"triangle_spanning_every_slab", 0.0},
+    {"depth_cycle", 3 * 0.6 * 0.6 * 0.9},     // three pairs, |dC| <= 0.9
+    {"interpenetrating_meshes", 4 * 0.4 * 0.4 * 0.8},  // front and back of each ball
+    {"beside_behind_in_front", 0.0},          // far apart in depth
+    {"camera_inside_volume", 0.0},
+    {"grazing_view", 0.6 * 0.6 * 0.8},        // the two quads cross
+    {"thin_slabs_2048", 0.0},
+    {"zero_area_triangles", 0.5 * 0.7 * 1.0}, // the plate and the one real triangle of the other mesh
+    {"offset_1e5_mm", 4 * 0.4 * 0.4 * 0.8},
+    {"opacity_0_and_1", 0.0},                 // alpha 0 adds nothing, alpha 1 is opaque
+    {"two_overlapping_volumes", 0.0},
+};
+
+Scene loadCase(const std::string& name) {
+    return loadSceneFile((std::filesystem::path(DOVETAIL_SOURCE) / "tests/scenes" / (name + ".json")).string());
+}
+
+// Pixels whose reference value depends on where, within 1/128 pixel, the sample lies.
+std::vector<bool> coverageAmbiguous(const Scene& scene, const Image& reference) {
+    std::vector<bool> ambiguous(reference.pixels.size(), false);
+    const double d = 1.0 / 128;
+    for (glm::dvec2 shift : {glm::dvec2(d, d), glm::dvec2(-d, d), glm::dvec2(d, -d), glm::dvec2(-d, -d)}) {
+        ReferenceOptions options;
+        options.mode = ReferenceMode::Slab;
+        options.sampleOffset = shift;
+        Image moved = renderReference(scene, options);
+        for (size_t i = 0; i < moved.pixels.size(); ++i)
+            if (glm::length(glm::dvec3(moved.pixels[i] - reference.pixels[i])) > 1e-3) ambiguous[i] = true;
+    }
+    return ambiguous;
+}
+
+void expectWithinBound(const Scene& scene, double orderBound, const std::string& label) {
+    Image gl = render(scene);
+    ReferenceOptions options;
+    options.mode = ReferenceMode::Slab;
+    Image reference = renderReference(scene, options);
+    std::vector<bool> ambiguous = coverageAmbiguous(scene, reference);
+    double worst = 0.0;
+    size_t excluded = 0;
+    for (size_t i = 0; i < gl.pixels.size(); ++i) {
+        if (ambiguous[i]) {
+            ++excluded;
+            continue;
+        }
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(gl.pixels[i][c] - reference.pixels[i][c])));
+    }
+    EXPECT_LE(worst, orderBound + floatBound(scene)) << label;
+    // Edges of polygons and of the volume's outline: a small share of the image.
+    EXPECT_LE(excluded, gl.pixels.size() / 20) << label << ": too many pixels on edges";
+    ::testing::Test::RecordProperty(label + "_max_error_vs_slab", std::to_string(worst));
+}
+
+}  // namespace
+
+class HardCases : public ::testing::TestWithParam<HardCase> {};
+
+TEST_P(HardCases, GlStaysWithinItsBoundOfTheSlabReference) {
+    expectWithinBound(loadCase(GetParam().name), GetParam().orderBound, GetParam().name);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HardCases, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// Flying through: the camera moves from outside, through the gel, and out of it.
+TEST(HardCases, FlyingThroughTheVolume) {
+    Scene scene = loadCase("camera_inside_volume");
+    for (double z : {150.0, 63.0, 40.2, 12.5, 0.7}) {
+        scene.camera.eye.z = z;
+        scene.camera.center.z = z - 40.0;
+        expectWithinBound(scene, 0.0, "eye z " + std::to_string(z));
+    }
+}
+
+// The order-dependent cases do show the storage-order error the bound allows
+// (so the bound is not vacuous there), and vanish where no pair shares a slab.
+TEST(HardCases, DepthCycleShowsTheStorageOrderError) {
+    Scene scene = loadCase("depth_cycle");
+    ReferenceOptions options;
+    options.mode = ReferenceMode::Slab;
+    ErrorMetrics error = compareImages(render(scene), renderReference(scene, options));
+    EXPECT_GT(error.maxAbs, 4.0 / 255);
+}

@@ -1,0 +1,108 @@
+// The reference renderer against closed forms, and the GL renderer against the
+// reference on closed forms: a flat quad inside a homogeneous gel (Beer-Lambert
+// in front of and behind it), and two quads sharing a slab.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "render/reference/reference_renderer.h"
+#include "tests/render/gl_test_support.h"
+
+using namespace dovetail;
+using namespace dovetail::testing;
+
+namespace {
+
+const glm::dvec3 kGel(0.3, 0.5, 0.9), kBackground(0.1, 0.1, 0.1);
+const glm::vec4 kQuad(1.0f, 0.6f, 0.1f, 0.5f);
+const double kAlpha = 0.02;
+
+// Colour through the gel box (depth 136 to 200) with the quad at world z, so
+// `front` mm of gel lie in front of it and `z` mm behind.
+glm::dvec3 gelWithQuad(double front, double behind) {
+    double sigma = extinction(kAlpha);
+    double e1 = std::exp(-sigma * front), e2 = std::exp(-sigma * behind);
+    glm::dvec3 quad(kQuad), afterQuad = kGel * (1 - e2) + e2 * kBackground;
+    double a = kQuad.a;
+    return kGel * (1 - e1) + e1 * (a * quad + (1 - a) * afterQuad);
+}
+
+Scene gelScene(double z, int slices) {
+    Scene scene = headOnScene(16, slices, true);
+    scene.background = kBackground;
+    scene.volumes.push_back(gelBox(kGel, kAlpha));
+    scene.meshes.push_back(flatSquare(z, 40.0, kQuad));
+    return scene;
+}
+
+}  // namespace
+
+TEST(Reference, GelWithAQuadMatchesBeerLambert) {
+    for (ReferenceMode mode : {ReferenceMode::Exact}) {
+        for (double z : {3.3, 10.3, 31.7, 50.05, 63.9}) {
+            Scene scene = gelScene(z, 64);
+            ReferenceOptions options;
+            options.mode = mode;
+            glm::dvec3 got(renderReference(scene, options).at(8, 8));
+            glm::dvec3 expected = gelWithQuad(kBoxSize - z, z);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 1e-4) << "z " << z;
+        }
+    }
+}
+
+// The slab discretisation moves the quad to the boundary between the slabs of
+// its two neighbouring slices: the gel in front counts (slices in front) x d
+// instead of its true depth. The colour is affine in exp(-sigma * front) with
+// slope a_q (c_q - c_g) (expand gelWithQuad), so the error is
+// a_q (c_q - c_g) (exp(-sigma front') - exp(-sigma front)), at most
+// a_q |c_q - c_g| (1 - exp(-sigma d / 2)) exp(-sigma (front - d/2)): the
+// paper's Fig. 13 step. The GL image must show exactly that, within float.
+TEST(Reference, GlRendererShowsThePredictedSlabError) {
+    for (int slices : {16, 64}) {
+        double d = kBoxSize / slices;
+        for (double z : {3.3, 10.3, 31.7, 50.05}) {
+            Scene scene = gelScene(z, slices);
+            glm::dvec3 gl(render(scene).at(8, 8));
+            // Slices at z = (k + 0.5) d; those at z >= the quad's lie in front.
+            int inFront = slices - static_cast<int>(std::ceil(z / d - 0.5));
+            double frontGl = inFront * d;
+            glm::dvec3 predicted = gelWithQuad(frontGl, kBoxSize - frontGl);
+            glm::dvec3 exact = gelWithQuad(kBoxSize - z, z);
+            double sigma = extinction(kAlpha);
+            double bound = kQuad.a * (1 - std::exp(-sigma * d / 2)) * std::exp(-sigma * (kBoxSize - z - d / 2));
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_NEAR(gl[c], predicted[c], 2e-4) << slices << " slices, z " << z;
+                EXPECT_LE(std::abs(gl[c] - exact[c]), bound * std::abs(kQuad[c] - kGel[c]) + 2e-4)
+                    << slices << " slices, z " << z;
+            }
+        }
+    }
+}
+
+// Two quads in one slab: storage order none errs by exactly
+// T_front a1 a2 |C2 - C1| where the order is wrong, and not at all where it is right.
+TEST(Reference, NoneOrderErrsByThePapersTermExactlyWhereTheOrderIsWrong) {
+    const glm::vec4 far(0.9f, 0.1f, 0.2f, 0.6f), near(0.1f, 0.8f, 0.3f, 0.5f);
+    for (bool rightOrder : {true, false}) {
+        Scene scene = headOnScene(16, 64, true);
+        scene.background = kBackground;
+        scene.volumes.push_back(gelBox(kGel, kAlpha));
+        Mesh a = flatSquare(32.1, 40.0, far), b = flatSquare(32.3, 40.0, near);  // one slab
+        scene.meshes = rightOrder ? std::vector<Mesh>{a, b} : std::vector<Mesh>{b, a};
+        glm::dvec3 gl(render(scene).at(8, 8));
+        ReferenceOptions options;
+        options.mode = ReferenceMode::Slab;
+        glm::dvec3 reference(renderReference(scene, options).at(8, 8));
+        double front = std::exp(-extinction(kAlpha) * 32.0);  // 32 slices of 1 mm in front
+        for (int c = 0; c < 3; ++c) {
+            double expected = rightOrder ? 0.0 : front * far.a * near.a * std::abs(near[c] - far[c]);
+            EXPECT_NEAR(std::abs(gl[c] - reference[c]), expected, 2e-4) << (rightOrder ? "right" : "wrong");
+        }
+    }
+}
+
+TEST(Reference, SampleCountFollowsMsaa) {
+    EXPECT_EQ(samplePositions(1).size(), 1u);
+    EXPECT_EQ(samplePositions(4).size(), 4u);
+    EXPECT_GE(samplePositions(8).size(), 8u);
+}
