@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Regenerates the table of docs/accuracy.md: `./run accuracy`.
+# Every hard case of tests/scenes/ (and the sample scenes), every GL order,
+# against both references: max error in 1/255, RMSE, share of pixels over 1/255.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+DOVETAIL=build/app/dovetail
+ORDERS=${ORDERS:-none}
+
+field() { sed -n "s/.*\"$1\": \([0-9.e+-]*\).*/\1/p"; }
+
+echo "| case | order | GL ms | max vs slab (/255) | RMSE vs slab | > 1/255 vs slab | max vs exact (/255) | RMSE vs exact | > 1/255 vs exact |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for scene in tests/scenes/*.json sample_data/scenes/quad_in_gel.json; do
+  name=$(basename "$scene" .json)
+  for order in $ORDERS; do
+    row="| $name | $order"
+    gl=""
+    for reference in slab exact; do
+      json=$("$DOVETAIL" render "$scene" --order "$order" --error-vs "$reference" --json -o /tmp/dovetail_accuracy.pfm | tail -1)
+      gl=$(field gl_frame_ms <<<"$json")
+      max=$(field max_abs <<<"$json")
+      rmse=$(field rmse <<<"$json")
+      share=$(field share_over_1_255 <<<"$json")
+      cells+=" | $(awk "BEGIN {printf \"%.2f\", $max * 255}") | $(awk "BEGIN {printf \"%.2g\", $rmse}") | $(awk "BEGIN {printf \"%.2f%%\", $share * 100}")"
+    done
+    echo "$row | $(awk "BEGIN {printf \"%.1f\", $gl}")$cells |"
+    cells=""
+  done
+done
+rm -f /tmp/dovetail_accuracy.pfm
