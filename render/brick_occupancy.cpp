@@ -14,7 +14,7 @@ void BrickOccupancy::build(const Volume& volume) {
     for (int z = 0; z < dims.z; ++z)
         for (int y = 0; y < dims.y; ++y)
             for (int x = 0; x < dims.x; ++x) {
-                float v = volume.voxel(x, y, z);
+                float v = static_cast<float>(volume.voxel(x, y, z));
                 glm::ivec3 p(x, y, z);
                 glm::ivec3 low = glm::max((p - 1) / kBrickSize, glm::ivec3(0));
                 glm::ivec3 high = glm::min((p + 1) / kBrickSize, bricks_ - 1);

@@ -53,10 +53,16 @@ void VolumeTextures::upload(const std::vector<Volume>& volumes) {
         // range / 131070 (docs/design.md).
         glm::dvec2 range = v.scalarRange();
         double width = range.y - range.x;
+        // Integer volumes spanning at most 65536 values map exactly.
+        double scale = width > 65535.0 || v.voxels.type() == ScalarType::Float32 ||
+                               v.voxels.type() == ScalarType::Float64
+                           ? 65535.0 / width
+                           : 1.0;
+        if (width > 0 && scale == 1.0) width = 65535.0;
         valueToScalar_[i] = glm::vec2(width, range.x);
-        quantized_.resize(v.voxels.size());
-        for (size_t j = 0; j < v.voxels.size(); ++j)
-            quantized_[j] = width > 0 ? static_cast<uint16_t>(std::lround((v.voxels[j] - range.x) / width * 65535.0)) : 0;
+        quantized_.resize(v.voxels.count());
+        for (size_t j = 0; j < quantized_.size(); ++j)
+            quantized_[j] = width > 0 ? static_cast<uint16_t>(std::lround((v.voxels.at(j) - range.x) * scale)) : 0;
         gl::BindTexture(GL_TEXTURE_3D, textures_[i]);
         gl::TexImage3D(GL_TEXTURE_3D, 0, GL_R16, v.dims.x, v.dims.y, v.dims.z, 0, GL_RED, GL_UNSIGNED_SHORT,
                        quantized_.data());

@@ -7,6 +7,7 @@ add_library(dovetail_scene
   mesh.cpp
   transform.cpp
   camera.cpp
+  voxel_data.cpp
   render_settings.cpp)
 target_include_directories(dovetail_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dovetail_scene PUBLIC glm::glm)

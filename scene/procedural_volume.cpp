@@ -42,7 +42,7 @@ void generateVolume(const ProceduralVolume& description, Volume& volume) {
     volume.dims = description.dims;
     volume.indexToLocal = indexToLocalFromSpacing(description.spacing);
     size_t count = static_cast<size_t>(volume.dims.x) * volume.dims.y * volume.dims.z;
-    volume.voxels.assign(count, 0.0f);
+    volume.voxels.allocate(ScalarType::Float32, count);
 
     glm::dvec3 extent = glm::dvec3(volume.dims) * description.spacing;
     glm::dvec3 centre = 0.5 * extent;
@@ -58,19 +58,17 @@ void generateVolume(const ProceduralVolume& description, Volume& volume) {
                 glm::dvec3 voxelCentre = (glm::dvec3(x, y, z) + 0.5) * description.spacing;
                 double distance = glm::length(voxelCentre - centre);
                 switch (description.shape) {
-                    case VolumeShape::Box: volume.voxels[i] = value; break;
+                    case VolumeShape::Box: volume.voxels.set(i, value); break;
                     case VolumeShape::Sphere:
-                        volume.voxels[i] = distance <= radius ? value : 0.0f;
+                        volume.voxels.set(i, distance <= radius ? value : 0.0f);
                         break;
                     case VolumeShape::Shell:
-                        volume.voxels[i] =
-                            (distance <= radius && distance >= radius - thickness) ? value : 0.0f;
+                        volume.voxels.set(i, (distance <= radius && distance >= radius - thickness) ? value : 0.0f);
                         break;
                     case VolumeShape::Noise:
-                        volume.voxels[i] = static_cast<float>(
+                        volume.voxels.set(i, static_cast<float>(
                             description.value *
-                            smoothNoise(description.seed,
-                                        glm::dvec3(x, y, z) / description.featureSize));
+                            smoothNoise(description.seed, glm::dvec3(x, y, z) / description.featureSize)));
                         break;
                 }
             }

@@ -42,8 +42,13 @@ std::array<glm::dvec3, 8> Volume::worldCorners() const {
 
 glm::dvec2 Volume::scalarRange() const {
     if (voxels.empty()) return glm::dvec2(0.0);
-    auto [low, high] = std::minmax_element(voxels.begin(), voxels.end());
-    return glm::dvec2(*low, *high);
+    double low = voxels.at(0), high = low;
+    for (size_t i = 1; i < voxels.count(); ++i) {
+        double v = voxels.at(i);
+        low = std::min(low, v);
+        high = std::max(high, v);
+    }
+    return glm::dvec2(low, high);
 }
 
 }  // namespace dovetail

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/transfer_function.h"
+#include "scene/voxel_data.h"
 
 namespace dovetail {
 
@@ -15,14 +16,17 @@ namespace dovetail {
 struct Volume {
     std::string name;
     glm::ivec3 dims{0};
-    std::vector<float> voxels;           // x fastest, then y, then z
+    VoxelData voxels;                    // native type, x fastest, then y, then z
     glm::dmat4 indexToLocal{1.0};        // from the file or from the spacing
     glm::dmat4 transform{1.0};           // the scene's placement
     TransferFunction transfer;
+    // What the file said (empty or defaults for procedural volumes).
+    std::string modality;
+    double windowCenter = 0.0, windowWidth = 0.0;  // 0 width: none given
 
     glm::dmat4 indexToWorld() const { return transform * indexToLocal; }
-    float voxel(int x, int y, int z) const {
-        return voxels[(static_cast<size_t>(z) * dims.y + y) * dims.x + x];
+    double voxel(int x, int y, int z) const {
+        return voxels.at((static_cast<size_t>(z) * dims.y + y) * dims.x + x);
     }
     // Trilinear sample at a continuous index; `inside` is false beyond the bounds.
     double sampleIndex(const glm::dvec3& index, bool& inside) const;

@@ -1,3 +1,5 @@
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include "scene/procedural.h"
@@ -20,7 +22,9 @@ TEST(Volume, BoundsReachHalfAVoxelBeyondTheCentres) {
 TEST(Volume, TrilinearInsideEmptyOutside) {
     Volume v;
     v.dims = {2, 1, 1};
-    v.voxels = {0.0f, 10.0f};
+    v.voxels.allocate(ScalarType::Float32, 2);
+    v.voxels.set(0, 0.0f);
+    v.voxels.set(1, 10.0f);
     bool inside = false;
     EXPECT_NEAR(v.sampleIndex({0.25, 0, 0}, inside), 2.5, 1e-12);
     EXPECT_TRUE(inside);
@@ -37,8 +41,8 @@ TEST(ProceduralVolume, SphereHoldsValueOnlyInside) {
     d.dims = {9, 9, 9};
     d.value = 3.0;
     generateVolume(d, v);
-    EXPECT_EQ(v.voxel(4, 4, 4), 3.0f);
-    EXPECT_EQ(v.voxel(0, 0, 0), 0.0f);
+    EXPECT_EQ(v.voxel(4, 4, 4), 3.0);
+    EXPECT_EQ(v.voxel(0, 0, 0), 0.0);
 }
 
 TEST(ProceduralVolume, NoiseIsDeterministicFromTheSeed) {
@@ -51,6 +55,7 @@ TEST(ProceduralVolume, NoiseIsDeterministicFromTheSeed) {
     generateVolume(d, b);
     d.seed = 8;
     generateVolume(d, c);
-    EXPECT_EQ(a.voxels, b.voxels);
-    EXPECT_NE(a.voxels, c.voxels);
+    ASSERT_EQ(a.voxels.byteCount(), b.voxels.byteCount());
+    EXPECT_EQ(std::memcmp(a.voxels.bytes(), b.voxels.bytes(), a.voxels.byteCount()), 0);
+    EXPECT_NE(std::memcmp(a.voxels.bytes(), c.voxels.bytes(), a.voxels.byteCount()), 0);
 }
