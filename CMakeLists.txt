@@ -20,6 +20,13 @@ find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
 find_package(OpenMesh REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(GDCM REQUIRED)
+# Debian's NIFTIConfig.cmake points at /usr/lib/libznz.so, which it does not
+# ship: find the libraries directly.
+find_library(NIFTIIO_LIBRARY niftiio REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

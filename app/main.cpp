@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/compare_command.h"
+#include "app/info_command.h"
 #include "app/render_command.h"
 #ifdef DOVETAIL_HAS_UI
 #include "ui/viewer.h"
@@ -14,6 +15,7 @@ const char* const kUsage =
     "usage: dovetail COMMAND [arguments]\n"
     "commands:\n"
     "  render SCENE.json -o OUT.png   render a scene offscreen (see dovetail render --help)\n"
+    "  info PATH                      what a volume file, DICOM folder or mesh file holds, as JSON\n"
     "  compare A B                    error metrics between two images (see dovetail compare --help)\n"
     "  view SCENE.json                open the interactive viewer\n";
 }
@@ -33,6 +35,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         return dovetail::runRenderCommand(rest);
+    }
+    if (command == "info") {
+        if (wantsHelp) {
+            std::cout << dovetail::kInfoUsage;
+            return 0;
+        }
+        return dovetail::runInfoCommand(rest);
     }
     if (command == "compare") {
         if (wantsHelp) {

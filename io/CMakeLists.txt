@@ -5,8 +5,18 @@ add_library(dovetail_io
   scene_file.cpp
   mesh_file.cpp
   stl_file.cpp
-  image_file.cpp)
+  image_file.cpp
+  volume_file.cpp
+  rescale.cpp
+  raw_volume.cpp
+  nifti_volume.cpp
+  dicom_volume.cpp
+  dicom_guard.cpp
+  image_stack.cpp
+  invesalius_project.cpp)
 target_link_libraries(dovetail_io PUBLIC dovetail_scene
-  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore ${OpenCV_LIBS})
+  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
+          gdcmMSFF gdcmDSED gdcmCommon)
+target_include_directories(dovetail_io PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 target_include_directories(dovetail_io PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(dovetail_io PRIVATE _USE_MATH_DEFINES)

@@ -10,6 +10,7 @@
 #include "io/input_error.h"
 #include "io/json_fields.h"
 #include "io/mesh_file.h"
+#include "io/volume_file.h"
 #include "scene/procedural.h"
 #include "scene/transform.h"
 
@@ -110,15 +111,27 @@ struct SceneReader {
     }
 
     Volume volume(const JsonFields& node, size_t index) const {
-        node.expectObject({"name", "file", "procedural", "transform", "transfer_function"});
+        node.expectObject({"name", "file", "procedural", "transform", "transfer_function", "series", "spacing"});
         Volume volume;
-        volume.name = node.has("name") ? node.child("name").string() : "volume" + std::to_string(index);
         if (node.has("file") == node.has("procedural"))
             node.fail("expected exactly one of 'file' or 'procedural'");
-        if (node.has("file"))
-            node.child("file").fail("volume files (DICOM, NIfTI, image stacks) are not supported yet; "
-                                    "use 'procedural'");
-        proceduralVolume(node.child("procedural"), volume);
+        if (node.has("file")) {
+            VolumeReadOptions options;
+            if (node.has("series")) options.series = node.child("series").string();
+            if (node.has("spacing")) {
+                glm::dvec3 s = node.child("spacing").vec3();
+                for (int a = 0; a < 3; ++a)
+                    if (!(s[a] > 0)) node.child("spacing").element(a).fail("expected a number greater than 0");
+                options.spacing = s;
+            }
+            volume = readVolumeFile(resolve(node.child("file").string()), options).volume;
+        } else {
+            if (node.has("series") || node.has("spacing"))
+                node.fail("'series' and 'spacing' belong to volumes read from a file");
+            proceduralVolume(node.child("procedural"), volume);
+        }
+        if (node.has("name")) volume.name = node.child("name").string();
+        else if (volume.name.empty()) volume.name = "volume" + std::to_string(index);
         if (node.has("transform")) volume.transform = transform(node.child("transform"));
         volume.transfer = transferFunction(node.child("transfer_function"));
         return volume;
