@@ -6,6 +6,7 @@
 // done about each.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -138,7 +139,7 @@ size_t uncompressedPixelBytes(const std::string& path) {
     const std::string little("\xe0\x7f\x10\x00", 4), big("\x7f\xe0\x00\x10", 4);
     size_t at = std::max(bytes.rfind(little) == std::string::npos ? 0 : bytes.rfind(little) + 1,
                          bytes.rfind(big) == std::string::npos ? 0 : bytes.rfind(big) + 1);
-    if (at == 0) return 0;
+    if (at == 0) return SIZE_MAX;  // not found: nothing to check
     at -= 1;
     // Explicit VR: tag, VR (OB/OW), 2 reserved bytes, 4-byte length; implicit: tag, 4-byte length.
     bool explicitVr = bytes.size() >= at + 6 && (bytes.compare(at + 4, 2, "OW") == 0 || bytes.compare(at + 4, 2, "OB") == 0);
@@ -166,7 +167,9 @@ void decodePixels(const SliceHeader& slice, ScalarType expected, size_t voxels, 
                                                       " bytes where rows, columns and frames need " + std::to_string(bytes));
     // Uncompressed pixel data shorter than the image needs is a truncated file
     // (GDCM would hand back the missing part as zeros).
-    if (!image.GetTransferSyntax().IsEncapsulated()) {
+    // (Deflated files hold the whole data set compressed: GDCM checks those.)
+    if (!image.GetTransferSyntax().IsEncapsulated() &&
+        image.GetTransferSyntax() != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian) {
         size_t available = uncompressedPixelBytes(slice.path);
         if (available < bytes)
             throw InputError(slice.path, "PixelData", "truncated: " + std::to_string(available) + " bytes of " +
