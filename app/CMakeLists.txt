@@ -5,6 +5,7 @@ add_executable(dovetail
   render_command.cpp
   compare_command.cpp
   info_command.cpp
+  make_samples_command.cpp
   stats_output.cpp)
 target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json::nlohmann_json)
 if(DOVETAIL_BUILD_UI)

@@ -5,6 +5,7 @@
 
 #include "app/compare_command.h"
 #include "app/info_command.h"
+#include "app/make_samples_command.h"
 #include "app/render_command.h"
 #ifdef DOVETAIL_HAS_UI
 #include "ui/viewer.h"
@@ -16,6 +17,7 @@ const char* const kUsage =
     "commands:\n"
     "  render SCENE.json -o OUT.png   render a scene offscreen (see dovetail render --help)\n"
     "  info PATH                      what a volume file, DICOM folder or mesh file holds, as JSON\n"
+    "  make-samples [FOLDER] [--mri M] write the sample scenes' synthetic meshes (and vessels for M)\n"
     "  compare A B                    error metrics between two images (see dovetail compare --help)\n"
     "  view SCENE.json                open the interactive viewer\n";
 }
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
         }
         return dovetail::runInfoCommand(rest);
     }
+    if (command == "make-samples") return dovetail::runMakeSamplesCommand(rest);
     if (command == "compare") {
         if (wantsHelp) {
             std::cout << dovetail::kCompareUsage;

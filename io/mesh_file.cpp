@@ -7,6 +7,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include "io/input_error.h"
+#include "io/gltf_file.h"
 #include "io/stl_file.h"
 
 namespace dovetail {
@@ -22,9 +23,10 @@ Mesh readMeshFile(const std::string& path, double unitScale) {
     if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "no such mesh file");
     std::string extension = std::filesystem::path(path).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension == ".gltf" || extension == ".glb") return readGltfFile(path, unitScale);
     if (extension != ".stl" && extension != ".obj" && extension != ".ply" && extension != ".off")
         throw InputError(path, "", "unsupported mesh format '" + extension +
-                                       "' (expected .stl, .obj, .ply or .off)");
+                                       "' (expected .stl, .obj, .ply, .off, .gltf or .glb)");
     if (extension == ".stl") return readStlFile(path, unitScale);
     TriangleMesh source;
     OpenMesh::IO::Options options;

@@ -5,7 +5,8 @@
 
 namespace dovetail {
 
-// STL (ASCII and binary, stl_file.h); OBJ, PLY and OFF through OpenMesh. Positions are
+// STL (ASCII and binary, stl_file.h); OBJ, PLY and OFF through OpenMesh;
+// glTF and GLB (gltf_file.h). Positions are
 // multiplied by `unitScale` (1000 for metres). Throws InputError.
 Mesh readMeshFile(const std::string& path, double unitScale);
 

@@ -189,7 +189,9 @@ struct SceneReader {
         if (sources != 1) node.fail("expected exactly one of 'file', 'triangles' or 'procedural'");
         if (node.has("units") && !node.has("file")) node.child("units").fail("only meshes read from a file have units");
         if (node.has("file")) {
-            double scale = 1.0;
+            std::string fileName = node.child("file").string();
+            std::string extension = std::filesystem::path(fileName).extension().string();
+            double scale = extension == ".gltf" || extension == ".glb" ? 1000.0 : 1.0;  // glTF is in metres
             if (node.has("units")) {
                 JsonFields units = node.child("units");
                 std::string u = units.string();

@@ -72,4 +72,34 @@ Mesh readStlFile(const std::string& path, double unitScale) {
     return mesh;
 }
 
+void writeStlFile(const Mesh& mesh, const std::string& path) {
+    std::string bytes(80, '\0');
+    std::string title = "Dovetail " + mesh.name;
+    bytes.replace(0, std::min<size_t>(title.size(), 80), title.substr(0, 80));
+    uint32_t count = static_cast<uint32_t>(mesh.triangleCount());
+    bytes.append(reinterpret_cast<const char*>(&count), 4);
+    for (size_t t = 0; t < count; ++t) {
+        const glm::dvec3* p = &mesh.positions[3 * t];
+        glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+        double length = glm::length(n);
+        float values[12];
+        glm::vec3 normal = length > 0 ? glm::vec3(n / length) : glm::vec3(0.0f);
+        for (int c = 0; c < 3; ++c) values[c] = normal[c];
+        for (int v = 0; v < 3; ++v)
+            for (int c = 0; c < 3; ++c) values[3 + 3 * v + c] = static_cast<float>(p[v][c]);
+        bytes.append(reinterpret_cast<const char*>(values), sizeof(values));
+        bytes.append(2, '\0');
+    }
+    std::filesystem::path target(path);
+    std::filesystem::path temporary = target.parent_path() / ("." + target.filename().string() + ".partial");
+    {
+        std::ofstream out(temporary, std::ios::binary);
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        if (!out) throw InputError(path, "", "cannot write the mesh");
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary, target, error);
+    if (error) throw InputError(path, "", "cannot write the mesh");
+}
+
 }  // namespace dovetail

@@ -5,6 +5,7 @@ add_library(dovetail_scene
   procedural_volume.cpp
   procedural_mesh.cpp
   mesh.cpp
+  sample_meshes.cpp
   transform.cpp
   camera.cpp
   voxel_data.cpp

@@ -1,0 +1,117 @@
+#include "scene/sample_meshes.h"
+
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+namespace dovetail {
+namespace {
+
+void addTriangle(Mesh& mesh, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    mesh.positions.insert(mesh.positions.end(), {a, b, c});
+}
+void addQuad(Mesh& mesh, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+    addTriangle(mesh, a, b, c);
+    addTriangle(mesh, a, c, d);
+}
+
+// A ring of a surface of revolution about z: radius r at height z.
+glm::dvec3 onRing(double r, double z, int i, int segments) {
+    double phi = 2.0 * glm::pi<double>() * i / segments;
+    return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+}  // namespace
+
+Mesh cranialPlate(double radius, double halfAngleDegrees, double thickness, int rings, int segments) {
+    Mesh mesh;
+    mesh.name = "cranial plate";
+    double half = glm::radians(halfAngleDegrees);
+    auto point = [&](double r, int ring, int i) {
+        double theta = half * ring / rings, phi = 2.0 * glm::pi<double>() * i / segments;
+        glm::dvec3 d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+        return r * d - glm::dvec3(0, 0, radius);  // the outer cap's top at the origin
+    };
+    double inner = radius - thickness;
+    for (int ring = 0; ring < rings; ++ring)
+        for (int i = 0; i < segments; ++i) {
+            addQuad(mesh, point(radius, ring, i), point(radius, ring + 1, i), point(radius, ring + 1, i + 1),
+                    point(radius, ring, i + 1));
+            addQuad(mesh, point(inner, ring, i), point(inner, ring, i + 1), point(inner, ring + 1, i + 1),
+                    point(inner, ring + 1, i));
+        }
+    for (int i = 0; i < segments; ++i)  // the rim
+        addQuad(mesh, point(radius, rings, i), point(inner, rings, i), point(inner, rings, i + 1),
+                point(radius, rings, i + 1));
+    computeSmoothNormals(mesh);
+    return mesh;
+}
+
+Mesh scalpel(double bladeLength, double handleLength) {
+    Mesh mesh;
+    mesh.name = "scalpel";
+    // Blade: a curved, tapered plate in the x-y plane, tip at the origin, 0.6 mm thick.
+    const int steps = 24;
+    auto edge = [&](int k, bool upper, double z) {
+        double t = double(k) / steps, x = bladeLength * t;
+        double belly = 9.0 * std::sin(glm::pi<double>() * 0.5 * t);  // the cutting edge curves out
+        double back = 2.0 * t;
+        return glm::dvec3(x, upper ? back : -belly, z);
+    };
+    for (int k = 0; k < steps; ++k)
+        for (double z : {0.3, -0.3}) {
+            glm::dvec3 a = edge(k, true, z), b = edge(k + 1, true, z), c = edge(k + 1, false, z), d = edge(k, false, z);
+            if (z > 0) addQuad(mesh, a, b, c, d);
+            else addQuad(mesh, a, d, c, b);
+        }
+    for (int k = 0; k < steps; ++k) {
+        addQuad(mesh, edge(k, true, 0.3), edge(k, true, -0.3), edge(k + 1, true, -0.3), edge(k + 1, true, 0.3));
+        addQuad(mesh, edge(k, false, 0.3), edge(k + 1, false, 0.3), edge(k + 1, false, -0.3), edge(k, false, -0.3));
+    }
+    // Handle: a tapered octagonal bar behind the blade.
+    const int sides = 8, sections = 16;
+    auto ring = [&](int s, int i) {
+        double t = double(s) / sections;
+        double r = 4.0 - 1.0 * t;
+        double phi = 2.0 * glm::pi<double>() * i / sides;
+        return glm::dvec3(bladeLength + handleLength * t, -3.0 + r * std::cos(phi), r * 0.45 * std::sin(phi));
+    };
+    for (int s = 0; s < sections; ++s)
+        for (int i = 0; i < sides; ++i) addQuad(mesh, ring(s, i), ring(s + 1, i), ring(s + 1, i + 1), ring(s, i + 1));
+    for (int i = 1; i + 1 < sides; ++i) {
+        addTriangle(mesh, ring(0, 0), ring(0, i + 1), ring(0, i));
+        addTriangle(mesh, ring(sections, 0), ring(sections, i), ring(sections, i + 1));
+    }
+    computeSmoothNormals(mesh);
+    return mesh;
+}
+
+Mesh glassContainer(double radius, double height, double wall, int segments) {
+    Mesh mesh;
+    mesh.name = "glass container";
+    double inner = radius - wall;
+    for (int i = 0; i < segments; ++i) {
+        addQuad(mesh, onRing(radius, 0, i, segments), onRing(radius, height, i, segments), onRing(radius, height, i + 1, segments), onRing(radius, 0, i + 1, segments));
+        addQuad(mesh, onRing(inner, wall, i, segments), onRing(inner, wall, i + 1, segments), onRing(inner, height, i + 1, segments), onRing(inner, height, i, segments));
+        addQuad(mesh, onRing(radius, height, i, segments), onRing(inner, height, i, segments), onRing(inner, height, i + 1, segments), onRing(radius, height, i + 1, segments));
+        addTriangle(mesh, glm::dvec3(0, 0, 0), onRing(radius, 0, i + 1, segments), onRing(radius, 0, i, segments));
+        addTriangle(mesh, glm::dvec3(0, 0, wall), onRing(inner, wall, i, segments), onRing(inner, wall, i + 1, segments));
+    }
+    computeSmoothNormals(mesh);
+    return mesh;
+}
+
+Mesh containerLiquid(double radius, double level, int segments) {
+    Mesh mesh;
+    mesh.name = "liquid";
+    double bottom = 2.0;
+    for (int i = 0; i < segments; ++i) {
+        addQuad(mesh, onRing(radius, bottom, i, segments), onRing(radius, level, i, segments), onRing(radius, level, i + 1, segments), onRing(radius, bottom, i + 1, segments));
+        addTriangle(mesh, glm::dvec3(0, 0, level), onRing(radius, level, i, segments), onRing(radius, level, i + 1, segments));
+        addTriangle(mesh, glm::dvec3(0, 0, bottom), onRing(radius, bottom, i + 1, segments), onRing(radius, bottom, i, segments));
+    }
+    computeSmoothNormals(mesh);
+    return mesh;
+}
+
+}  // namespace dovetail
