@@ -14,11 +14,16 @@ endif()
 
 option(DOVETAIL_BUILD_TESTS "Build the test suite" ON)
 option(DOVETAIL_BUILD_UI "Build the GLFW + Dear ImGui viewer" ON)
+# The corrupt-input tests under AddressSanitizer and UndefinedBehaviorSanitizer.
+option(DOVETAIL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(DOVETAIL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
-find_package(OpenMesh REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(GDCM REQUIRED)
 # Debian's NIFTIConfig.cmake points at /usr/lib/libznz.so, which it does not

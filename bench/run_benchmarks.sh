@@ -37,3 +37,10 @@ setting "512x512, 256 slices, MSAA off" --width 512 --height 512 --slices 256 --
 echo
 build/bench/bucketing_benchmark --benchmark_repetitions="$RUNS" --benchmark_report_aggregates_only=true \
   2>/dev/null | grep -E "_median"
+echo
+# Volume loading: the 108-slice head CT, the MRI, and a generated 512-slice
+# 512x512 DICOM series (names out of order, so it is sorted by position).
+series=$(mktemp -d)
+build/bench/volume_load_benchmark sample_data/generated/Cranium.inv3 sample_data/generated/ch2.nii.gz \
+  --make-series "$series/series" 512
+rm -rf "$series"

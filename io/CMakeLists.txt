@@ -4,6 +4,7 @@ add_library(dovetail_io
   json_fields.cpp
   scene_file.cpp
   mesh_file.cpp
+  text_mesh_files.cpp
   stl_file.cpp
   gltf_file.cpp
   image_file.cpp
@@ -16,7 +17,7 @@ add_library(dovetail_io
   image_stack.cpp
   invesalius_project.cpp)
 target_link_libraries(dovetail_io PUBLIC dovetail_scene
-  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
           gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(dovetail_io PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 target_include_directories(dovetail_io PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -3,6 +3,7 @@
 // a crash there becomes a clear error here, and nothing is lost.
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,8 +18,11 @@
 
 namespace dovetail {
 
+void prepareDicomParser();
 VolumeReadResult readDicomVolumeInProcess(const std::string& path, const VolumeReadOptions& options,
                                           const std::vector<std::string>& excluded, char* progress);
+// The most address space the child may use: a 2^30-voxel float volume twice over.
+constexpr rlim_t kChildAddressSpace = rlim_t(10) << 30;
 // Room for the path of the file being parsed, shared with the child.
 extern const size_t kProgressBytes = 4096;
 
@@ -95,6 +99,14 @@ bool readInChild(const std::string& path, const VolumeReadOptions& options, cons
     if (child == 0) {
         ::close(pipeEnds[0]);
         // GDCM's assertion messages would only confuse: the parent reports.
+        struct rlimit noCore = {0, 0};  // a crash here writes no core file
+        ::setrlimit(RLIMIT_CORE, &noCore);
+#if !defined(__SANITIZE_ADDRESS__)
+        // A corrupt length can make GDCM allocate gigabytes: cap the child
+        // (AddressSanitizer reserves its own address space, so not there).
+        struct rlimit memory = {kChildAddressSpace, kChildAddressSpace};
+        ::setrlimit(RLIMIT_AS, &memory);
+#endif
         int devNull = ::open("/dev/null", O_WRONLY);
         if (devNull >= 0) ::dup2(devNull, STDERR_FILENO);
         try {
@@ -158,6 +170,7 @@ bool readInChild(const std::string& path, const VolumeReadOptions& options, cons
 }  // namespace
 
 VolumeReadResult readDicomVolume(const std::string& path, const VolumeReadOptions& options) {
+    prepareDicomParser();
     std::vector<std::string> excluded;
     for (int attempt = 0; attempt < 64; ++attempt) {
         VolumeReadResult result;

@@ -14,6 +14,8 @@
 #include <set>
 #include <sstream>
 
+#include <gdcmDicts.h>
+#include <gdcmGlobal.h>
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
 #include <gdcmReader.h>
@@ -132,9 +134,22 @@ bool scalarTypeOf(const gdcm::PixelFormat& format, ScalarType& type) {
 }
 
 // Bytes from the start of the last PixelData value to the end of the file
-// (uncompressed syntaxes), found by its tag in either byte order.
-size_t uncompressedPixelBytes(const std::string& path) {
+// (uncompressed syntaxes), found by its tag in either byte order. Most files
+// end with exactly `expected` bytes of pixels after the tag: that is checked
+// by reading a few bytes; only other files are searched whole.
+size_t uncompressedPixelBytes(const std::string& path, size_t expected) {
     std::ifstream in(path, std::ios::binary);
+    in.seekg(0, std::ios::end);
+    size_t size = static_cast<size_t>(in.tellg());
+    if (size >= expected + 12) {
+        char head[12];
+        in.seekg(static_cast<std::streamoff>(size - expected - 12));
+        in.read(head, 12);
+        bool explicitTag = std::memcmp(head, "\xe0\x7f\x10\x00", 4) == 0 || std::memcmp(head, "\x7f\xe0\x00\x10", 4) == 0;
+        bool implicitTag = std::memcmp(head + 4, "\xe0\x7f\x10\x00", 4) == 0 || std::memcmp(head + 4, "\x7f\xe0\x00\x10", 4) == 0;
+        if (explicitTag || implicitTag) return expected;
+    }
+    in.seekg(0);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
     const std::string little("\xe0\x7f\x10\x00", 4), big("\x7f\xe0\x00\x10", 4);
     size_t at = std::max(bytes.rfind(little) == std::string::npos ? 0 : bytes.rfind(little) + 1,
@@ -170,19 +185,18 @@ void decodePixels(const SliceHeader& slice, ScalarType expected, size_t voxels, 
     // (Deflated files hold the whole data set compressed: GDCM checks those.)
     if (!image.GetTransferSyntax().IsEncapsulated() &&
         image.GetTransferSyntax() != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian) {
-        size_t available = uncompressedPixelBytes(slice.path);
+        size_t available = uncompressedPixelBytes(slice.path, bytes);
         if (available < bytes)
             throw InputError(slice.path, "PixelData", "truncated: " + std::to_string(available) + " bytes of " +
                                                           std::to_string(bytes));
     }
-    std::vector<char> buffer(bytes);
-    if (!image.GetBuffer(buffer.data())) {
+    // Decoded straight into the volume (the length was checked above).
+    if (!image.GetBuffer(reinterpret_cast<char*>(target.bytes() + offset * scalarSize(type)))) {
         const gdcm::TransferSyntax& syntax = image.GetTransferSyntax();
         throw InputError(slice.path, "TransferSyntaxUID",
                          std::string("cannot decode the pixels in transfer syntax ") + syntax.GetString() + " (" +
                              gdcm::TransferSyntax::GetTSString(syntax) + ")");
     }
-    std::memcpy(target.bytes() + offset * scalarSize(type), buffer.data(), bytes);
     slope = image.GetSlope();
     intercept = image.GetIntercept();
 }
@@ -216,6 +230,19 @@ std::string describe(double value) {
 }
 
 }  // namespace
+
+// Loads GDCM's data dictionary once, in the parent, so that each guarded
+// child inherits it instead of building it again (a tenth of a second).
+void prepareDicomParser() {
+    static const bool loaded = [] {
+        gdcm::Trace::SetWarning(false);
+        gdcm::Trace::SetDebug(false);
+        gdcm::Trace::SetError(false);
+        const gdcm::Dicts& dicts = gdcm::Global::GetInstance().GetDicts();
+        return dicts.GetPublicDict().GetDictEntry(gdcm::Tag(0x0010, 0x0010)).GetName() != nullptr;
+    }();
+    (void)loaded;
+}
 
 VolumeReadResult readDicomVolumeInProcess(const std::string& path, const VolumeReadOptions& options,
                                           const std::vector<std::string>& excluded, char* progress) {

@@ -12,7 +12,7 @@ endfunction()
 
 dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp)
 
-dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp)
+dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp)
@@ -39,3 +39,6 @@ endif()
 # Its own program: it replaces the global operator new to count allocations.
 dovetail_test(allocation_tests render/allocation_test.cpp)
 target_link_libraries(allocation_tests PRIVATE dovetail_render)
+
+dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
+target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
