@@ -25,6 +25,7 @@ const char* const kRenderUsage =
     "  --slices N             slice count (overrides render.slices)\n"
     "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16\n"
     "  --order none           intra-slab order (overrides render.intra_slab_order)\n"
+    "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
     "  --stats FILE.json      frame time split, slice and triangle counts\n"
     "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"
     "  --backend NAME         auto, osmesa, egl or glfw (default auto: osmesa, then egl)\n"
@@ -50,6 +51,11 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
     if (auto m = line.integer("--msaa", 1, 16)) {
         if (*m & (*m - 1)) throw UsageError("--msaa: expected 1, 2, 4, 8 or 16");
         settings.msaa = *m;
+    }
+    if (auto correction = line.value("--attenuation-correction")) {
+        if (*correction != "on" && *correction != "off")
+            throw UsageError("--attenuation-correction: expected on or off");
+        settings.attenuationCorrection = *correction == "on";
     }
     if (auto order = line.value("--order"))
         if (!parseIntraSlabOrder(*order, settings.intraSlabOrder))
@@ -126,7 +132,7 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     ReferenceOptions reference;
     try {
         line = CommandLine::parse(arguments,
-                                  {"--output", "--width", "--height", "--slices", "--msaa", "--order",
+                                  {"--output", "--width", "--height", "--slices", "--msaa", "--order", "--attenuation-correction",
                                    "--stats", "--bench", "--backend", "--reference", "--error-vs",
                                    "--step-fraction", "--threads"},
                                   {"--verbose", "--json"});

@@ -249,7 +249,7 @@ struct SceneReader {
     }
 
     RenderSettings render(const JsonFields& node) const {
-        node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order"});
+        node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction"});
         RenderSettings settings;
         if (node.has("width")) settings.width = node.child("width").integer(1, 16384);
         if (node.has("height")) settings.height = node.child("height").integer(1, 16384);
@@ -259,6 +259,8 @@ struct SceneReader {
             settings.msaa = msaa.integer(1, 16);
             if (settings.msaa & (settings.msaa - 1)) msaa.fail("expected 1, 2, 4, 8 or 16");
         }
+        if (node.has("attenuation_correction"))
+            settings.attenuationCorrection = node.child("attenuation_correction").boolean();
         if (node.has("intra_slab_order")) {
             JsonFields order = node.child("intra_slab_order");
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))

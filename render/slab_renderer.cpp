@@ -32,7 +32,7 @@ double milliseconds(std::chrono::steady_clock::duration d) {
 
 }  // namespace
 
-SlabRenderer::SlabRenderer() : polygonProgram_(k_polygon_vert, k_polygon_frag) {
+SlabRenderer::SlabRenderer() {
     gl::GenVertexArrays(1, &emptyArray_);
     gl::GenVertexArrays(1, &sliceArray_);
     gl::GenBuffers(1, &sliceBuffer_);
@@ -41,10 +41,6 @@ SlabRenderer::SlabRenderer() : polygonProgram_(k_polygon_vert, k_polygon_frag) {
     gl::EnableVertexAttribArray(0);
     gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     gl::BindVertexArray(0);
-    const ShaderProgram& p = polygonProgram_;
-    polygonUniforms_ = {p.location("projection"), p.location("useEntries"), p.location("clipToSlab"),
-                        p.location("slabRange"),  p.location("opaquePass"), p.location("clipMargin"),
-                        p.location("viewportSize"), p.location("inverseProjection")};
     stats_.renderer = reinterpret_cast<const char*>(gl::GetString(GL_RENDERER));
 }
 
@@ -64,57 +60,72 @@ void SlabRenderer::setScene(const Scene& scene) {
     meshes_.upload(scene.meshes);
     if (scene.volumes.size() == 1) bricks_.build(scene.volumes[0]);
 
-    // The slice shader is built for exactly the scene's volumes and transfer
+    // Both programs are built for exactly the scene's volumes and transfer
     // point counts: unused volumes cost nothing.
     int count = std::max<int>(1, static_cast<int>(scene.volumes.size()));
-    int points = 1;
     std::vector<int> pointCounts;
+    pointCapacity_ = 1;
     for (const Volume& volume : scene.volumes) {
         pointCounts.push_back(static_cast<int>(volume.transfer.points.size()));
-        points = std::max(points, pointCounts.back());
+        pointCapacity_ = std::max(pointCapacity_, pointCounts.back());
     }
-    // The vertex shader needs only the counts; the fragment shader the rest.
-    sliceProgram_ = ShaderProgram(k_slice_vert, k_slice_frag,
-                                  "#define VOLUME_COUNT " + std::to_string(count) + "\n",
-                                  sliceShaderPrelude(pointCounts));
-    pointCapacity_ = points;
-    const ShaderProgram& p = sliceProgram_;
-    sliceUniforms_ = SliceUniforms{};
-    sliceUniforms_.projection = p.location("projection");
-    sliceUniforms_.sliceSpacing = p.location("sliceSpacing");
-    sliceUniforms_.orthographic = p.location("orthographic");
-    sliceUniforms_.transferSegment = p.location("transferSegment");
-    sliceUniforms_.transferDelta = p.location("transferDelta");
-    p.use();
-    for (int i = 0; i < count; ++i) {
-        std::string index = "[" + std::to_string(i) + "]";
-        sliceUniforms_.textureFromEye.push_back(p.location(("textureFromEye" + index).c_str()));
-        sliceUniforms_.valueToScalar.push_back(p.location(("valueToScalar" + index).c_str()));
-        sliceUniforms_.unitDistance.push_back(p.location(("unitDistance" + index).c_str()));
-        setUniform(p.location(("voxels" + index).c_str()), i);
-    }
+    std::string counts = "#define VOLUME_COUNT " + std::to_string(count) + "\n";
+    sliceProgram_ = ShaderProgram(k_slice_vert, k_slice_frag, counts, sliceShaderPrelude(pointCounts));
+    polygonProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "", polygonShaderPrelude(pointCounts));
+    const ShaderProgram& s = sliceProgram_;
+    sliceUniforms_ = {s.location("projection"), s.location("sliceSpacing"), s.location("orthographic")};
+    sliceMedium_.locate(s, count);
+    const ShaderProgram& p = polygonProgram_;
+    polygonUniforms_ = {p.location("projection"),        p.location("useEntries"),   p.location("clipToSlab"),
+                        p.location("slabRange"),         p.location("opaquePass"),   p.location("clipMargin"),
+                        p.location("viewportSize"),      p.location("inverseProjection"),
+                        p.location("correctAttenuation"), p.location("sliceSpacing"), p.location("orthographic"),
+                        p.location("sliceExtent")};
+    polygonMedium_.locate(p, count);
     updateTransferFunctions(scene);
     records_.resize(scene.meshes.size());
 }
 
+void MediumUniforms::locate(const ShaderProgram& program, int count) {
+    transferSegment = program.location("transferSegment");
+    transferDelta = program.location("transferDelta");
+    textureFromEye.clear();
+    valueToScalar.clear();
+    unitDistance.clear();
+    program.use();
+    for (int i = 0; i < count; ++i) {
+        std::string index = "[" + std::to_string(i) + "]";
+        textureFromEye.push_back(program.location(("textureFromEye" + index).c_str()));
+        valueToScalar.push_back(program.location(("valueToScalar" + index).c_str()));
+        unitDistance.push_back(program.location(("unitDistance" + index).c_str()));
+        setUniform(program.location(("voxels" + index).c_str()), i);
+    }
+}
+
 void SlabRenderer::updateTransferFunctions(const Scene& scene) {
     if (scene.volumes.size() == 1) bricks_.classify(scene.volumes[0].transfer);
-    sliceProgram_.use();
     std::vector<glm::vec2> segments(scene.volumes.size() * pointCapacity_, glm::vec2(0.0f));
     std::vector<glm::vec4> deltas(segments.size(), glm::vec4(0.0f));
+    std::vector<TransferUniforms> functions;
     for (size_t i = 0; i < scene.volumes.size(); ++i) {
-        TransferUniforms u = transferUniforms(scene.volumes[i].transfer);
+        functions.push_back(transferUniforms(scene.volumes[i].transfer));
+        const TransferUniforms& u = functions.back();
         if (u.pointCount > pointCapacity_)
             throw std::runtime_error("transfer function of '" + scene.volumes[i].name +
                                      "' gained points: call setScene again");
         std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * pointCapacity_);
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
-        setUniform(sliceUniforms_.unitDistance[i], u.unitDistance);
-        setUniform(sliceUniforms_.valueToScalar[i], volumes_.valueToScalar(i));
     }
-    if (!segments.empty()) {
-        gl::Uniform2fv(sliceUniforms_.transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
-        gl::Uniform4fv(sliceUniforms_.transferDelta, static_cast<GLsizei>(deltas.size()), &deltas[0].x);
+    for (auto [program, medium] : {std::pair{&sliceProgram_, &sliceMedium_}, std::pair{&polygonProgram_, &polygonMedium_}}) {
+        program->use();
+        for (size_t i = 0; i < scene.volumes.size(); ++i) {
+            setUniform(medium->unitDistance[i], functions[i].unitDistance);
+            setUniform(medium->valueToScalar[i], volumes_.valueToScalar(i));
+        }
+        if (!segments.empty()) {
+            gl::Uniform2fv(medium->transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
+            gl::Uniform4fv(medium->transferDelta, static_cast<GLsizei>(deltas.size()), &deltas[0].x);
+        }
     }
 }
 
@@ -255,12 +266,39 @@ void SlabRenderer::draw(const Scene& scene) {
     gl::Enable(GL_CLIP_DISTANCE1);
     glm::mat4 projection(view_.projection);
 
-    // (a) opaque meshes write depth; everything after only tests against it.
-    meshes_.bind();
-    gl::BindVertexArray(emptyArray_);
+    // Where each volume is, for the slice shader and for the polygon shader's
+    // slab correction.
+    glm::dmat4 worldFromEye = glm::inverse(view_.eyeFromWorld);
+    std::vector<glm::mat4>& textureFromEye = textureFromEye_;
+    textureFromEye.resize(scene.volumes.size());
+    for (size_t i = 0; i < scene.volumes.size(); ++i)
+        textureFromEye[i] = glm::mat4(volumes_.textureFromIndex(i) * glm::inverse(scene.volumes[i].indexToWorld()) *
+                                      worldFromEye);
+    if (layout_.sliceCount > 0) {
+        volumes_.bind();
+        sliceProgram_.use();
+        setUniform(sliceUniforms_.projection, projection);
+        setUniform(sliceUniforms_.sliceSpacing, static_cast<float>(layout_.spacing));
+        setUniform(sliceUniforms_.orthographic, view_.orthographic ? 1 : 0);
+        for (size_t i = 0; i < scene.volumes.size(); ++i) setUniform(sliceMedium_.textureFromEye[i], textureFromEye[i]);
+    }
     polygonProgram_.use();
     setUniform(polygonUniforms_.projection, projection);
     setUniform(polygonUniforms_.inverseProjection, glm::mat4(glm::inverse(view_.projection)));
+    setUniform(polygonUniforms_.viewportSize, glm::vec2(settings.width, settings.height));
+    bool correct = settings.attenuationCorrection && layout_.sliceCount > 0;
+    setUniform(polygonUniforms_.correctAttenuation, correct ? 1 : 0);
+    if (correct) {
+        setUniform(polygonUniforms_.sliceSpacing, static_cast<float>(layout_.spacing));
+        setUniform(polygonUniforms_.orthographic, view_.orthographic ? 1 : 0);
+        setUniform(polygonUniforms_.sliceExtent,
+                   glm::vec2(layout_.sliceDepth(0), layout_.sliceDepth(layout_.sliceCount - 1)));
+        for (size_t i = 0; i < scene.volumes.size(); ++i) setUniform(polygonMedium_.textureFromEye[i], textureFromEye[i]);
+    }
+
+    // (a) opaque meshes write depth; everything after only tests against it.
+    meshes_.bind();
+    gl::BindVertexArray(emptyArray_);
     setUniform(polygonUniforms_.useEntries, 0);
     setUniform(polygonUniforms_.clipToSlab, 0);
     setUniform(polygonUniforms_.opaquePass, 1);
@@ -279,21 +317,6 @@ void SlabRenderer::draw(const Scene& scene) {
     setUniform(polygonUniforms_.opaquePass, 0);
     // Covers float rounding of depth between clipping and the fragment test.
     setUniform(polygonUniforms_.clipMargin, static_cast<float>(0.01 * layout_.spacing));
-    setUniform(polygonUniforms_.viewportSize, glm::vec2(settings.width, settings.height));
-
-    if (layout_.sliceCount > 0) {
-        sliceProgram_.use();
-        setUniform(sliceUniforms_.projection, projection);
-        setUniform(sliceUniforms_.sliceSpacing, static_cast<float>(layout_.spacing));
-        setUniform(sliceUniforms_.orthographic, view_.orthographic ? 1 : 0);
-        glm::dmat4 worldFromEye = glm::inverse(view_.eyeFromWorld);
-        for (size_t i = 0; i < scene.volumes.size(); ++i) {
-            glm::dmat4 textureFromEye = volumes_.textureFromIndex(i) *
-                                        glm::inverse(scene.volumes[i].indexToWorld()) * worldFromEye;
-            setUniform(sliceUniforms_.textureFromEye[i], glm::mat4(textureFromEye));
-        }
-        volumes_.bind();
-    }
     currentProgram_ = 0;
     for (int b = 0; b < layout_.bucketCount(); ++b) {
         drawBucket(b);

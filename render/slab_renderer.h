@@ -24,6 +24,13 @@
 
 namespace dovetail {
 
+// The uniforms through which a program samples the scene's volumes.
+struct MediumUniforms {
+    GLint transferSegment = -1, transferDelta = -1;
+    std::vector<GLint> textureFromEye, valueToScalar, unitDistance;
+    void locate(const ShaderProgram& program, int count);
+};
+
 class SlabRenderer {
 public:
     // Needs a current GL context (see gl_context.h).
@@ -75,11 +82,13 @@ private:
 
     struct PolygonUniforms {
         GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;
+        GLint correctAttenuation, sliceSpacing, orthographic, sliceExtent;
     } polygonUniforms_{};
     struct SliceUniforms {
-        GLint projection = -1, sliceSpacing = -1, orthographic = -1, transferSegment = -1, transferDelta = -1;
-        std::vector<GLint> textureFromEye, valueToScalar, unitDistance;
+        GLint projection = -1, sliceSpacing = -1, orthographic = -1;
     } sliceUniforms_{};
+    MediumUniforms sliceMedium_, polygonMedium_;
+    std::vector<glm::mat4> textureFromEye_;
 };
 
 }  // namespace dovetail

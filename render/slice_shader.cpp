@@ -4,14 +4,16 @@
 
 namespace dovetail {
 
-std::string sliceShaderPrelude(const std::vector<int>& pointCounts) {
+namespace {
+
+std::string mediumPrelude(const std::vector<int>& pointCounts, bool forSlices) {
     int volumes = std::max<int>(1, static_cast<int>(pointCounts.size()));
     int points = 1;
     for (int count : pointCounts) points = std::max(points, count);
     std::string text = "#define VOLUME_COUNT " + std::to_string(volumes) + "\n#define POINT_COUNT " +
                        std::to_string(points) + "\n";
+    text += forSlices ? "in vec3 textureCoordinate[VOLUME_COUNT];\n" : "uniform mat4 textureFromEye[VOLUME_COUNT];\n";
     text += R"glsl(
-in vec3 textureCoordinate[VOLUME_COUNT];
 uniform sampler3D voxels[VOLUME_COUNT];
 uniform vec2 valueToScalar[VOLUME_COUNT];       // scalar = value * x + y
 // Transfer functions as telescoping sums (volume_textures.h).
@@ -32,8 +34,7 @@ float opticalDepth(float a) {
     for (size_t i = 0; i < pointCounts.size(); ++i) {
         std::string v = std::to_string(i);
         int base = static_cast<int>(i) * points;
-        text += "void accumulate" + v + "(inout float extinction, inout vec3 emission) {\n"
-                "    vec3 coordinate = textureCoordinate[" + v + "];\n"
+        text += "void accumulate" + v + "(vec3 coordinate, inout float extinction, inout vec3 emission) {\n"
                 "    float inside = float(all(greaterThanEqual(coordinate, vec3(0.0))) &&\n"
                 "                         all(lessThanEqual(coordinate, vec3(1.0))));\n"
                 "    // An explicit level of detail spares llvmpipe derivatives (no mipmaps).\n"
@@ -48,10 +49,22 @@ float opticalDepth(float a) {
         text += "    float sigma = inside * opticalDepth(rgba.a) / unitDistance[" + v + "];\n"
                 "    extinction += sigma;\n"
                 "    emission += sigma * rgba.rgb;\n}\n";
-        calls += " accumulate" + v + "(extinction, emission);";
+        calls += forSlices ? " accumulate" + v + "(textureCoordinate[" + v + "], extinction, emission);"
+                           : " accumulate" + v + "((textureFromEye[" + v + "] * vec4(point, 1.0)).xyz, extinction, emission);";
     }
-    text += "#define ACCUMULATE_VOLUMES" + calls + "\n";
+    if (forSlices) {
+        text += "#define ACCUMULATE_VOLUMES" + calls + "\n";
+    } else {
+        text += "#define HAS_VOLUMES " + std::to_string(pointCounts.empty() ? 0 : 1) + "\n"
+                "void mediumAt(vec3 point, out float extinction, out vec3 emission) {\n"
+                "    extinction = 0.0;\n    emission = vec3(0.0);\n   " + calls + "\n}\n";
+    }
     return text;
 }
+
+}  // namespace
+
+std::string sliceShaderPrelude(const std::vector<int>& pointCounts) { return mediumPrelude(pointCounts, true); }
+std::string polygonShaderPrelude(const std::vector<int>& pointCounts) { return mediumPrelude(pointCounts, false); }
 
 }  // namespace dovetail

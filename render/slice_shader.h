@@ -8,6 +8,11 @@
 namespace dovetail {
 
 // `pointCounts[i]`: transfer points of volume i. The text goes right after #version.
+// It defines accumulate<i>(coordinate, extinction, emission) per volume and
+//   slice shader:   ACCUMULATE_VOLUMES, from the interpolated textureCoordinate[i];
+//   polygon shader: MEDIUM_AT(eyePoint), from the textureFromEye[i] uniforms
+//                   (the medium a fragment's slab correction needs).
 std::string sliceShaderPrelude(const std::vector<int>& pointCounts);
+std::string polygonShaderPrelude(const std::vector<int>& pointCounts);
 
 }  // namespace dovetail

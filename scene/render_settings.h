@@ -16,6 +16,9 @@ struct RenderSettings {
     int slices = 256;
     int msaa = 1;  // samples per pixel; 1 disables multisampling
     IntraSlabOrder intraSlabOrder = IntraSlabOrder::None;
+    // Corrects each polygon fragment for the part of its slab's medium on the
+    // wrong side of it (removes the paper's Fig. 13 step).
+    bool attenuationCorrection = true;
 };
 
 }  // namespace dovetail

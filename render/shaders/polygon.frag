@@ -16,6 +16,12 @@ uniform vec2 slabRange;  // [near, far) in eye depth
 uniform bool opaquePass;
 uniform mat4 inverseProjection;
 uniform vec2 viewportSize;
+// The slab attenuation correction (below); the medium's uniforms and
+// mediumAt() come from slice_shader.cpp.
+uniform bool correctAttenuation;
+uniform float sliceSpacing;
+uniform bool orthographic;
+uniform vec2 sliceExtent;  // depths of the first (farthest) and the last slice
 
 out vec4 fragmentColor;
 
@@ -35,9 +41,54 @@ float sampleDepth() {
     return clamp(-p.z, triangleDepthRange.x, triangleDepthRange.y);
 }
 
+// The slab [near, far) a depth lies in, as slab_layout.h defines them (for
+// opaque fragments, which are not bucketed).
+vec2 slabOf(float depth) {
+    if (depth >= sliceExtent.x) return vec2(sliceExtent.x, 3.0e38);
+    if (depth < sliceExtent.y) return vec2(-3.0e38, sliceExtent.y);
+    float k = clamp(floor((sliceExtent.x - depth) / sliceSpacing), 0.0, 1e9);
+    float far = sliceExtent.x - k * sliceSpacing;
+    return vec2(far - sliceSpacing, far);
+}
+
+// Each slice stands for the medium within half a slab of it, and the slab
+// order puts a fragment behind the whole of the nearer slice's share and in
+// front of the whole of the farther one's: a step in attenuation at the
+// boundary between them (the paper's Fig. 13). The part on the wrong side is
+// `l` of medium (the slice's own sample, homogeneous over its share); the
+// fragment's premultiplied colour c (opacity a) is rewritten so the over
+// operator gives the exact order:
+//   medium of colour m, opacity a_m, behind the fragment but drawn in front:
+//     c' = (c - a m) / (1 - a_m)          (the slice then adds m back over it)
+//   medium in front of the fragment but drawn behind it:
+//     c' = (1 - a_m) c + a m
+vec4 correctForSlab(vec4 color, float depth, vec2 slab) {
+#if HAS_VOLUMES
+    vec3 ray = eyePosition / max(depth, 1e-30);  // eye point per unit depth (perspective)
+    float perDepth = orthographic ? 1.0 : length(eyePosition) / max(depth, 1e-30);
+    float halfSlab = 0.5 * sliceSpacing;
+    bool behindNearSlice = slab.x > -1.0e37 && depth < slab.x + halfSlab;
+    bool beforeFarSlice = !behindNearSlice && slab.y < 1.0e37 && depth >= slab.y - halfSlab;
+    if (!behindNearSlice && !beforeFarSlice) return color;
+    float sliceDepth = behindNearSlice ? slab.x : slab.y;
+    vec3 slicePoint = orthographic ? vec3(eyePosition.xy, -sliceDepth) : ray * sliceDepth;
+    float extinction;
+    vec3 emission;
+    mediumAt(slicePoint, extinction, emission);
+    if (extinction <= 0.0) return color;
+    float wrongSide = (behindNearSlice ? slab.x + halfSlab - depth : depth - (slab.y - halfSlab)) * perDepth;
+    float mediumAlpha = 1.0 - exp(-extinction * wrongSide);
+    vec3 medium = emission / extinction * mediumAlpha;
+    if (behindNearSlice) color.rgb = (color.rgb - color.a * medium) / max(1.0 - mediumAlpha, 1e-4);
+    else color.rgb = (1.0 - mediumAlpha) * color.rgb + color.a * medium;
+#endif
+    return color;
+}
+
 void main() {
+    float depth = 0.0;
     if (clipToSlab) {
-        float depth = sampleDepth();
+        depth = sampleDepth();
         if (!(depth >= slabRange.x && depth < slabRange.y)) discard;
     }
     vec3 color = meshColor.rgb;
@@ -49,4 +100,12 @@ void main() {
     }
     float alpha = opaquePass ? 1.0 : meshColor.a;
     fragmentColor = vec4(color * alpha, alpha);
+    if (correctAttenuation) {
+        if (opaquePass) {
+            depth = -eyePosition.z;
+            fragmentColor = correctForSlab(fragmentColor, depth, slabOf(depth));
+        } else {
+            fragmentColor = correctForSlab(fragmentColor, depth, slabRange);
+        }
+    }
 }

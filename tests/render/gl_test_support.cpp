@@ -57,6 +57,9 @@ Scene headOnScene(int size, int slices, bool orthographic) {
     scene.render.width = scene.render.height = size;
     scene.render.slices = slices;
     scene.render.msaa = 1;
+    // The closed forms of the paper's model assume no slab correction; the
+    // tests that check the correction turn it on.
+    scene.render.attenuationCorrection = false;
     return scene;
 }
 

@@ -51,8 +51,12 @@ const HardCase kCases[] = {
     {"two_overlapping_volumes", 0.0},
 };
 
+// The slab reference models the slab order without the per-fragment
+// correction, so the cases are compared with it off.
 Scene loadCase(const std::string& name) {
-    return loadSceneFile((std::filesystem::path(DOVETAIL_SOURCE) / "tests/scenes" / (name + ".json")).string());
+    Scene scene = loadSceneFile((std::filesystem::path(DOVETAIL_SOURCE) / "tests/scenes" / (name + ".json")).string());
+    scene.render.attenuationCorrection = false;
+    return scene;
 }
 
 // Pixels whose reference value depends on where, within 1/128 pixel, the sample lies.

@@ -27,8 +27,9 @@ glm::dvec3 gelWithQuad(double front, double behind) {
     return kGel * (1 - e1) + e1 * (a * quad + (1 - a) * afterQuad);
 }
 
-Scene gelScene(double z, int slices) {
+Scene gelScene(double z, int slices, bool corrected = false) {
     Scene scene = headOnScene(16, slices, true);
+    scene.render.attenuationCorrection = corrected;
     scene.background = kBackground;
     scene.volumes.push_back(gelBox(kGel, kAlpha));
     scene.meshes.push_back(flatSquare(z, 40.0, kQuad));
@@ -85,6 +86,7 @@ TEST(Reference, NoneOrderErrsByThePapersTermExactlyWhereTheOrderIsWrong) {
     const glm::vec4 far(0.9f, 0.1f, 0.2f, 0.6f), near(0.1f, 0.8f, 0.3f, 0.5f);
     for (bool rightOrder : {true, false}) {
         Scene scene = headOnScene(16, 64, true);
+        scene.render.attenuationCorrection = false;  // the paper's model
         scene.background = kBackground;
         scene.volumes.push_back(gelBox(kGel, kAlpha));
         Mesh a = flatSquare(32.1, 40.0, far), b = flatSquare(32.3, 40.0, near);  // one slab
@@ -99,6 +101,26 @@ TEST(Reference, NoneOrderErrsByThePapersTermExactlyWhereTheOrderIsWrong) {
             EXPECT_NEAR(std::abs(gl[c] - reference[c]), expected, 2e-4) << (rightOrder ? "right" : "wrong");
         }
     }
+}
+
+// With the slab correction the quad sees exactly the gel in front of it: the
+// only error left is float32 (2e-4, as in compositing_test.cpp), far inside
+// the 1/255, wherever the quad sits in its slab, including on a slice
+// plane and on the boundary between two slices' shares.
+TEST(Reference, CorrectedAttenuationRemovesTheSlabStep) {
+    double worstUncorrected = 0.0;
+    for (int step = 0; step <= 40; ++step) {
+        double z = 30.5 + step * (1.0 / 40.0) + 1e-3;  // across one whole slab (64 slices, d = 1)
+        glm::dvec3 exact = gelWithQuad(kBoxSize - z, z);
+        glm::dvec3 corrected(render(gelScene(z, 64, true)).at(8, 8));
+        glm::dvec3 uncorrected(render(gelScene(z, 64, false)).at(8, 8));
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(corrected[c], exact[c], 2e-4) << "z " << z;
+            worstUncorrected = std::max(worstUncorrected, std::abs(uncorrected[c] - exact[c]));
+        }
+    }
+    // The step the correction removes is there without it (the paper's Fig. 13).
+    EXPECT_GT(worstUncorrected, 1e-3);
 }
 
 TEST(Reference, SampleCountFollowsMsaa) {
