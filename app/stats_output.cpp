@@ -20,6 +20,9 @@ std::string statsJson(const FrameStats& stats) {
     j["opaque_triangles"] = stats.opaqueTriangles;
     j["triangles_drawn"] = stats.trianglesDrawn;
     j["drawn_ratio"] = stats.drawnRatio();
+    j["triangles_after_split"] = stats.trianglesAfterSplit;
+    j["bsp_build_ms"] = stats.bspBuildMs;
+    j["bsp_traversal_ms"] = stats.bspTraversalMs;
     j["gl_renderer"] = stats.renderer;
     return j.dump(2) + "\n";
 }

@@ -5,19 +5,20 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DOVETAIL=build/app/dovetail
-ORDERS=${ORDERS:-none}
+MODES=${MODES:-"none:off none:on"}  # intra-slab order : attenuation correction
 
 field() { sed -n "s/.*\"$1\": \([0-9.e+-]*\).*/\1/p"; }
 
-echo "| case | order | GL ms | max vs slab (/255) | RMSE vs slab | > 1/255 vs slab | max vs exact (/255) | RMSE vs exact | > 1/255 vs exact |"
+echo "| case | order, correction | GL ms | max vs slab (/255) | RMSE vs slab | > 1/255 vs slab | max vs exact (/255) | RMSE vs exact | > 1/255 vs exact |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for scene in tests/scenes/*.json sample_data/scenes/quad_in_gel.json; do
   name=$(basename "$scene" .json)
-  for order in $ORDERS; do
-    row="| $name | $order"
+  for mode in $MODES; do
+    order=${mode%%:*} correction=${mode##*:}
+    row="| $name | $order, $correction"
     gl=""
     for reference in slab exact; do
-      json=$("$DOVETAIL" render "$scene" --order "$order" --error-vs "$reference" --json -o /tmp/dovetail_accuracy.pfm | tail -1)
+      json=$("$DOVETAIL" render "$scene" --order "$order" --attenuation-correction "$correction" --error-vs "$reference" --json -o /tmp/dovetail_accuracy.pfm | tail -1)
       gl=$(field gl_frame_ms <<<"$json")
       max=$(field max_abs <<<"$json")
       rmse=$(field rmse <<<"$json")

@@ -264,7 +264,7 @@ struct SceneReader {
         if (node.has("intra_slab_order")) {
             JsonFields order = node.child("intra_slab_order");
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))
-                order.fail("unknown order '" + order.string() + "' (expected none)");
+                order.fail("unknown order '" + order.string() + "' (expected none or bsp)");
         }
         return settings;
     }

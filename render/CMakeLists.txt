@@ -20,6 +20,7 @@ add_library(dovetail_render
   frame_view.cpp
   slab_layout.cpp
   slab_buckets.cpp
+  bsp_tree.cpp
   brick_occupancy.cpp
   slice_polygons.cpp
   slice_shader.cpp

@@ -18,6 +18,11 @@ struct FrameStats {
     double drawnRatio() const {
         return translucentTriangles ? double(trianglesDrawn) / translucentTriangles : 0.0;
     }
+    // The bsp order: building the tree (only when translucent meshes moved
+    // relative to each other) and walking it from the eye, and its growth.
+    double bspBuildMs = 0.0;
+    double bspTraversalMs = 0.0;
+    size_t trianglesAfterSplit = 0;
     std::string renderer;
 };
 

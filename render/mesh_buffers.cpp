@@ -36,6 +36,7 @@ MeshBuffers::~MeshBuffers() {
 
 void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
     std::vector<GpuVertex> vertices;
+    baseVertices_.clear();
     positions_.clear();
     firstTriangle_.clear();
     triangleCount_.clear();
@@ -47,12 +48,32 @@ void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
             glm::vec3 p(mesh.positions[i]);
             glm::vec3 n = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
             positions_.push_back(p);
-            vertices.push_back({glm::vec4(p, static_cast<float>(m)), glm::vec4(n, 0.0f)});
+            baseVertices_.push_back(glm::vec4(p, static_cast<float>(m)));
+            baseVertices_.push_back(glm::vec4(n, 0.0f));
         }
     }
+    baseTriangles_ = static_cast<uint32_t>(positions_.size() / 3);
+    (void)vertices;
+    uploadVertices();
+}
+
+void MeshBuffers::uploadVertices() {
     gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, vertexBuffer_);
-    gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(1, vertices.size()) * sizeof(GpuVertex)),
-                   vertices.empty() ? nullptr : vertices.data(), GL_STATIC_DRAW);
+    gl::BufferData(GL_SHADER_STORAGE_BUFFER,
+                   static_cast<GLsizeiptr>(std::max<size_t>(1, baseVertices_.size()) * sizeof(glm::vec4)),
+                   baseVertices_.empty() ? nullptr : baseVertices_.data(), GL_STATIC_DRAW);
+}
+
+void MeshBuffers::setExtraTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
+                                    const std::vector<uint32_t>& meshIndex) {
+    positions_.resize(3 * static_cast<size_t>(baseTriangles_));
+    baseVertices_.resize(6 * static_cast<size_t>(baseTriangles_));
+    for (size_t i = 0; i < positions.size(); ++i) {
+        positions_.push_back(positions[i]);
+        baseVertices_.push_back(glm::vec4(positions[i], static_cast<float>(meshIndex[i / 3])));
+        baseVertices_.push_back(glm::vec4(normals[i], 0.0f));
+    }
+    uploadVertices();
 }
 
 void MeshBuffers::uploadRecords(const std::vector<MeshRecord>& records) {

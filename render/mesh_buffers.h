@@ -28,6 +28,11 @@ public:
     MeshBuffers& operator=(const MeshBuffers&) = delete;
 
     void upload(const std::vector<Mesh>& meshes);
+    // Triangles appended after every mesh's (split pieces from the BSP tree),
+    // each in its source mesh's frame: positions, normals, mesh index.
+    void setExtraTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
+                           const std::vector<uint32_t>& meshIndex);
+    uint32_t baseTriangleCount() const { return baseTriangles_; }
     // Per frame: the meshes' placement and colour, and the bucket entries.
     void uploadRecords(const std::vector<MeshRecord>& records);
     void uploadEntries(const std::vector<uint32_t>& entries);
@@ -44,6 +49,9 @@ private:
     size_t entryCapacity_ = 0, recordCapacity_ = 0;
     std::vector<uint32_t> firstTriangle_, triangleCount_;
     std::vector<glm::vec3> positions_;
+    std::vector<glm::vec4> baseVertices_;  // position (w: mesh), normal, per vertex: the GPU's copy
+    uint32_t baseTriangles_ = 0;
+    void uploadVertices();
 };
 
 }  // namespace dovetail

@@ -58,6 +58,7 @@ void SlabRenderer::setScene(const Scene& scene) {
                                  " volumes at once");
     volumes_.upload(scene.volumes);
     meshes_.upload(scene.meshes);
+    bspBuilt_ = false;
     if (scene.volumes.size() == 1) bricks_.build(scene.volumes[0]);
 
     // Both programs are built for exactly the scene's volumes and transfer
@@ -182,11 +183,60 @@ void SlabRenderer::prepareSlices(const Scene& scene) {
     slicePolygons_.build(layout_, proxy_);
 }
 
+// The BSP tree over the translucent triangles, rebuilt only when a mesh's
+// transform or translucency changed since it was built; its split pieces go
+// to the GPU after the meshes' own triangles, in their source mesh's frame.
+void SlabRenderer::updateBspTree(const Scene& scene) {
+    bool same = bspBuilt_ && bspKey_.size() == scene.meshes.size();
+    for (size_t m = 0; same && m < scene.meshes.size(); ++m)
+        same = bspKey_[m].first == scene.meshes[m].transform && bspKey_[m].second == scene.meshes[m].translucent();
+    if (same) return;
+    std::vector<glm::dvec3> world;
+    std::vector<std::pair<uint32_t, uint32_t>> sources;  // mesh, triangle
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        if (!mesh.translucent()) continue;
+        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+            for (int c = 0; c < 3; ++c) world.push_back(glm::dvec3(mesh.transform * glm::dvec4(mesh.positions[3 * t + c], 1.0)));
+            sources.push_back({static_cast<uint32_t>(m), static_cast<uint32_t>(t)});
+        }
+    }
+    bsp_.build(world);
+    std::vector<glm::vec3> positions, normals;
+    bspMesh_.clear();
+    std::vector<glm::dmat4> meshFromWorld;
+    for (const Mesh& mesh : scene.meshes) meshFromWorld.push_back(glm::inverse(mesh.transform));
+    for (const BspTriangle& piece : bsp_.triangles()) {
+        auto [m, t] = sources[piece.source];
+        const Mesh& mesh = scene.meshes[m];
+        bspMesh_.push_back(m);
+        for (int c = 0; c < 3; ++c) {
+            positions.push_back(glm::vec3(meshFromWorld[m] * glm::dvec4(piece.position[c], 1.0)));
+            glm::dvec3 n(0, 0, 1);
+            if (!mesh.normals.empty()) {
+                const glm::dvec3& b = piece.barycentric[c];
+                n = b.x * glm::dvec3(mesh.normals[3 * t]) + b.y * glm::dvec3(mesh.normals[3 * t + 1]) +
+                    b.z * glm::dvec3(mesh.normals[3 * t + 2]);
+            }
+            normals.push_back(glm::vec3(n));
+        }
+    }
+    meshes_.setExtraTriangles(positions, normals, bspMesh_);
+    bspKey_.clear();
+    for (const Mesh& mesh : scene.meshes) bspKey_.push_back({mesh.transform, mesh.translucent()});
+    bspBuilt_ = true;
+    stats_.bspBuildMs = bsp_.buildMs();
+}
+
 void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     vertexDepths_.clear();
     translucentToGlobal_.clear();
     stats_.translucentTriangles = stats_.opaqueTriangles = 0;
+    bool bsp = scene.render.intraSlabOrder == IntraSlabOrder::Bsp;
+    if (bsp) updateBspTree(scene);
     const std::vector<glm::vec3>& positions = meshes_.positions();
+    std::vector<glm::dvec4>& depthRows = depthRows_;
+    depthRows.resize(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
         glm::dmat4 eyeFromMesh = view_.eyeFromWorld * mesh.transform;
@@ -203,6 +253,8 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
         stats_.translucentTriangles += count;
         // Depth is minus the eye z: the third row of eyeFromMesh, negated.
         glm::dvec4 row(-eyeFromMesh[0][2], -eyeFromMesh[1][2], -eyeFromMesh[2][2], -eyeFromMesh[3][2]);
+        depthRows[m] = row;
+        if (bsp) continue;  // the tree's pieces are bucketed below instead
         for (uint32_t t = first; t < first + count; ++t) {
             translucentToGlobal_.push_back(t);
             for (int corner = 0; corner < 3; ++corner) {
@@ -213,7 +265,26 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     }
     // Wide enough for float rounding of depths on the CPU and the GPU.
     double tolerance = 1e-3 * layout_.spacing + 1e-6 * (std::abs(layout_.back) + 1.0);
-    buckets_.build(layout_, vertexDepths_, {}, tolerance);
+    if (bsp) {
+        auto start = std::chrono::steady_clock::now();
+        if (view_.orthographic) bsp_.backToFrontOrthographic(eyeFrame(scene.camera).forward, bspOrder_);
+        else bsp_.backToFront(scene.camera.eye, bspOrder_);
+        stats_.bspTraversalMs = milliseconds(std::chrono::steady_clock::now() - start);
+        uint32_t base = meshes_.baseTriangleCount();
+        for (size_t k = 0; k < bsp_.triangles().size(); ++k) {
+            translucentToGlobal_.push_back(base + static_cast<uint32_t>(k));
+            const glm::dvec4& row = depthRows[bspMesh_[k]];
+            for (int corner = 0; corner < 3; ++corner) {
+                const glm::vec3& p = positions[3 * (base + k) + corner];
+                vertexDepths_.push_back(static_cast<float>(row.x * p.x + row.y * p.y + row.z * p.z + row.w));
+            }
+        }
+        stats_.trianglesAfterSplit = bsp_.triangles().size();
+        buckets_.build(layout_, vertexDepths_, bspOrder_, tolerance);
+    } else {
+        stats_.trianglesAfterSplit = stats_.translucentTriangles;
+        buckets_.build(layout_, vertexDepths_, {}, tolerance);
+    }
     stats_.trianglesDrawn = buckets_.totalEntries();
     stats_.slices = layout_.sliceCount;
 }

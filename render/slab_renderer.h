@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/brick_occupancy.h"
+#include "render/bsp_tree.h"
 #include "render/frame_stats.h"
 #include "render/frame_view.h"
 #include "render/mesh_buffers.h"
@@ -54,6 +55,7 @@ public:
 private:
     void prepareSlices(const Scene& scene);
     void bucketTranslucentTriangles(const Scene& scene);
+    void updateBspTree(const Scene& scene);
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
@@ -72,6 +74,11 @@ private:
     SlicePolygons slicePolygons_;
     BrickOccupancy bricks_;
     ProxyGrid proxy_;
+    BspTree bsp_;
+    bool bspBuilt_ = false;
+    std::vector<std::pair<glm::dmat4, bool>> bspKey_;  // each mesh's transform and translucency at build
+    std::vector<uint32_t> bspMesh_, bspOrder_;
+    std::vector<glm::dvec4> depthRows_;
     std::vector<MeshRecord> records_;
     std::vector<float> vertexDepths_;
     std::vector<uint32_t> translucentToGlobal_;

@@ -5,6 +5,7 @@ namespace dovetail {
 const char* intraSlabOrderName(IntraSlabOrder order) {
     switch (order) {
         case IntraSlabOrder::None: return "none";
+        case IntraSlabOrder::Bsp: return "bsp";
     }
     return "none";
 }
@@ -12,6 +13,10 @@ const char* intraSlabOrderName(IntraSlabOrder order) {
 bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order) {
     if (name == "none") {
         order = IntraSlabOrder::None;
+        return true;
+    }
+    if (name == "bsp") {
+        order = IntraSlabOrder::Bsp;
         return true;
     }
     return false;

@@ -4,7 +4,9 @@
 namespace dovetail {
 
 // How translucent triangles inside one slab are ordered before drawing.
-enum class IntraSlabOrder { None };
+// none: storage order (the paper's option 1); bsp: an exact visibility order
+// from a BSP tree, triangles split where they straddle (bsp_tree.h).
+enum class IntraSlabOrder { None, Bsp };
 
 const char* intraSlabOrderName(IntraSlabOrder order);
 // Returns false for an unknown name.

@@ -74,24 +74,35 @@ std::vector<bool> coverageAmbiguous(const Scene& scene, const Image& reference) 
     return ambiguous;
 }
 
-void expectWithinBound(const Scene& scene, double orderBound, const std::string& label) {
+// The largest error of the GL image against the slab reference over the
+// pixels whose coverage is defined; `excluded` counts the others.
+double worstDefinedError(const Scene& scene, size_t& excluded, size_t* over1 = nullptr) {
     Image gl = render(scene);
     ReferenceOptions options;
     options.mode = ReferenceMode::Slab;
     Image reference = renderReference(scene, options);
     std::vector<bool> ambiguous = coverageAmbiguous(scene, reference);
     double worst = 0.0;
-    size_t excluded = 0;
+    excluded = 0;
     for (size_t i = 0; i < gl.pixels.size(); ++i) {
         if (ambiguous[i]) {
             ++excluded;
             continue;
         }
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(gl.pixels[i][c] - reference.pixels[i][c])));
+        double e = 0.0;
+        for (int c = 0; c < 3; ++c) e = std::max(e, double(std::abs(gl.pixels[i][c] - reference.pixels[i][c])));
+        worst = std::max(worst, e);
+        if (over1 && e > 1.0 / 255) ++*over1;
     }
+    return worst;
+}
+
+void expectWithinBound(const Scene& scene, double orderBound, const std::string& label) {
+    size_t excluded = 0;
+    double worst = worstDefinedError(scene, excluded);
     EXPECT_LE(worst, orderBound + floatBound(scene)) << label;
     // Edges of polygons and of the volume's outline: a small share of the image.
-    EXPECT_LE(excluded, gl.pixels.size() / 20) << label << ": too many pixels on edges";
+    EXPECT_LE(excluded, size_t(scene.render.width) * scene.render.height / 20) << label << ": too many pixels on edges";
     ::testing::Test::RecordProperty(label + "_max_error_vs_slab", std::to_string(worst));
 }
 
@@ -116,12 +127,26 @@ TEST(HardCases, FlyingThroughTheVolume) {
     }
 }
 
-// The order-dependent cases do show the storage-order error the bound allows
-// (so the bound is not vacuous there), and vanish where no pair shares a slab.
-TEST(HardCases, DepthCycleShowsTheStorageOrderError) {
-    Scene scene = loadCase("depth_cycle");
-    ReferenceOptions options;
-    options.mode = ReferenceMode::Slab;
-    ErrorMetrics error = compareImages(render(scene), renderReference(scene, options));
-    EXPECT_GT(error.maxAbs, 4.0 / 255);
+// Where the order matters, storage order shows the error the bound allows
+// (so the bound is not vacuous), and the bsp order removes it: within 1/255
+// of the slab reference, which orders exactly. Splitting leaves T-junctions
+// where a cut ends on an uncut neighbour's edge; rasterisation is not
+// watertight there, so one or two pixels of a split mesh may miss or double a
+// layer: at most 0.02% of the pixels are allowed over 1/255 (measured: 1).
+TEST(HardCases, BspOrderIsExactWhereStorageOrderIsNot) {
+    for (const char* name : {"depth_cycle", "interpenetrating_meshes", "offset_1e5_mm"}) {
+        Scene scene = loadCase(name);
+        size_t excluded = 0, noneOver = 0, bspOver = 0;
+        scene.render.intraSlabOrder = IntraSlabOrder::None;
+        double none = worstDefinedError(scene, excluded, &noneOver);
+        scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
+        double bsp = worstDefinedError(scene, excluded, &bspOver);
+        size_t pixels = size_t(scene.render.width) * scene.render.height;
+        EXPECT_GT(none, 4.0 / 255) << name;
+        EXPECT_GT(noneOver, 10u) << name;
+        EXPECT_LE(bspOver, pixels / 5000) << name << " (worst " << bsp * 255 << "/255)";
+        if (std::string(name) == "depth_cycle") {
+            EXPECT_LE(bsp, 1.0 / 255);  // no shared edges, no T-junction
+        }
+    }
 }
