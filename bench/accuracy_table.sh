@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DOVETAIL=build/app/dovetail
-MODES=${MODES:-"none:off none:on"}  # intra-slab order : attenuation correction
+MODES=${MODES:-"none:off none:on bsp:off bsp:on"}  # intra-slab order : attenuation correction
 
 field() { sed -n "s/.*\"$1\": \([0-9.e+-]*\).*/\1/p"; }
 

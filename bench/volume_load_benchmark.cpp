@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gdcmImageWriter.h>
+#include <gdcmTrace.h>
 #include <gdcmReader.h>
 #include <gdcmWriter.h>
 #include <gdcmUIDGenerator.h>
@@ -20,6 +21,7 @@
 namespace {
 
 void makeSeries(const std::string& folder, int slices) {
+    gdcm::Trace::SetWarning(false);
     std::filesystem::create_directories(folder);
     gdcm::UIDGenerator uids;
     std::string study = uids.Generate(), series = uids.Generate();

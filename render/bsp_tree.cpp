@@ -148,11 +148,8 @@ int32_t BspTree::buildNode(std::vector<uint32_t>& items, int depth) {
 template <typename Side>
 void BspTree::traverse(int32_t start, Side side, std::vector<uint32_t>& order) const {
     // Iterative in-order walk: far subtree, this node's triangles, near subtree.
-    struct Step {
-        int32_t node;
-        bool emit;
-    };
-    std::vector<Step> stack;
+    std::vector<Step>& stack = stack_;  // kept between frames: no allocation
+    stack.clear();
     stack.push_back({start, false});
     while (!stack.empty()) {
         Step step = stack.back();

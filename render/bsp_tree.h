@@ -39,6 +39,11 @@ private:
     template <typename Side>
     void traverse(int32_t node, Side side, std::vector<uint32_t>& order) const;
 
+    struct Step {
+        int32_t node;
+        bool emit;
+    };
+    mutable std::vector<Step> stack_;
     std::vector<BspTriangle> triangles_;
     std::vector<Node> nodes_;
     size_t sourceCount_ = 0;
