@@ -23,6 +23,8 @@ std::string statsJson(const FrameStats& stats) {
     j["triangles_after_split"] = stats.trianglesAfterSplit;
     j["bsp_build_ms"] = stats.bspBuildMs;
     j["bsp_traversal_ms"] = stats.bspTraversalMs;
+    j["slabs_sorted"] = stats.slabsSorted;
+    j["largest_unsorted_bound"] = stats.largestUnsortedBound;
     j["gl_renderer"] = stats.renderer;
     return j.dump(2) + "\n";
 }

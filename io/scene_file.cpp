@@ -249,8 +249,13 @@ struct SceneReader {
     }
 
     RenderSettings render(const JsonFields& node) const {
-        node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction"});
+        node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction",
+                           "adaptive_tolerance"});
         RenderSettings settings;
+        if (node.has("adaptive_tolerance")) {
+            settings.adaptiveTolerance = node.child("adaptive_tolerance").number();
+            if (settings.adaptiveTolerance < 0) node.child("adaptive_tolerance").fail("expected a number of at least 0");
+        }
         if (node.has("width")) settings.width = node.child("width").integer(1, 16384);
         if (node.has("height")) settings.height = node.child("height").integer(1, 16384);
         if (node.has("slices")) settings.slices = node.child("slices").integer(1, 16384);
@@ -264,7 +269,7 @@ struct SceneReader {
         if (node.has("intra_slab_order")) {
             JsonFields order = node.child("intra_slab_order");
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))
-                order.fail("unknown order '" + order.string() + "' (expected none or bsp)");
+                order.fail("unknown order '" + order.string() + "' (expected none, bsp or adaptive)");
         }
         return settings;
     }

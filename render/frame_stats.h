@@ -23,6 +23,9 @@ struct FrameStats {
     double bspBuildMs = 0.0;
     double bspTraversalMs = 0.0;
     size_t trianglesAfterSplit = 0;
+    // The adaptive order: slabs sorted, and the largest bound left unsorted.
+    int slabsSorted = 0;
+    double largestUnsortedBound = 0.0;
     std::string renderer;
 };
 

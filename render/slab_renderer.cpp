@@ -232,8 +232,11 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     vertexDepths_.clear();
     translucentToGlobal_.clear();
     stats_.translucentTriangles = stats_.opaqueTriangles = 0;
-    bool bsp = scene.render.intraSlabOrder == IntraSlabOrder::Bsp;
-    if (bsp) updateBspTree(scene);
+    stats_.slabsSorted = 0;
+    stats_.largestUnsortedBound = 0.0;
+    const IntraSlabOrder order = scene.render.intraSlabOrder;
+    const bool useNone = order != IntraSlabOrder::Bsp, useBsp = order != IntraSlabOrder::None;
+    if (useBsp) updateBspTree(scene);
     const std::vector<glm::vec3>& positions = meshes_.positions();
     std::vector<glm::dvec4>& depthRows = depthRows_;
     depthRows.resize(scene.meshes.size());
@@ -254,7 +257,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
         // Depth is minus the eye z: the third row of eyeFromMesh, negated.
         glm::dvec4 row(-eyeFromMesh[0][2], -eyeFromMesh[1][2], -eyeFromMesh[2][2], -eyeFromMesh[3][2]);
         depthRows[m] = row;
-        if (bsp) continue;  // the tree's pieces are bucketed below instead
+        if (!useNone) continue;  // only the tree's pieces are bucketed
         for (uint32_t t = first; t < first + count; ++t) {
             translucentToGlobal_.push_back(t);
             for (int corner = 0; corner < 3; ++corner) {
@@ -265,28 +268,108 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     }
     // Wide enough for float rounding of depths on the CPU and the GPU.
     double tolerance = 1e-3 * layout_.spacing + 1e-6 * (std::abs(layout_.back) + 1.0);
-    if (bsp) {
+    if (useNone) buckets_.build(layout_, vertexDepths_, {}, tolerance);
+    stats_.trianglesAfterSplit = stats_.translucentTriangles;
+    if (useBsp) {
         auto start = std::chrono::steady_clock::now();
         if (view_.orthographic) bsp_.backToFrontOrthographic(eyeFrame(scene.camera).forward, bspOrder_);
         else bsp_.backToFront(scene.camera.eye, bspOrder_);
         stats_.bspTraversalMs = milliseconds(std::chrono::steady_clock::now() - start);
         uint32_t base = meshes_.baseTriangleCount();
+        bspDepths_.clear();
         for (size_t k = 0; k < bsp_.triangles().size(); ++k) {
-            translucentToGlobal_.push_back(base + static_cast<uint32_t>(k));
             const glm::dvec4& row = depthRows[bspMesh_[k]];
             for (int corner = 0; corner < 3; ++corner) {
                 const glm::vec3& p = positions[3 * (base + k) + corner];
-                vertexDepths_.push_back(static_cast<float>(row.x * p.x + row.y * p.y + row.z * p.z + row.w));
+                bspDepths_.push_back(static_cast<float>(row.x * p.x + row.y * p.y + row.z * p.z + row.w));
             }
         }
         stats_.trianglesAfterSplit = bsp_.triangles().size();
-        buckets_.build(layout_, vertexDepths_, bspOrder_, tolerance);
-    } else {
-        stats_.trianglesAfterSplit = stats_.translucentTriangles;
-        buckets_.build(layout_, vertexDepths_, {}, tolerance);
+        bspBuckets_.build(layout_, bspDepths_, bspOrder_, tolerance);
     }
-    stats_.trianglesDrawn = buckets_.totalEntries();
+
+    // The entries drawn, bucket after bucket, as indices of the GPU's triangles.
+    const int count = layout_.bucketCount();
+    drawOffsets_.assign(count + 1, 0);
+    uploadEntries_.clear();
+    if (order == IntraSlabOrder::Adaptive) measureOrderBounds(scene);
+    uint32_t base = meshes_.baseTriangleCount();
+    for (int b = 0; b < count; ++b) {
+        bool sorted = order == IntraSlabOrder::Bsp ||
+                      (order == IntraSlabOrder::Adaptive && slabBounds_[b] > scene.render.adaptiveTolerance);
+        if (order == IntraSlabOrder::Adaptive) {
+            if (sorted) ++stats_.slabsSorted;
+            else stats_.largestUnsortedBound = std::max(stats_.largestUnsortedBound, slabBounds_[b]);
+        }
+        const SlabBuckets& from = sorted ? bspBuckets_ : buckets_;
+        const uint32_t* entries = from.entries().data() + from.bucketBegin(b);
+        for (uint32_t i = 0; i < from.bucketSize(b); ++i)
+            uploadEntries_.push_back(sorted ? base + entries[i] : translucentToGlobal_[entries[i]]);
+        drawOffsets_[b + 1] = static_cast<uint32_t>(uploadEntries_.size());
+    }
+    stats_.trianglesDrawn = uploadEntries_.size();
     stats_.slices = layout_.sliceCount;
+}
+
+// The paper's bound on the storage-order error of each slab: the sum over
+// pairs of its triangles whose screen boxes overlap of a_i a_j |C_i - C_j|
+// (largest channel), with lit colours taken at the ends of their shading range
+// [0.3, 1] (see polygon.frag), so the bound holds for any shading.
+void SlabRenderer::measureOrderBounds(const Scene& scene) {
+    const int count = layout_.bucketCount();
+    slabBounds_.assign(count, 0.0);
+    // Screen boxes of the storage-order triangles, in NDC.
+    const std::vector<glm::vec3>& positions = meshes_.positions();
+    screenBoxes_.resize(translucentToGlobal_.size());
+    triangleMesh_.resize(translucentToGlobal_.size());
+    for (size_t m = 0, k = 0; m < scene.meshes.size(); ++m) {
+        if (!scene.meshes[m].translucent()) continue;
+        glm::dmat4 clipFromMesh = view_.projection * view_.eyeFromWorld * scene.meshes[m].transform;
+        uint32_t first = meshes_.firstTriangle(m);
+        for (uint32_t t = first; t < first + meshes_.triangleCount(m); ++t, ++k) {
+            glm::vec4 box(1e30f, 1e30f, -1e30f, -1e30f);
+            for (int c = 0; c < 3; ++c) {
+                glm::dvec4 clip = clipFromMesh * glm::dvec4(glm::dvec3(positions[3 * t + c]), 1.0);
+                if (clip.w <= 0) {
+                    box = glm::vec4(-1e30f, -1e30f, 1e30f, 1e30f);  // crosses the eye plane: anywhere
+                    break;
+                }
+                glm::vec2 p(clip.x / clip.w, clip.y / clip.w);
+                box = glm::vec4(glm::min(glm::vec2(box), p), glm::max(glm::vec2(box.z, box.w), p));
+            }
+            screenBoxes_[k] = box;
+            triangleMesh_[k] = static_cast<uint32_t>(m);
+        }
+    }
+    auto pairBound = [&](uint32_t i, uint32_t j) {
+        const Mesh &a = scene.meshes[triangleMesh_[i]], &b = scene.meshes[triangleMesh_[j]];
+        double worst = 0.0;
+        for (double sa : {0.3, 1.0})
+            for (double sb : {0.3, 1.0})
+                for (int c = 0; c < 3; ++c) {
+                    double ca = a.color[c] * (a.lit ? sa : 1.0), cb = b.color[c] * (b.lit ? sb : 1.0);
+                    worst = std::max(worst, std::abs(ca - cb));
+                }
+        return double(a.color.a) * b.color.a * worst;
+    };
+    for (int b = 0; b < count; ++b) {
+        const uint32_t* entries = buckets_.entries().data() + buckets_.bucketBegin(b);
+        uint32_t size = buckets_.bucketSize(b);
+        // Sweep along x: only pairs whose x ranges overlap are tested.
+        sweep_.assign(entries, entries + size);
+        std::sort(sweep_.begin(), sweep_.end(), [&](uint32_t i, uint32_t j) { return screenBoxes_[i].x < screenBoxes_[j].x; });
+        double bound = 0.0;
+        for (size_t i = 0; i < sweep_.size() && bound <= scene.render.adaptiveTolerance; ++i) {
+            const glm::vec4& bi = screenBoxes_[sweep_[i]];
+            for (size_t j = i + 1; j < sweep_.size() && screenBoxes_[sweep_[j]].x <= bi.z; ++j) {
+                const glm::vec4& bj = screenBoxes_[sweep_[j]];
+                if (bj.y > bi.w || bj.w < bi.y) continue;
+                bound += pairBound(sweep_[i], sweep_[j]);
+                if (bound > scene.render.adaptiveTolerance) break;
+            }
+        }
+        slabBounds_[b] = bound;
+    }
 }
 
 void SlabRenderer::render(const Scene& scene) {
@@ -299,9 +382,6 @@ void SlabRenderer::render(const Scene& scene) {
     Clock::time_point bucketed = Clock::now();
 
     meshes_.uploadRecords(records_);
-    const std::vector<uint32_t>& entries = buckets_.entries();
-    uploadEntries_.resize(entries.size());
-    for (size_t i = 0; i < entries.size(); ++i) uploadEntries_[i] = translucentToGlobal_[entries[i]];
     meshes_.uploadEntries(uploadEntries_);
     const std::vector<glm::vec3>& sliceVertices = slicePolygons_.vertices();
     size_t sliceBytes = sliceVertices.size() * sizeof(glm::vec3);
@@ -398,7 +478,7 @@ void SlabRenderer::draw(const Scene& scene) {
 }
 
 void SlabRenderer::drawBucket(int bucket) {
-    uint32_t size = buckets_.bucketSize(bucket);
+    uint32_t size = drawOffsets_[bucket + 1] - drawOffsets_[bucket];
     if (size == 0) return;
     if (currentProgram_ != polygonProgram_.id()) {
         polygonProgram_.use();
@@ -410,7 +490,7 @@ void SlabRenderer::drawBucket(int bucket) {
     // Hardware clipping cuts the geometry a little outside the slab; the exact
     // half-open test in the fragment shader then decides each fragment.
     setUniform(polygonUniforms_.slabRange, glm::vec2(finiteOrFar(low), finiteOrFar(high)));
-    gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * buckets_.bucketBegin(bucket)),
+    gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * drawOffsets_[bucket]),
                    static_cast<GLsizei>(3 * size));
 }
 

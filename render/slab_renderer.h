@@ -49,13 +49,14 @@ public:
     void readImage(Image& image) const;
     const FrameStats& stats() const { return stats_; }
     const SlabLayout& layout() const { return layout_; }
-    const SlabBuckets& buckets() const { return buckets_; }
+    const SlabBuckets& buckets() const { return buckets_; }  // storage order
     GLuint resolvedFramebuffer() const { return target_.resolvedFramebuffer(); }
 
 private:
     void prepareSlices(const Scene& scene);
     void bucketTranslucentTriangles(const Scene& scene);
     void updateBspTree(const Scene& scene);
+    void measureOrderBounds(const Scene& scene);
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
@@ -79,6 +80,12 @@ private:
     std::vector<std::pair<glm::dmat4, bool>> bspKey_;  // each mesh's transform and translucency at build
     std::vector<uint32_t> bspMesh_, bspOrder_;
     std::vector<glm::dvec4> depthRows_;
+    SlabBuckets bspBuckets_;
+    std::vector<float> bspDepths_;
+    std::vector<uint32_t> drawOffsets_;  // into uploadEntries_, per bucket
+    std::vector<double> slabBounds_;
+    std::vector<glm::vec4> screenBoxes_;  // NDC x min, y min, x max, y max
+    std::vector<uint32_t> triangleMesh_, sweep_;
     std::vector<MeshRecord> records_;
     std::vector<float> vertexDepths_;
     std::vector<uint32_t> translucentToGlobal_;

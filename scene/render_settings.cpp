@@ -6,6 +6,7 @@ const char* intraSlabOrderName(IntraSlabOrder order) {
     switch (order) {
         case IntraSlabOrder::None: return "none";
         case IntraSlabOrder::Bsp: return "bsp";
+        case IntraSlabOrder::Adaptive: return "adaptive";
     }
     return "none";
 }
@@ -17,6 +18,10 @@ bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order) {
     }
     if (name == "bsp") {
         order = IntraSlabOrder::Bsp;
+        return true;
+    }
+    if (name == "adaptive") {
+        order = IntraSlabOrder::Adaptive;
         return true;
     }
     return false;

@@ -6,7 +6,9 @@ namespace dovetail {
 // How translucent triangles inside one slab are ordered before drawing.
 // none: storage order (the paper's option 1); bsp: an exact visibility order
 // from a BSP tree, triangles split where they straddle (bsp_tree.h).
-enum class IntraSlabOrder { None, Bsp };
+// adaptive: bsp only in the slabs where the paper's bound says storage order
+// could err by more than adaptiveTolerance.
+enum class IntraSlabOrder { None, Bsp, Adaptive };
 
 const char* intraSlabOrderName(IntraSlabOrder order);
 // Returns false for an unknown name.
@@ -21,6 +23,7 @@ struct RenderSettings {
     // Corrects each polygon fragment for the part of its slab's medium on the
     // wrong side of it (removes the paper's Fig. 13 step).
     bool attenuationCorrection = true;
+    double adaptiveTolerance = 1.0 / 255.0;
 };
 
 }  // namespace dovetail

@@ -20,6 +20,14 @@ Image render(const Scene& scene) {
     return image;
 }
 
+FrameStats renderStats(const Scene& scene) {
+    render(scene);  // makes the shared context current
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.render(scene);
+    return renderer.stats();
+}
+
 double extinction(double alpha) { return -std::log1p(-alpha); }
 
 Volume gelBox(const glm::dvec3& rgb, double alpha) {

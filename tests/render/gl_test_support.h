@@ -6,6 +6,7 @@
 // and N slices cut it into slabs of 64 / N mm whose planes are exact in float.
 #include <glm/glm.hpp>
 
+#include "render/frame_stats.h"
 #include "scene/image.h"
 #include "scene/scene.h"
 
@@ -16,6 +17,8 @@ constexpr double kBoxSize = 64.0;
 
 // Renders through one OSMesa context shared by the whole test program.
 Image render(const Scene& scene);
+// The statistics of rendering it once.
+FrameStats renderStats(const Scene& scene);
 
 // A constant medium over the box: emission `rgb`, opacity `alpha` per 1 mm.
 Volume gelBox(const glm::dvec3& rgb, double alpha);

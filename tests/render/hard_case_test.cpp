@@ -150,3 +150,39 @@ TEST(HardCases, BspOrderIsExactWhereStorageOrderIsNot) {
         }
     }
 }
+
+// adaptive: the same image as bsp where the bound asks for sorting, and the
+// storage-order image (bit for bit, nothing sorted) where colours match.
+TEST(HardCases, AdaptiveSortsOnlyWhereTheBoundSaysSo) {
+    for (const char* name : {"depth_cycle", "interpenetrating_meshes"}) {
+        Scene scene = loadCase(name);
+        scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
+        Image bsp = render(scene);
+        scene.render.intraSlabOrder = IntraSlabOrder::Adaptive;
+        Image adaptive = render(scene);
+        ErrorMetrics difference = compareImages(bsp, adaptive);
+        // Unsorted slabs draw the unsplit triangles: equal but for T-junction pixels.
+        EXPECT_LE(difference.shareOver1, 0.0005) << name;
+    }
+    Scene same = loadCase("interpenetrating_meshes");
+    for (Mesh& mesh : same.meshes) mesh.color = glm::vec4(0.3f, 0.6f, 0.9f, 0.4f);
+    same.render.intraSlabOrder = IntraSlabOrder::None;
+    Image none = render(same);
+    same.render.intraSlabOrder = IntraSlabOrder::Adaptive;
+    Image adaptive = render(same);
+    EXPECT_EQ(compareImages(none, adaptive).maxAbs, 0.0);
+}
+
+TEST(HardCases, AdaptiveReportsWhatItSorted) {
+    Scene same = loadCase("interpenetrating_meshes");
+    for (Mesh& mesh : same.meshes) mesh.color = glm::vec4(0.3f, 0.6f, 0.9f, 0.4f);
+    same.render.intraSlabOrder = IntraSlabOrder::Adaptive;
+    FrameStats stats = renderStats(same);
+    EXPECT_EQ(stats.slabsSorted, 0);
+    EXPECT_EQ(stats.largestUnsortedBound, 0.0);
+    Scene different = loadCase("interpenetrating_meshes");
+    different.render.intraSlabOrder = IntraSlabOrder::Adaptive;
+    stats = renderStats(different);
+    EXPECT_GT(stats.slabsSorted, 0);
+    EXPECT_LE(stats.largestUnsortedBound, different.render.adaptiveTolerance);
+}
