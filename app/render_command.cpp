@@ -26,6 +26,7 @@ const char* const kRenderUsage =
     "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16\n"
     "  --order none|bsp|adaptive  intra-slab order (overrides render.intra_slab_order)\n"
     "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
+    "  --slab-assignment buckets|naive|active-list|cpu-clip  how triangles reach slabs (the paper's alternatives)\n"
     "  --stats FILE.json      frame time split, slice and triangle counts\n"
     "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"
     "  --backend NAME         auto, osmesa, egl or glfw (default auto: osmesa, then egl)\n"
@@ -57,6 +58,9 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
             throw UsageError("--attenuation-correction: expected on or off");
         settings.attenuationCorrection = *correction == "on";
     }
+    if (auto assignment = line.value("--slab-assignment"))
+        if (!parseSlabAssignment(*assignment, settings.slabAssignment))
+            throw UsageError("--slab-assignment: unknown '" + *assignment + "' (valid: buckets, naive, active-list, cpu-clip)");
     if (auto order = line.value("--order"))
         if (!parseIntraSlabOrder(*order, settings.intraSlabOrder))
             throw UsageError("--order: unknown order '" + *order + "' (valid: none, bsp, adaptive)");
@@ -132,7 +136,7 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     ReferenceOptions reference;
     try {
         line = CommandLine::parse(arguments,
-                                  {"--output", "--width", "--height", "--slices", "--msaa", "--order", "--attenuation-correction",
+                                  {"--output", "--width", "--height", "--slices", "--msaa", "--order", "--attenuation-correction", "--slab-assignment",
                                    "--stats", "--bench", "--backend", "--reference", "--error-vs",
                                    "--step-fraction", "--threads"},
                                   {"--verbose", "--json"});

@@ -250,8 +250,13 @@ struct SceneReader {
 
     RenderSettings render(const JsonFields& node) const {
         node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction",
-                           "adaptive_tolerance"});
+                           "adaptive_tolerance", "slab_assignment"});
         RenderSettings settings;
+        if (node.has("slab_assignment")) {
+            JsonFields field = node.child("slab_assignment");
+            if (!parseSlabAssignment(field.string(), settings.slabAssignment))
+                field.fail("unknown assignment '" + field.string() + "' (expected buckets, naive, active-list or cpu-clip)");
+        }
         if (node.has("adaptive_tolerance")) {
             settings.adaptiveTolerance = node.child("adaptive_tolerance").number();
             if (settings.adaptiveTolerance < 0) node.child("adaptive_tolerance").fail("expected a number of at least 0");

@@ -33,6 +33,9 @@ public:
     void setExtraTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                            const std::vector<uint32_t>& meshIndex);
     uint32_t baseTriangleCount() const { return baseTriangles_; }
+    // A triangle's mesh, and the normal at one of its corners.
+    uint32_t meshOf(uint32_t triangle) const { return static_cast<uint32_t>(baseVertices_[6 * triangle].w); }
+    glm::vec3 normal(uint32_t triangle, int corner) const { return glm::vec3(baseVertices_[6 * triangle + 2 * corner + 1]); }
     // Per frame: the meshes' placement and colour, and the bucket entries.
     void uploadRecords(const std::vector<MeshRecord>& records);
     void uploadEntries(const std::vector<uint32_t>& entries);

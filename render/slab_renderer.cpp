@@ -292,6 +292,12 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     const int count = layout_.bucketCount();
     drawOffsets_.assign(count + 1, 0);
     uploadEntries_.clear();
+    if (order == IntraSlabOrder::None && scene.render.slabAssignment != SlabAssignment::Buckets) {
+        assignWithoutBuckets(scene.render.slabAssignment, tolerance);
+        stats_.trianglesDrawn = uploadEntries_.size();
+        stats_.slices = layout_.sliceCount;
+        return;
+    }
     if (order == IntraSlabOrder::Adaptive) measureOrderBounds(scene);
     uint32_t base = meshes_.baseTriangleCount();
     for (int b = 0; b < count; ++b) {
@@ -309,6 +315,110 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     }
     stats_.trianglesDrawn = uploadEntries_.size();
     stats_.slices = layout_.sliceCount;
+}
+
+// The paper's rejected alternatives to bucketing, same images, other costs.
+// naive: every translucent triangle in every slab (the clip planes cut them).
+// active-list: slabs swept back to front; a triangle joins the active list at
+// the first slab its depth range reaches and leaves after the last; the list
+// is kept in storage order, so each slab draws what bucketing would.
+void SlabRenderer::assignWithoutBuckets(SlabAssignment assignment, double tolerance) {
+    const int count = layout_.bucketCount();
+    const size_t triangles = translucentToGlobal_.size();
+    if (assignment == SlabAssignment::CpuClip) {
+        clipOnCpu();
+        return;
+    }
+    if (assignment == SlabAssignment::Naive) {
+        for (int b = 0; b < count; ++b) {
+            uploadEntries_.insert(uploadEntries_.end(), translucentToGlobal_.begin(), translucentToGlobal_.end());
+            drawOffsets_[b + 1] = static_cast<uint32_t>(uploadEntries_.size());
+        }
+        return;
+    }
+    // Order the triangles by the first (farthest) bucket they meet.
+    firstBuckets_.resize(triangles);
+    lastBuckets_.resize(triangles);
+    sweep_.resize(triangles);
+    for (size_t t = 0; t < triangles; ++t) {
+        const float* d = &vertexDepths_[3 * t];
+        firstBuckets_[t] = layout_.bucketOf(std::max({d[0], d[1], d[2]}) + tolerance);
+        lastBuckets_[t] = layout_.bucketOf(std::min({d[0], d[1], d[2]}) - tolerance);
+        sweep_[t] = static_cast<uint32_t>(t);
+    }
+    std::sort(sweep_.begin(), sweep_.end(), [&](uint32_t a, uint32_t b) { return firstBuckets_[a] < firstBuckets_[b]; });
+    active_.clear();
+    size_t next = 0;
+    for (int b = 0; b < count; ++b) {
+        size_t before = active_.size();
+        while (next < triangles && firstBuckets_[sweep_[next]] <= b) active_.push_back(sweep_[next++]);
+        if (active_.size() != before) std::sort(active_.begin(), active_.end());
+        active_.erase(std::remove_if(active_.begin(), active_.end(), [&](uint32_t t) { return lastBuckets_[t] < b; }),
+                      active_.end());
+        for (uint32_t t : active_) uploadEntries_.push_back(translucentToGlobal_[t]);
+        drawOffsets_[b + 1] = static_cast<uint32_t>(uploadEntries_.size());
+    }
+}
+
+// Fig. 9: every triangle cut to every slab it meets, on the CPU, in its mesh's
+// frame (depth is affine there); the pieces (up to pentagons, fanned) go to the
+// GPU each frame after the meshes' own triangles, in storage order per slab.
+void SlabRenderer::clipOnCpu() {
+    const std::vector<glm::vec3>& positions = meshes_.positions();
+    std::vector<glm::vec3>& piecePositions = clipPositions_;
+    std::vector<glm::vec3>& pieceNormals = clipNormals_;
+    std::vector<uint32_t>& pieceMesh = clipMesh_;
+    piecePositions.clear();
+    pieceNormals.clear();
+    pieceMesh.clear();
+    const uint32_t base = meshes_.baseTriangleCount();
+    const int count = layout_.bucketCount();
+    for (int b = 0; b < count; ++b) {
+        double low, high;
+        layout_.bucketRange(b, low, high);
+        const uint32_t* entries = buckets_.entries().data() + buckets_.bucketBegin(b);
+        for (uint32_t i = 0; i < buckets_.bucketSize(b); ++i) {
+            uint32_t local = entries[i], global = translucentToGlobal_[local];
+            const float* depth = &vertexDepths_[3 * local];
+            // Sutherland-Hodgman against depth >= low, then depth <= high.
+            glm::vec3 polygon[9], next[9], normals[9], nextNormals[9];
+            float depths[9], nextDepths[9];
+            int n = 3;
+            for (int c = 0; c < 3; ++c) {
+                polygon[c] = positions[3 * global + c];
+                normals[c] = meshes_.normal(global, c);
+                depths[c] = depth[c];
+            }
+            for (int side = 0; side < 2 && n > 0; ++side) {
+                int m = 0;
+                for (int k = 0; k < n; ++k) {
+                    int j = (k + 1) % n;
+                    float dk = side == 0 ? depths[k] - float(low) : float(high) - depths[k];
+                    float dj = side == 0 ? depths[j] - float(low) : float(high) - depths[j];
+                    if (dk >= 0) next[m] = polygon[k], nextNormals[m] = normals[k], nextDepths[m++] = depths[k];
+                    if ((dk >= 0) != (dj >= 0)) {
+                        float t = dk / (dk - dj);
+                        next[m] = polygon[k] + (polygon[j] - polygon[k]) * t;
+                        nextNormals[m] = normals[k] + (normals[j] - normals[k]) * t;
+                        nextDepths[m++] = depths[k] + (depths[j] - depths[k]) * t;
+                    }
+                }
+                n = m;
+                std::copy(next, next + m, polygon);
+                std::copy(nextNormals, nextNormals + m, normals);
+                std::copy(nextDepths, nextDepths + m, depths);
+            }
+            for (int k = 1; k + 1 < n; ++k) {
+                uploadEntries_.push_back(base + static_cast<uint32_t>(piecePositions.size() / 3));
+                piecePositions.insert(piecePositions.end(), {polygon[0], polygon[k], polygon[k + 1]});
+                pieceNormals.insert(pieceNormals.end(), {normals[0], normals[k], normals[k + 1]});
+                pieceMesh.push_back(meshes_.meshOf(global));
+            }
+        }
+        drawOffsets_[b + 1] = static_cast<uint32_t>(uploadEntries_.size());
+    }
+    meshes_.setExtraTriangles(piecePositions, pieceNormals, pieceMesh);
+    bspBuilt_ = false;  // the tree's pieces were replaced
 }
 
 // The paper's bound on the storage-order error of each slab: the sum over

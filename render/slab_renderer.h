@@ -57,6 +57,8 @@ private:
     void bucketTranslucentTriangles(const Scene& scene);
     void updateBspTree(const Scene& scene);
     void measureOrderBounds(const Scene& scene);
+    void assignWithoutBuckets(SlabAssignment assignment, double tolerance);
+    void clipOnCpu();
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
@@ -85,7 +87,10 @@ private:
     std::vector<uint32_t> drawOffsets_;  // into uploadEntries_, per bucket
     std::vector<double> slabBounds_;
     std::vector<glm::vec4> screenBoxes_;  // NDC x min, y min, x max, y max
-    std::vector<uint32_t> triangleMesh_, sweep_;
+    std::vector<uint32_t> triangleMesh_, sweep_, active_;
+    std::vector<int> firstBuckets_, lastBuckets_;
+    std::vector<glm::vec3> clipPositions_, clipNormals_;
+    std::vector<uint32_t> clipMesh_;
     std::vector<MeshRecord> records_;
     std::vector<float> vertexDepths_;
     std::vector<uint32_t> translucentToGlobal_;

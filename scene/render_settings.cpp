@@ -11,6 +11,26 @@ const char* intraSlabOrderName(IntraSlabOrder order) {
     return "none";
 }
 
+const char* slabAssignmentName(SlabAssignment assignment) {
+    switch (assignment) {
+        case SlabAssignment::Buckets: return "buckets";
+        case SlabAssignment::Naive: return "naive";
+        case SlabAssignment::ActiveList: return "active-list";
+        case SlabAssignment::CpuClip: return "cpu-clip";
+    }
+    return "buckets";
+}
+
+bool parseSlabAssignment(const std::string& name, SlabAssignment& assignment) {
+    for (SlabAssignment a : {SlabAssignment::Buckets, SlabAssignment::Naive, SlabAssignment::ActiveList,
+                             SlabAssignment::CpuClip})
+        if (name == slabAssignmentName(a)) {
+            assignment = a;
+            return true;
+        }
+    return false;
+}
+
 bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order) {
     if (name == "none") {
         order = IntraSlabOrder::None;

@@ -10,6 +10,16 @@ namespace dovetail {
 // could err by more than adaptiveTolerance.
 enum class IntraSlabOrder { None, Bsp, Adaptive };
 
+// How translucent triangles are assigned to slabs. buckets: the counting sort
+// (the method); naive: every triangle in every slab, cut by the clip planes;
+// active-list: a sweep over the slabs keeping the triangles whose depth range
+// has begun and not ended; cpu-clip: each triangle cut to each slab on the CPU
+// (the paper's Fig. 9), the pieces uploaded every frame (the paper's
+// alternatives, for the benchmark).
+enum class SlabAssignment { Buckets, Naive, ActiveList, CpuClip };
+const char* slabAssignmentName(SlabAssignment assignment);
+bool parseSlabAssignment(const std::string& name, SlabAssignment& assignment);
+
 const char* intraSlabOrderName(IntraSlabOrder order);
 // Returns false for an unknown name.
 bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order);
@@ -24,6 +34,7 @@ struct RenderSettings {
     // wrong side of it (removes the paper's Fig. 13 step).
     bool attenuationCorrection = true;
     double adaptiveTolerance = 1.0 / 255.0;
+    SlabAssignment slabAssignment = SlabAssignment::Buckets;
 };
 
 }  // namespace dovetail

@@ -186,3 +186,21 @@ TEST(HardCases, AdaptiveReportsWhatItSorted) {
     EXPECT_GT(stats.slabsSorted, 0);
     EXPECT_LE(stats.largestUnsortedBound, different.render.adaptiveTolerance);
 }
+
+// The paper's rejected alternatives give the bucketing's image: every
+// triangle in every slab (naive) and the active triangle list exactly (1/255,
+// the bound; measured: identical); CPU clipping too, but for the few
+// pixels on cuts where neighbouring triangles' pieces meet with rounding-level
+// cracks (at most 0.05% of the pixels over 1/255).
+TEST(HardCases, AlternativesToBucketingGiveTheSameImage) {
+    for (const char* name : {"interpenetrating_meshes", "triangle_spanning_every_slab", "depth_cycle"}) {
+        Scene scene = loadCase(name);
+        Image buckets = render(scene);
+        for (SlabAssignment assignment : {SlabAssignment::Naive, SlabAssignment::ActiveList, SlabAssignment::CpuClip}) {
+            scene.render.slabAssignment = assignment;
+            ErrorMetrics difference = compareImages(buckets, render(scene));
+            if (assignment == SlabAssignment::CpuClip) EXPECT_LE(difference.shareOver1, 0.0005) << name;
+            else EXPECT_LE(difference.maxAbs, 1.0 / 255) << name << " " << slabAssignmentName(assignment);
+        }
+    }
+}
