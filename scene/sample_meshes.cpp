@@ -104,7 +104,7 @@ Mesh glassContainer(double radius, double height, double wall, int segments) {
 Mesh containerLiquid(double radius, double level, int segments) {
     Mesh mesh;
     mesh.name = "liquid";
-    double bottom = 2.0;
+    double bottom = 2.5;  // clear of the glass bottom (2 mm thick)
     for (int i = 0; i < segments; ++i) {
         addQuad(mesh, onRing(radius, bottom, i, segments), onRing(radius, level, i, segments), onRing(radius, level, i + 1, segments), onRing(radius, bottom, i + 1, segments));
         addTriangle(mesh, glm::dvec3(0, 0, level), onRing(radius, level, i, segments), onRing(radius, level, i + 1, segments));

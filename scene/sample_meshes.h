@@ -14,7 +14,8 @@ Mesh cranialPlate(double radius = 70.0, double halfAngleDegrees = 28.0, double t
 Mesh scalpel(double bladeLength = 40.0, double handleLength = 110.0);
 // A glass container: an open cylinder with a wall and a bottom, `wall` thick.
 Mesh glassContainer(double radius = 30.0, double height = 70.0, double wall = 2.0, int segments = 64);
-// The liquid inside the container: a closed cylinder, `level` high.
-Mesh containerLiquid(double radius = 28.0, double level = 45.0, int segments = 64);
+// The liquid inside the container: a closed cylinder, `level` high, clear of
+// the glass by 0.5 mm (coincident surfaces would have no order).
+Mesh containerLiquid(double radius = 27.5, double level = 45.0, int segments = 64);
 
 }  // namespace dovetail

@@ -20,6 +20,7 @@
 #include "io/scene_file.h"
 #include "render/error_metrics.h"
 #include "render/reference/reference_renderer.h"
+#include "scene/sample_meshes.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -203,4 +204,29 @@ TEST(HardCases, AlternativesToBucketingGiveTheSameImage) {
             else EXPECT_LE(difference.maxAbs, 1.0 / 255) << name << " " << slabAssignmentName(assignment);
         }
     }
+}
+
+// A liquid inside a glass container, both translucent, in the gel: the wall,
+// the liquid's surface and the far wall share slabs, so storage order errs
+// and bsp does not (the same allowances as above).
+TEST(HardCases, LiquidInAGlassContainer) {
+    Scene scene = loadCase("beside_behind_in_front");
+    // The liquid stands 0.5 mm clear of the glass: coincident surfaces have no order.
+    Mesh glass = glassContainer(20.0, 50.0, 2.0, 48), liquid = containerLiquid(17.5, 32.0, 48);
+    glass.color = glm::vec4(0.8f, 0.9f, 1.0f, 0.3f);
+    liquid.color = glm::vec4(0.9f, 0.3f, 0.1f, 0.5f);
+    glass.lit = liquid.lit = false;
+    // Upright in the box, seen from above and a little aside.
+    glm::dmat4 place(1.0);
+    place[3] = glm::dvec4(32.0, 32.0, 7.7, 1.0);  // glass bottom and liquid bottom in one slab
+    glass.transform = liquid.transform = place;
+    scene.meshes = {liquid, glass};  // storage order: the liquid before the glass under it
+    size_t excluded = 0, noneOver = 0, bspOver = 0;
+    scene.render.intraSlabOrder = IntraSlabOrder::None;
+    worstDefinedError(scene, excluded, &noneOver);
+    scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
+    double bsp = worstDefinedError(scene, excluded, &bspOver);
+    size_t pixels = size_t(scene.render.width) * scene.render.height;
+    EXPECT_GT(noneOver, 10u);
+    EXPECT_LE(bspOver, pixels / 5000) << "worst " << bsp * 255 << "/255";
 }
