@@ -24,7 +24,7 @@ const char* const kRenderUsage =
     "  --width W --height H   image size (overrides render.width/height)\n"
     "  --slices N             slice count (overrides render.slices)\n"
     "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16\n"
-    "  --order none|bsp|adaptive  intra-slab order (overrides render.intra_slab_order)\n"
+    "  --order none|bsp|adaptive|per-pixel  intra-slab order (overrides render.intra_slab_order)\n"
     "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
     "  --slab-assignment buckets|naive|active-list|cpu-clip  how triangles reach slabs (the paper's alternatives)\n"
     "  --stats FILE.json      frame time split, slice and triangle counts\n"
@@ -63,7 +63,7 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
             throw UsageError("--slab-assignment: unknown '" + *assignment + "' (valid: buckets, naive, active-list, cpu-clip)");
     if (auto order = line.value("--order"))
         if (!parseIntraSlabOrder(*order, settings.intraSlabOrder))
-            throw UsageError("--order: unknown order '" + *order + "' (valid: none, bsp, adaptive)");
+            throw UsageError("--order: unknown order '" + *order + "' (valid: none, bsp, adaptive, per-pixel)");
 }
 
 void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {

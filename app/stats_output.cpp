@@ -24,6 +24,7 @@ std::string statsJson(const FrameStats& stats) {
     j["bsp_build_ms"] = stats.bspBuildMs;
     j["bsp_traversal_ms"] = stats.bspTraversalMs;
     j["slabs_sorted"] = stats.slabsSorted;
+    j["fragment_overflow"] = stats.fragmentOverflow;
     j["largest_unsorted_bound"] = stats.largestUnsortedBound;
     j["gl_renderer"] = stats.renderer;
     return j.dump(2) + "\n";

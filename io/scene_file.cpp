@@ -250,13 +250,14 @@ struct SceneReader {
 
     RenderSettings render(const JsonFields& node) const {
         node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction",
-                           "adaptive_tolerance", "slab_assignment"});
+                           "adaptive_tolerance", "slab_assignment", "fragment_budget"});
         RenderSettings settings;
         if (node.has("slab_assignment")) {
             JsonFields field = node.child("slab_assignment");
             if (!parseSlabAssignment(field.string(), settings.slabAssignment))
                 field.fail("unknown assignment '" + field.string() + "' (expected buckets, naive, active-list or cpu-clip)");
         }
+        if (node.has("fragment_budget")) settings.fragmentBudget = node.child("fragment_budget").integer(1, 64);
         if (node.has("adaptive_tolerance")) {
             settings.adaptiveTolerance = node.child("adaptive_tolerance").number();
             if (settings.adaptiveTolerance < 0) node.child("adaptive_tolerance").fail("expected a number of at least 0");
@@ -274,7 +275,7 @@ struct SceneReader {
         if (node.has("intra_slab_order")) {
             JsonFields order = node.child("intra_slab_order");
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))
-                order.fail("unknown order '" + order.string() + "' (expected none, bsp or adaptive)");
+                order.fail("unknown order '" + order.string() + "' (expected none, bsp, adaptive or per-pixel)");
         }
         return settings;
     }

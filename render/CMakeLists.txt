@@ -1,5 +1,5 @@
 # OpenGL, the slab algorithm and the GL contexts. Takes a scene in memory.
-set(shader_sources polygon.vert polygon.frag slice.vert slice.frag)
+set(shader_sources polygon.vert polygon.frag slice.vert slice.frag fragment_resolve.vert fragment_resolve.frag)
 set(shader_headers)
 foreach(shader ${shader_sources})
   set(output ${CMAKE_CURRENT_BINARY_DIR}/shaders/${shader}.h)

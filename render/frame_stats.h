@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace dovetail {
@@ -25,6 +26,8 @@ struct FrameStats {
     size_t trianglesAfterSplit = 0;
     // The adaptive order: slabs sorted, and the largest bound left unsorted.
     int slabsSorted = 0;
+    // The per-pixel order: fragments dropped for want of list nodes or layers.
+    uint64_t fragmentOverflow = 0;
     double largestUnsortedBound = 0.0;
     std::string renderer;
 };

@@ -73,6 +73,10 @@
     X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                    \
     X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                          \
     X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
+    X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture)                          \
+    X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                                \
+    X(PFNGLCLEARTEXIMAGEPROC, ClearTexImage)                                \
+    X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData)                          \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)
 
 namespace dovetail::gl {

@@ -11,6 +11,8 @@
 #include "shaders/polygon.frag.h"
 #include "shaders/polygon.vert.h"
 #include "shaders/slice.frag.h"
+#include "shaders/fragment_resolve.frag.h"
+#include "shaders/fragment_resolve.vert.h"
 #include "shaders/slice.vert.h"
 #include "render/slice_shader.h"
 
@@ -45,6 +47,8 @@ SlabRenderer::SlabRenderer() {
 }
 
 SlabRenderer::~SlabRenderer() {
+    if (listHeads_) gl::DeleteTextures(1, &listHeads_);
+    if (listNodes_) gl::DeleteBuffers(1, &listNodes_);
     gl::DeleteVertexArrays(1, &emptyArray_);
     gl::DeleteVertexArrays(1, &sliceArray_);
     gl::DeleteBuffers(1, &sliceBuffer_);
@@ -73,16 +77,22 @@ void SlabRenderer::setScene(const Scene& scene) {
     std::string counts = "#define VOLUME_COUNT " + std::to_string(count) + "\n";
     sliceProgram_ = ShaderProgram(k_slice_vert, k_slice_frag, counts, sliceShaderPrelude(pointCounts));
     polygonProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "", polygonShaderPrelude(pointCounts));
+    listProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "",
+                                 polygonShaderPrelude(pointCounts) + "#define FRAGMENT_LISTS 1\n");
+    resolveProgram_ = ShaderProgram(k_fragment_resolve_vert, k_fragment_resolve_frag);
     const ShaderProgram& s = sliceProgram_;
     sliceUniforms_ = {s.location("projection"), s.location("sliceSpacing"), s.location("orthographic")};
     sliceMedium_.locate(s, count);
-    const ShaderProgram& p = polygonProgram_;
-    polygonUniforms_ = {p.location("projection"),        p.location("useEntries"),   p.location("clipToSlab"),
-                        p.location("slabRange"),         p.location("opaquePass"),   p.location("clipMargin"),
-                        p.location("viewportSize"),      p.location("inverseProjection"),
-                        p.location("correctAttenuation"), p.location("sliceSpacing"), p.location("orthographic"),
-                        p.location("sliceExtent")};
-    polygonMedium_.locate(p, count);
+    for (auto [program, uniforms, medium] : {std::tuple{&polygonProgram_, &polygonUniforms_, &polygonMedium_},
+                                             std::tuple{&listProgram_, &listUniforms_, &listMedium_}}) {
+        const ShaderProgram& p = *program;
+        *uniforms = {p.location("projection"),        p.location("useEntries"),   p.location("clipToSlab"),
+                     p.location("slabRange"),         p.location("opaquePass"),   p.location("clipMargin"),
+                     p.location("viewportSize"),      p.location("inverseProjection"),
+                     p.location("correctAttenuation"), p.location("sliceSpacing"), p.location("orthographic"),
+                     p.location("sliceExtent")};
+        medium->locate(p, count);
+    }
     updateTransferFunctions(scene);
     records_.resize(scene.meshes.size());
 }
@@ -117,7 +127,8 @@ void SlabRenderer::updateTransferFunctions(const Scene& scene) {
         std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * pointCapacity_);
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
     }
-    for (auto [program, medium] : {std::pair{&sliceProgram_, &sliceMedium_}, std::pair{&polygonProgram_, &polygonMedium_}}) {
+    for (auto [program, medium] : {std::pair{&sliceProgram_, &sliceMedium_}, std::pair{&polygonProgram_, &polygonMedium_},
+                                   std::pair{&listProgram_, &listMedium_}}) {
         program->use();
         for (size_t i = 0; i < scene.volumes.size(); ++i) {
             setUniform(medium->unitDistance[i], functions[i].unitDistance);
@@ -235,7 +246,8 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     stats_.slabsSorted = 0;
     stats_.largestUnsortedBound = 0.0;
     const IntraSlabOrder order = scene.render.intraSlabOrder;
-    const bool useNone = order != IntraSlabOrder::Bsp, useBsp = order != IntraSlabOrder::None;
+    const bool useNone = order != IntraSlabOrder::Bsp;
+    const bool useBsp = order == IntraSlabOrder::Bsp || order == IntraSlabOrder::Adaptive;
     if (useBsp) updateBspTree(scene);
     const std::vector<glm::vec3>& positions = meshes_.positions();
     std::vector<glm::dvec4>& depthRows = depthRows_;
@@ -543,19 +555,29 @@ void SlabRenderer::draw(const Scene& scene) {
         setUniform(sliceUniforms_.orthographic, view_.orthographic ? 1 : 0);
         for (size_t i = 0; i < scene.volumes.size(); ++i) setUniform(sliceMedium_.textureFromEye[i], textureFromEye[i]);
     }
-    polygonProgram_.use();
-    setUniform(polygonUniforms_.projection, projection);
-    setUniform(polygonUniforms_.inverseProjection, glm::mat4(glm::inverse(view_.projection)));
-    setUniform(polygonUniforms_.viewportSize, glm::vec2(settings.width, settings.height));
     bool correct = settings.attenuationCorrection && layout_.sliceCount > 0;
-    setUniform(polygonUniforms_.correctAttenuation, correct ? 1 : 0);
-    if (correct) {
-        setUniform(polygonUniforms_.sliceSpacing, static_cast<float>(layout_.spacing));
-        setUniform(polygonUniforms_.orthographic, view_.orthographic ? 1 : 0);
-        setUniform(polygonUniforms_.sliceExtent,
-                   glm::vec2(layout_.sliceDepth(0), layout_.sliceDepth(layout_.sliceCount - 1)));
-        for (size_t i = 0; i < scene.volumes.size(); ++i) setUniform(polygonMedium_.textureFromEye[i], textureFromEye[i]);
+    for (auto [program, u, medium] : {std::tuple{&listProgram_, &listUniforms_, &listMedium_},
+                                      std::tuple{&polygonProgram_, &polygonUniforms_, &polygonMedium_}}) {
+        program->use();
+        setUniform(u->projection, projection);
+        setUniform(u->inverseProjection, glm::mat4(glm::inverse(view_.projection)));
+        setUniform(u->viewportSize, glm::vec2(settings.width, settings.height));
+        setUniform(u->correctAttenuation, correct ? 1 : 0);
+        setUniform(u->useEntries, 1);
+        setUniform(u->clipToSlab, layout_.sliceCount > 0 ? 1 : 0);
+        setUniform(u->opaquePass, 0);
+        // Covers float rounding of depth between clipping and the fragment test.
+        setUniform(u->clipMargin, static_cast<float>(0.01 * layout_.spacing));
+        if (correct) {
+            setUniform(u->sliceSpacing, static_cast<float>(layout_.spacing));
+            setUniform(u->orthographic, view_.orthographic ? 1 : 0);
+            setUniform(u->sliceExtent, glm::vec2(layout_.sliceDepth(0), layout_.sliceDepth(layout_.sliceCount - 1)));
+            for (size_t i = 0; i < scene.volumes.size(); ++i) setUniform(medium->textureFromEye[i], textureFromEye[i]);
+        }
     }
+    // polygonProgram_ is in use now.
+    perPixel_ = settings.intraSlabOrder == IntraSlabOrder::PerPixel;
+    if (perPixel_) prepareFragmentLists(settings);
 
     // (a) opaque meshes write depth; everything after only tests against it.
     meshes_.bind();
@@ -576,32 +598,84 @@ void SlabRenderer::draw(const Scene& scene) {
     setUniform(polygonUniforms_.useEntries, 1);
     setUniform(polygonUniforms_.clipToSlab, layout_.sliceCount > 0 ? 1 : 0);
     setUniform(polygonUniforms_.opaquePass, 0);
-    // Covers float rounding of depth between clipping and the fragment test.
-    setUniform(polygonUniforms_.clipMargin, static_cast<float>(0.01 * layout_.spacing));
     currentProgram_ = 0;
     for (int b = 0; b < layout_.bucketCount(); ++b) {
         drawBucket(b);
         if (b < layout_.sliceCount) drawSlice(b);
     }
     gl::BindVertexArray(0);
+    if (perPixel_) {
+        uint32_t header[2] = {0, 0};
+        gl::MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
+        gl::GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(header), header);
+        stats_.fragmentOverflow = header[1];
+    }
     target_.resolve();
 }
 
 void SlabRenderer::drawBucket(int bucket) {
     uint32_t size = drawOffsets_[bucket + 1] - drawOffsets_[bucket];
     if (size == 0) return;
-    if (currentProgram_ != polygonProgram_.id()) {
-        polygonProgram_.use();
+    const ShaderProgram& program = perPixel_ ? listProgram_ : polygonProgram_;
+    const PolygonUniforms& polygonUniforms = perPixel_ ? listUniforms_ : polygonUniforms_;
+    if (currentProgram_ != program.id()) {
+        program.use();
         gl::BindVertexArray(emptyArray_);
-        currentProgram_ = polygonProgram_.id();
+        currentProgram_ = program.id();
     }
     double low, high;
     layout_.bucketRange(bucket, low, high);
     // Hardware clipping cuts the geometry a little outside the slab; the exact
     // half-open test in the fragment shader then decides each fragment.
-    setUniform(polygonUniforms_.slabRange, glm::vec2(finiteOrFar(low), finiteOrFar(high)));
+    setUniform(polygonUniforms.slabRange, glm::vec2(finiteOrFar(low), finiteOrFar(high)));
+    if (perPixel_) {
+        // Store this slab's fragments, then sort and composite them per pixel.
+        const uint32_t zero = 0;
+        gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
+        gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zero), &zero);
+        gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    }
     gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * drawOffsets_[bucket]),
                    static_cast<GLsizei>(3 * size));
+    if (perPixel_) {
+        gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        gl::MemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+        resolveProgram_.use();
+        gl::Disable(GL_DEPTH_TEST);
+        gl::DrawArrays(GL_TRIANGLES, 0, 3);
+        gl::Enable(GL_DEPTH_TEST);
+        gl::MemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+        currentProgram_ = resolveProgram_.id();
+    }
+}
+
+// The per-pixel lists' storage: one head per pixel, `fragmentBudget` nodes
+// per pixel for one slab (32 bytes each). Reallocated only when the size or
+// the budget changes; the heads start empty each frame.
+void SlabRenderer::prepareFragmentLists(const RenderSettings& settings) {
+    if (settings.msaa > 1) throw std::runtime_error("the per-pixel order needs msaa 1 (its lists are per pixel)");
+    size_t capacity = static_cast<size_t>(settings.width) * settings.height * settings.fragmentBudget;
+    if (!listHeads_) {
+        gl::GenTextures(1, &listHeads_);
+        gl::GenBuffers(1, &listNodes_);
+    }
+    if (listWidth_ != settings.width || listHeight_ != settings.height || listCapacity_ != capacity) {
+        gl::BindTexture(GL_TEXTURE_2D, listHeads_);
+        gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R32UI, settings.width, settings.height, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+        gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
+        gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(16 + 32 * capacity), nullptr, GL_DYNAMIC_DRAW);
+        listWidth_ = settings.width;
+        listHeight_ = settings.height;
+        listCapacity_ = capacity;
+    }
+    const uint32_t empty = 0xFFFFFFFFu;
+    gl::ClearTexImage(listHeads_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+    const uint32_t header[4] = {0, 0, static_cast<uint32_t>(capacity), 0};
+    gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
+    gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(header), header);
+    gl::BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, listNodes_);
+    gl::BindImageTexture(0, listHeads_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
 }
 
 void SlabRenderer::drawSlice(int slice) {

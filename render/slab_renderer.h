@@ -59,12 +59,19 @@ private:
     void measureOrderBounds(const Scene& scene);
     void assignWithoutBuckets(SlabAssignment assignment, double tolerance);
     void clipOnCpu();
+    void prepareFragmentLists(const RenderSettings& settings);
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
 
     ShaderProgram polygonProgram_;
     ShaderProgram sliceProgram_;
+    ShaderProgram listProgram_;     // polygon.frag storing per-pixel lists
+    ShaderProgram resolveProgram_;  // sorts and composites them
+    bool perPixel_ = false;
+    GLuint listHeads_ = 0, listNodes_ = 0;
+    int listWidth_ = 0, listHeight_ = 0;
+    size_t listCapacity_ = 0;
     VolumeTextures volumes_;
     MeshBuffers meshes_;
     RenderTarget target_;
@@ -102,11 +109,11 @@ private:
     struct PolygonUniforms {
         GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;
         GLint correctAttenuation, sliceSpacing, orthographic, sliceExtent;
-    } polygonUniforms_{};
+    } polygonUniforms_{}, listUniforms_{};
     struct SliceUniforms {
         GLint projection = -1, sliceSpacing = -1, orthographic = -1;
     } sliceUniforms_{};
-    MediumUniforms sliceMedium_, polygonMedium_;
+    MediumUniforms sliceMedium_, polygonMedium_, listMedium_;
     std::vector<glm::mat4> textureFromEye_;
 };
 

@@ -7,6 +7,7 @@ const char* intraSlabOrderName(IntraSlabOrder order) {
         case IntraSlabOrder::None: return "none";
         case IntraSlabOrder::Bsp: return "bsp";
         case IntraSlabOrder::Adaptive: return "adaptive";
+        case IntraSlabOrder::PerPixel: return "per-pixel";
     }
     return "none";
 }
@@ -38,6 +39,10 @@ bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order) {
     }
     if (name == "bsp") {
         order = IntraSlabOrder::Bsp;
+        return true;
+    }
+    if (name == "per-pixel") {
+        order = IntraSlabOrder::PerPixel;
         return true;
     }
     if (name == "adaptive") {

@@ -8,7 +8,9 @@ namespace dovetail {
 // from a BSP tree, triangles split where they straddle (bsp_tree.h).
 // adaptive: bsp only in the slabs where the paper's bound says storage order
 // could err by more than adaptiveTolerance.
-enum class IntraSlabOrder { None, Bsp, Adaptive };
+// per-pixel: each slab's fragments stored in per-pixel lists on the GPU and
+// sorted by depth (within fragmentBudget nodes per pixel; MSAA off).
+enum class IntraSlabOrder { None, Bsp, Adaptive, PerPixel };
 
 // How translucent triangles are assigned to slabs. buckets: the counting sort
 // (the method); naive: every triangle in every slab, cut by the clip planes;
@@ -35,6 +37,7 @@ struct RenderSettings {
     bool attenuationCorrection = true;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
+    int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab
 };
 
 }  // namespace dovetail

@@ -25,6 +25,28 @@ uniform vec2 sliceExtent;  // depths of the first (farthest) and the last slice
 
 out vec4 fragmentColor;
 
+#ifdef FRAGMENT_LISTS
+// The per-pixel order: fragments are stored in per-pixel linked lists (heads
+// in an image, nodes in a storage buffer of a fixed budget) instead of being
+// blended; fragment_resolve.frag sorts and composites each slab's lists.
+// Early tests: a fragment behind the opaque depth is never stored.
+layout(early_fragment_tests) in;
+struct ListNode {
+    vec4 color;
+    float depth;
+    uint next;
+    uint unused0, unused1;
+};
+layout(std430, binding = 3) buffer FragmentNodes {
+    uint nodeCount;
+    uint overflow;
+    uint capacity;
+    uint unused;
+    ListNode nodes[];
+};
+layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
+#endif
+
 // The depth of the triangle's plane along this sample's ray. The interpolated
 // depth would depend on the clipped polygon's vertices, which differ from slab
 // to slab by rounding: a sample next to a slab boundary could then fall into
@@ -100,6 +122,9 @@ void main() {
     }
     float alpha = opaquePass ? 1.0 : meshColor.a;
     fragmentColor = vec4(color * alpha, alpha);
+#ifdef FRAGMENT_LISTS
+    float listDepth = clipToSlab ? depth : sampleDepth();
+#endif
     if (correctAttenuation) {
         if (opaquePass) {
             depth = -eyePosition.z;
@@ -108,4 +133,16 @@ void main() {
             fragmentColor = correctForSlab(fragmentColor, depth, slabRange);
         }
     }
+#ifdef FRAGMENT_LISTS
+    if (!opaquePass) {
+        uint index = atomicAdd(nodeCount, 1u);
+        if (index >= capacity) {
+            atomicAdd(overflow, 1u);  // beyond the budget: dropped and counted
+            return;
+        }
+        nodes[index].color = fragmentColor;
+        nodes[index].depth = listDepth;
+        nodes[index].next = imageAtomicExchange(listHeads, ivec2(gl_FragCoord.xy), index);
+    }
+#endif
 }

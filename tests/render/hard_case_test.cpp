@@ -230,3 +230,30 @@ TEST(HardCases, LiquidInAGlassContainer) {
     EXPECT_GT(noneOver, 10u);
     EXPECT_LE(bspOver, pixels / 5000) << "worst " << bsp * 255 << "/255";
 }
+
+// per-pixel: the fragments of each slab sorted per pixel on the GPU: within
+// 1/255 of the slab reference where storage order is not (no splitting, so no
+// T-junction: only coverage-ambiguous pixels may differ), and a budget too
+// small for the layers is reported, not silent.
+TEST(HardCases, PerPixelOrderIsExactAndCountsOverflow) {
+    for (const char* name : {"depth_cycle", "interpenetrating_meshes", "offset_1e5_mm"}) {
+        Scene scene = loadCase(name);
+        scene.render.intraSlabOrder = IntraSlabOrder::PerPixel;
+        size_t excluded = 0, over = 0;
+        double worst = worstDefinedError(scene, excluded, &over);
+        EXPECT_LE(worst, 1.0 / 255) << name;
+        EXPECT_EQ(renderStats(scene).fragmentOverflow, 0u) << name;
+    }
+    // Three screen-filling quads in one slab: three fragments a pixel against
+    // a budget of one node a pixel.
+    Scene tight = headOnScene(32, 64, true);
+    tight.volumes.push_back(gelBox({0.5, 0.5, 0.5}, 0.01));
+    for (double z : {32.1, 32.2, 32.3}) tight.meshes.push_back(flatSquare(z, 500.0, {1.0f, 0.5f, 0.2f, 0.3f}));
+    tight.render.intraSlabOrder = IntraSlabOrder::PerPixel;
+    tight.render.fragmentBudget = 1;
+    EXPECT_GT(renderStats(tight).fragmentOverflow, 0u);
+    tight.render.fragmentBudget = 4;
+    EXPECT_EQ(renderStats(tight).fragmentOverflow, 0u);
+    tight.render.msaa = 4;
+    EXPECT_THROW(renderStats(tight), std::runtime_error);
+}

@@ -1,0 +1,53 @@
+#version 450 core
+// Sorts one slab's fragments of this pixel by depth and composites them, far
+// to near; the result is blended over the frame, and the list is emptied.
+// A pixel with more than MAX_LAYERS fragments in one slab keeps the first
+// MAX_LAYERS of its list (the last drawn) and counts itself in `overflow`
+// (reported with the frame's statistics).
+#define MAX_LAYERS 32
+struct ListNode {
+    vec4 color;
+    float depth;
+    uint next;
+    uint unused0, unused1;
+};
+layout(std430, binding = 3) buffer FragmentNodes {
+    uint nodeCount;
+    uint overflow;
+    uint capacity;
+    uint unused;
+    ListNode nodes[];
+};
+layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
+out vec4 fragmentColor;
+
+void main() {
+    uint index = imageAtomicExchange(listHeads, ivec2(gl_FragCoord.xy), 0xFFFFFFFFu);
+    if (index == 0xFFFFFFFFu) discard;
+    vec4 colors[MAX_LAYERS];
+    float depths[MAX_LAYERS];
+    int n = 0;
+    while (index != 0xFFFFFFFFu && n < MAX_LAYERS) {
+        colors[n] = nodes[index].color;
+        depths[n] = nodes[index].depth;
+        index = nodes[index].next;
+        ++n;
+    }
+    if (index != 0xFFFFFFFFu) atomicAdd(overflow, 1u);
+    // Insertion sort, farthest first.
+    for (int i = 1; i < n; ++i) {
+        vec4 c = colors[i];
+        float d = depths[i];
+        int j = i - 1;
+        while (j >= 0 && depths[j] < d) {
+            colors[j + 1] = colors[j];
+            depths[j + 1] = depths[j];
+            --j;
+        }
+        colors[j + 1] = c;
+        depths[j + 1] = d;
+    }
+    vec4 result = vec4(0.0);
+    for (int i = 0; i < n; ++i) result = colors[i] + (1.0 - colors[i].a) * result;
+    fragmentColor = result;
+}
