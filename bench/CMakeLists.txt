@@ -7,3 +7,7 @@ target_include_directories(bucketing_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(volume_load_benchmark volume_load_benchmark.cpp)
 target_link_libraries(volume_load_benchmark PRIVATE dovetail_io gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(volume_load_benchmark PRIVATE ${PROJECT_SOURCE_DIR} ${GDCM_INCLUDE_DIRS})
+
+add_executable(order_benchmark order_benchmark.cpp)
+target_link_libraries(order_benchmark PRIVATE dovetail_render benchmark::benchmark)
+target_include_directories(order_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

@@ -44,6 +44,8 @@ rm -f "$stats"
 echo
 build/bench/bucketing_benchmark --benchmark_repetitions="$RUNS" --benchmark_report_aggregates_only=true \
   2>/dev/null | grep -E "_median"
+build/bench/order_benchmark --benchmark_repetitions="$RUNS" --benchmark_report_aggregates_only=true \
+  2>/dev/null | grep -E "_median"
 echo
 # Volume loading: the 108-slice head CT, the MRI, and a generated 512-slice
 # 512x512 DICOM series (names out of order, so it is sorted by position).
