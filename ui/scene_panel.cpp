@@ -24,6 +24,15 @@ bool ScenePanel::draw(Scene& scene, double frameMs) {
         scene.render.msaa = 1 << sampleIndex;
         changed = true;
     }
+    const char* orderNames[] = {"none", "bsp", "adaptive", "per-pixel"};
+    int order = static_cast<int>(scene.render.intraSlabOrder);
+    if (ImGui::Combo("order", &order, orderNames, 4)) {
+        scene.render.intraSlabOrder = static_cast<IntraSlabOrder>(order);
+        changed = true;
+    }
+    // The per-pixel lists are per pixel: they need multisampling off.
+    if (scene.render.intraSlabOrder == IntraSlabOrder::PerPixel) scene.render.msaa = 1;
+    changed |= ImGui::Checkbox("slab attenuation correction", &scene.render.attenuationCorrection);
     if (!scene.meshes.empty()) {
         ImGui::Separator();
         if (ImGui::BeginCombo("mesh", scene.meshes[selected_].name.c_str())) {
