@@ -96,7 +96,6 @@ int32_t BspTree::buildNode(std::vector<uint32_t>& items, int depth) {
         else {
             // Cut the triangle along the plane into pieces on either side.
             BspTriangle source = triangles_[item];
-            glm::dvec3 p[4], b[4];
             std::vector<std::pair<glm::dvec3, glm::dvec3>> sides[2];  // front, back polygons
             for (int c = 0; c < 3; ++c) {
                 int n = (c + 1) % 3;
@@ -113,8 +112,6 @@ int32_t BspTree::buildNode(std::vector<uint32_t>& items, int depth) {
                     sides[1].push_back(cut);
                 }
             }
-            (void)p;
-            (void)b;
             for (int s = 0; s < 2; ++s)
                 for (size_t k = 1; k + 1 < sides[s].size(); ++k) {
                     BspTriangle piece;

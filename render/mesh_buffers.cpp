@@ -4,12 +4,6 @@
 
 namespace dovetail {
 namespace {
-// Matches Vertex in polygon.vert (std430).
-struct GpuVertex {
-    glm::vec4 position;  // w: mesh index
-    glm::vec4 normal;
-};
-
 // Grows a storage buffer geometrically so steady-state frames never reallocate.
 void uploadGrowing(GLuint buffer, size_t& capacity, const void* data, size_t bytes) {
     gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
@@ -35,7 +29,6 @@ MeshBuffers::~MeshBuffers() {
 }
 
 void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
-    std::vector<GpuVertex> vertices;
     baseVertices_.clear();
     positions_.clear();
     firstTriangle_.clear();
@@ -53,7 +46,6 @@ void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
         }
     }
     baseTriangles_ = static_cast<uint32_t>(positions_.size() / 3);
-    (void)vertices;
     uploadVertices();
 }
 

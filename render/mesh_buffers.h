@@ -52,7 +52,8 @@ private:
     size_t entryCapacity_ = 0, recordCapacity_ = 0;
     std::vector<uint32_t> firstTriangle_, triangleCount_;
     std::vector<glm::vec3> positions_;
-    std::vector<glm::vec4> baseVertices_;  // position (w: mesh), normal, per vertex: the GPU's copy
+    // Per vertex, as Vertex in polygon.vert (std430): position (w: mesh index), normal.
+    std::vector<glm::vec4> baseVertices_;
     uint32_t baseTriangles_ = 0;
     void uploadVertices();
 };
