@@ -13,6 +13,7 @@
 #include "io/input_error.h"
 #include "io/stl_file.h"
 #include "io/volume_file.h"
+#include "io/whole_file.h"
 #include "scene/sample_meshes.h"
 
 namespace dovetail {
@@ -50,12 +51,7 @@ void writeVessels(const Volume& mri, const std::filesystem::path& folder) {
                     }
         }
     }
-    std::string raw((folder / "vessels.raw").string());
-    {
-        std::ofstream out(raw, std::ios::binary);
-        out.write(reinterpret_cast<const char*>(voxels.data()), static_cast<std::streamsize>(voxels.size()));
-        if (!out) throw InputError(raw, "", "cannot write the vessels");
-    }
+    writeWholeFile((folder / "vessels.raw").string(), std::string(voxels.begin(), voxels.end()), "vessels");
     std::vector<double> affine;
     for (int row = 0; row < 4; ++row)
         for (int column = 0; column < 4; ++column) affine.push_back(mri.indexToLocal[column][row]);

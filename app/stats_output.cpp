@@ -1,11 +1,8 @@
 #include "app/stats_output.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include <nlohmann/json.hpp>
 
-#include "io/input_error.h"
+#include "io/whole_file.h"
 
 namespace dovetail {
 
@@ -30,21 +27,6 @@ std::string statsJson(const FrameStats& stats) {
     return j.dump(2) + "\n";
 }
 
-void writeTextFile(const std::string& path, const std::string& text) {
-    std::filesystem::path target(path);
-    std::filesystem::path temporary = target.parent_path() / ("." + target.filename().string() + ".partial");
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw InputError(path, "", "cannot write the file");
-        }
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, target, error);
-    if (error) throw InputError(path, "", "cannot write the file");
-}
+void writeTextFile(const std::string& path, const std::string& text) { writeWholeFile(path, text); }
 
 }  // namespace dovetail

@@ -8,6 +8,7 @@ add_library(dovetail_io
   stl_file.cpp
   gltf_file.cpp
   image_file.cpp
+  whole_file.cpp
   volume_file.cpp
   rescale.cpp
   raw_volume.cpp

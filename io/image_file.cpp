@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "io/input_error.h"
+#include "io/whole_file.h"
 
 namespace dovetail {
 namespace {
@@ -20,20 +21,19 @@ std::string lowerExtension(const std::string& path) {
     return extension;
 }
 
-void writePfm(const Image& image, const std::string& path) {
-    std::ofstream out(path, std::ios::binary);
+std::string pfmBytes(const Image& image) {
     // A negative scale marks little-endian data; PFM rows run bottom to top.
-    out << "PF\n" << image.width << " " << image.height << "\n-1.0\n";
+    std::string bytes = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
     std::vector<float> row(static_cast<size_t>(image.width) * 3);
     for (int y = image.height - 1; y >= 0; --y) {
         for (int x = 0; x < image.width; ++x)
             for (int c = 0; c < 3; ++c) row[3 * x + c] = image.at(x, y)[c];
-        out.write(reinterpret_cast<const char*>(row.data()), row.size() * sizeof(float));
+        bytes.append(reinterpret_cast<const char*>(row.data()), row.size() * sizeof(float));
     }
-    if (!out) throw InputError(path, "", "cannot write the image");
+    return bytes;
 }
 
-void writePng(const Image& image, const std::string& path) {
+std::string pngBytes(const Image& image, const std::string& path) {
     cv::Mat mat(image.height, image.width, CV_8UC3);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
@@ -42,13 +42,15 @@ void writePng(const Image& image, const std::string& path) {
             for (int c = 0; c < 3; ++c)  // OpenCV stores BGR
                 out[2 - c] = static_cast<uint8_t>(std::lround(std::clamp(p[c], 0.0f, 1.0f) * 255.0f));
         }
+    std::vector<uchar> encoded;
     bool ok = false;
     try {
-        ok = cv::imwrite(path, mat);
+        ok = cv::imencode(".png", mat, encoded);
     } catch (const cv::Exception&) {
         ok = false;
     }
-    if (!ok) throw InputError(path, "", "cannot write the image");
+    if (!ok) throw InputError(path, "", "cannot encode the image");
+    return std::string(encoded.begin(), encoded.end());
 }
 
 Image readPfm(const std::string& path) {
@@ -93,26 +95,7 @@ void writeImage(const Image& image, const std::string& path) {
     std::string extension = lowerExtension(path);
     if (extension != ".png" && extension != ".pfm")
         throw InputError(path, "", "unsupported image format '" + extension + "' (expected .png or .pfm)");
-    // Same folder, so the rename is atomic; keeps the extension for OpenCV.
-    std::filesystem::path target(path);
-    std::string hiddenName = target.stem().string();
-    hiddenName.insert(hiddenName.begin(), '.');
-    hiddenName.append(".partial").append(extension);
-    std::filesystem::path temporary = target.parent_path() / hiddenName;
-    try {
-        if (extension == ".pfm") writePfm(image, temporary.string());
-        else writePng(image, temporary.string());
-    } catch (const InputError&) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw InputError(path, "", "cannot write the image");
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, target, error);
-    if (error) {
-        std::filesystem::remove(temporary, error);
-        throw InputError(path, "", "cannot write the image");
-    }
+    writeWholeFile(path, extension == ".pfm" ? pfmBytes(image) : pngBytes(image, path), "image");
 }
 
 Image readImage(const std::string& path) {

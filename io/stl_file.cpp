@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/input_error.h"
+#include "io/whole_file.h"
 
 namespace dovetail {
 namespace {
@@ -90,16 +91,7 @@ void writeStlFile(const Mesh& mesh, const std::string& path) {
         bytes.append(reinterpret_cast<const char*>(values), sizeof(values));
         bytes.append(2, '\0');
     }
-    std::filesystem::path target(path);
-    std::filesystem::path temporary = target.parent_path() / ("." + target.filename().string() + ".partial");
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!out) throw InputError(path, "", "cannot write the mesh");
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, target, error);
-    if (error) throw InputError(path, "", "cannot write the mesh");
+    writeWholeFile(path, bytes, "mesh");
 }
 
 }  // namespace dovetail

@@ -11,7 +11,8 @@ namespace dovetail {
 // included) and an error can name the triangle. Throws InputError.
 Mesh readStlFile(const std::string& path, double unitScale);
 
-// Writes binary STL (positions only), whole or not at all. Throws InputError.
+// Writes binary STL (positions only), whole or not at all (whole_file.h).
+// Throws InputError.
 void writeStlFile(const Mesh& mesh, const std::string& path);
 
 }  // namespace dovetail
