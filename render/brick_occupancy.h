@@ -22,11 +22,9 @@ public:
     // Which bricks the transfer function leaves visible.
     void classify(const TransferFunction& function);
 
-    glm::ivec3 bricks() const { return bricks_; }
     // The voxel-index box around every visible brick; false when none is.
     bool visibleBounds(const glm::ivec3& dims, glm::dvec3& low, glm::dvec3& high) const;
-    const std::vector<uint32_t>& occupied() const { return occupied_; }
-    // The voxel-index coordinate of grid vertex g along an axis (bounds included).
+    // The voxel-index coordinate of brick boundary g along an axis (bounds included).
     static double gridCoordinate(int g, int brickCount, int dims) {
         return g >= brickCount ? dims - 0.5 : g * kBrickSize - 0.5;
     }

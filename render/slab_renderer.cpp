@@ -157,41 +157,32 @@ void SlabRenderer::prepareSlices(const Scene& scene) {
     double front = view_.orthographic ? low : std::max(low, view_.nearDepth * (1.0 + 1e-6));
     layout_.rebuild(front, high, scene.render.slices);
 
-    glm::dmat4 eyeFromIndex = view_.eyeFromWorld * scene.volumes[0].indexToWorld();
+    // The proxy box, in the first volume's index space.
+    glm::dvec3 boxLow = glm::dvec3(-0.5), boxHigh = glm::dvec3(scene.volumes[0].dims) - 0.5;
+    bool visible = true;
     if (scene.volumes.size() == 1) {
         // One volume: the box around its visible bricks. (One cell per brick
         // skips more empty space but multiplies the slice triangles; on
-        // llvmpipe that measured twice as slow, docs/performance.md.)
-        glm::dvec3 boxLow, boxHigh;
-        bool visible = bricks_.visibleBounds(scene.volumes[0].dims, boxLow, boxHigh);
-        proxy_.cells = glm::ivec3(1);
-        proxy_.occupied.assign(visible ? 1 : 0, 0);
-        proxy_.eyeVertices.resize(8);
-        for (int i = 0; i < 8; ++i) {
-            glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
-                             (i & 4) ? boxHigh.z : boxLow.z);
-            proxy_.eyeVertices[i] = glm::dvec3(eyeFromIndex * glm::dvec4(index, 1.0));
-        }
+        // llvmpipe that measured twice as slow, docs/design.md.)
+        visible = bricks_.visibleBounds(scene.volumes[0].dims, boxLow, boxHigh);
     } else {
         // Several volumes: the first volume's box, grown to hold every other.
         glm::dmat4 worldToIndex = glm::inverse(scene.volumes[0].indexToWorld());
-        glm::dvec3 boxLow = glm::dvec3(-0.5), boxHigh = glm::dvec3(scene.volumes[0].dims) - 0.5;
         for (size_t v = 1; v < scene.volumes.size(); ++v)
             for (const glm::dvec3& corner : scene.volumes[v].worldCorners()) {
                 glm::dvec3 index(worldToIndex * glm::dvec4(corner, 1.0));
                 boxLow = glm::min(boxLow, index);
                 boxHigh = glm::max(boxHigh, index);
             }
-        proxy_.cells = glm::ivec3(1);
-        proxy_.occupied.assign(1, 0);
-        proxy_.eyeVertices.resize(8);
-        for (int i = 0; i < 8; ++i) {
-            glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
-                             (i & 4) ? boxHigh.z : boxLow.z);
-            proxy_.eyeVertices[i] = glm::dvec3(eyeFromIndex * glm::dvec4(index, 1.0));
-        }
     }
-    slicePolygons_.build(layout_, proxy_);
+    glm::dmat4 eyeFromIndex = view_.eyeFromWorld * scene.volumes[0].indexToWorld();
+    BoxCorners eyeCorners;
+    for (int i = 0; i < 8; ++i) {
+        glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
+                         (i & 4) ? boxHigh.z : boxLow.z);
+        eyeCorners[i] = glm::dvec3(eyeFromIndex * glm::dvec4(index, 1.0));
+    }
+    slicePolygons_.build(layout_, eyeCorners, visible);
 }
 
 // The BSP tree over the translucent triangles, rebuilt only when a mesh's

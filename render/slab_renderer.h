@@ -83,7 +83,6 @@ private:
     SlabBuckets buckets_;
     SlicePolygons slicePolygons_;
     BrickOccupancy bricks_;
-    ProxyGrid proxy_;
     BspTree bsp_;
     bool bspBuilt_ = false;
     std::vector<std::pair<glm::dmat4, bool>> bspKey_;  // each mesh's transform and translucency at build

@@ -1,7 +1,6 @@
 #pragma once
-// Proxy geometry: the polygons where each slice plane cuts the occupied cells
-// of a box grid (the volume's bricks, or one cell for the whole box).
-#include <cstdint>
+// Proxy geometry: the polygon where each slice plane cuts the proxy box.
+#include <array>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -10,19 +9,15 @@
 
 namespace dovetail {
 
-// A grid of cells over a box; vertex (i, j, k) at index (k * (ny+1) + j) * (nx+1) + i.
-struct ProxyGrid {
-    glm::ivec3 cells{1};
-    std::vector<glm::dvec3> eyeVertices;  // eye coordinates, camera down -z
-    std::vector<uint32_t> occupied;       // cell indices, x fastest
-};
+// Corner i of a box has bit 0, 1, 2 choosing the high end along its x, y, z.
+using BoxCorners = std::array<glm::dvec3, 8>;
 
 class SlicePolygons {
 public:
-    // Fills triangles (eye coordinates) for every slice of `layout`. Cells that
-    // share a face cut it with bitwise identical points, so their polygons
-    // meet without gaps or double coverage.
-    void build(const SlabLayout& layout, const ProxyGrid& grid);
+    // `eyeCorners`: the proxy box in eye coordinates (camera looking down -z).
+    // Fills triangles (eye coordinates) for every slice of `layout`; none when
+    // `visible` is false (every brick transparent).
+    void build(const SlabLayout& layout, const BoxCorners& eyeCorners, bool visible);
 
     const std::vector<glm::vec3>& vertices() const { return vertices_; }
     int first(int slice) const { return first_[slice]; }
@@ -31,7 +26,6 @@ public:
 private:
     std::vector<glm::vec3> vertices_;
     std::vector<int> first_;
-    std::vector<glm::dvec2> cellDepths_;
 };
 
 }  // namespace dovetail
