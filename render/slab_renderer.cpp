@@ -241,6 +241,10 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     const bool useBsp = order == IntraSlabOrder::Bsp || order == IntraSlabOrder::Adaptive;
     if (useBsp) updateBspTree(scene);
     const std::vector<glm::vec3>& positions = meshes_.positions();
+    // Eye depth of a mesh-frame point: the mesh's depth row applied to it.
+    auto depthOf = [](const glm::dvec4& row, const glm::vec3& p) {
+        return static_cast<float>(row.x * p.x + row.y * p.y + row.z * p.z + row.w);
+    };
     std::vector<glm::dvec4>& depthRows = depthRows_;
     depthRows.resize(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -265,7 +269,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
             translucentToGlobal_.push_back(t);
             for (int corner = 0; corner < 3; ++corner) {
                 const glm::vec3& p = positions[3 * t + corner];
-                vertexDepths_.push_back(static_cast<float>(row.x * p.x + row.y * p.y + row.z * p.z + row.w));
+                vertexDepths_.push_back(depthOf(row, p));
             }
         }
     }
@@ -284,7 +288,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
             const glm::dvec4& row = depthRows[bspMesh_[k]];
             for (int corner = 0; corner < 3; ++corner) {
                 const glm::vec3& p = positions[3 * (base + k) + corner];
-                bspDepths_.push_back(static_cast<float>(row.x * p.x + row.y * p.y + row.z * p.z + row.w));
+                bspDepths_.push_back(depthOf(row, p));
             }
         }
         stats_.trianglesAfterSplit = bsp_.triangles().size();
