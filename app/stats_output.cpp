@@ -19,6 +19,8 @@ std::string statsJson(const FrameStats& stats) {
     j["drawn_ratio"] = stats.drawnRatio();
     j["triangles_after_split"] = stats.trianglesAfterSplit;
     j["bsp_build_ms"] = stats.bspBuildMs;
+    j["bsp_trees_built"] = stats.bspTreesBuilt;
+    j["bsp_groups"] = stats.bspGroups;
     j["bsp_traversal_ms"] = stats.bspTraversalMs;
     j["slabs_sorted"] = stats.slabsSorted;
     j["fragment_overflow"] = stats.fragmentOverflow;

@@ -21,6 +21,7 @@ add_library(dovetail_render
   slab_layout.cpp
   slab_buckets.cpp
   bsp_tree.cpp
+  bsp_forest.cpp
   brick_occupancy.cpp
   slice_polygons.cpp
   slice_shader.cpp

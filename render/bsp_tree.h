@@ -1,10 +1,15 @@
 #pragma once
 // An exact back-to-front visibility order for translucent triangles: a BSP
-// tree over them in world space, splitting the triangles that straddle a
-// splitting plane (so depth cycles and interpenetrating meshes come out
-// right). The tree depends only on the triangles: it is kept while the
-// translucent meshes keep their transforms, and traversed anew from each eye.
+// tree over them in one frame (a mesh's own, so it holds wherever the mesh is
+// placed), splitting the triangles that straddle a splitting plane so depth
+// cycles and interpenetrating meshes come out right. Splitting planes are the
+// triangles' own planes or, where those would leave a chain (a convex
+// surface puts every other triangle behind each of its planes), axis-aligned
+// planes through the middle of the triangles. Where a cut ends on an edge
+// shared with a triangle that was not cut, that triangle takes the cut point
+// too, so the pieces meet edge to edge: no T-junctions for the rasteriser.
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,43 +17,104 @@
 namespace dovetail {
 
 struct BspTriangle {
-    glm::dvec3 position[3];  // world
-    glm::dvec3 barycentric[3];  // of each corner in the source triangle (for normals)
-    uint32_t source = 0;     // index of the triangle it was cut from
+    glm::dvec3 position[3];
+    uint32_t source = 0;  // the inserted triangle it was cut from
+    // The line edge k (corner k to k+1) lies on, shared with every piece along
+    // it: an inserted triangle's edge, a cut or a piece's diagonal.
+    uint64_t edgeLine[3] = {0, 0, 0};
 };
 
 class BspTree {
 public:
-    // Three world positions per triangle. Returns the triangles after splitting.
-    void build(const std::vector<glm::dvec3>& positions);
+    void clear();
+    // Adds triangles (three positions each, in the tree's frame) as sources
+    // sourceCount(), sourceCount() + 1, ...; the triangles already in the tree
+    // are not cut again (so a copy of a mesh's tree takes another mesh's
+    // triangles at the cost of cutting those alone). Zero-area triangles are
+    // left out: they are never drawn.
+    void insert(const std::vector<glm::dvec3>& positions);
+    void build(const std::vector<glm::dvec3>& positions) {
+        clear();
+        insert(positions);
+    }
     const std::vector<BspTriangle>& triangles() const { return triangles_; }
-    // Indices into triangles(), farthest from the eye first.
-    void backToFront(const glm::dvec3& eye, std::vector<uint32_t>& order) const;
-    void backToFrontOrthographic(const glm::dvec3& viewDirection, std::vector<uint32_t>& order) const;
-    size_t sourceCount() const { return sourceCount_; }
-    double buildMs() const { return buildMs_; }
+    size_t sourceCount() const { return sourceCorners_.size() / 3; }
+    double insertMs() const { return insertMs_; }  // the last insert's time
+    size_t nodeCount() const { return nodes_.size(); }
+
+    // Appends offset + the indices of triangles(), farthest from the eye first;
+    // the eye (or the view direction) in the tree's frame.
+    void appendBackToFront(const glm::dvec3& eye, uint32_t offset, std::vector<uint32_t>& order) const;
+    void appendBackToFrontOrthographic(const glm::dvec3& viewDirection, uint32_t offset,
+                                       std::vector<uint32_t>& order) const;
+    void backToFront(const glm::dvec3& eye, std::vector<uint32_t>& order) const {
+        order.clear();
+        appendBackToFront(eye, 0, order);
+    }
 
 private:
     struct Node {
-        glm::dvec3 normal;
+        glm::dvec3 normal{0.0};
         double offset = 0.0;  // plane: dot(normal, p) = offset
         int32_t front = -1, back = -1;
-        std::vector<uint32_t> coplanar;
+        uint32_t first = 0, count = 0;  // its triangles, all in its plane
     };
-    int32_t buildNode(std::vector<uint32_t>& items, int depth);
+    struct Task {
+        int32_t node;   // an existing node to pass the items through, or -1
+        int32_t parent; // for a new node: where it hangs, and on which side
+        bool front;
+        int axisBudget;  // axis-plane splits still allowed below
+        std::vector<uint32_t> items;
+    };
+    struct Placed {
+        int32_t node;
+        uint32_t item;
+    };
+    struct Plane {
+        glm::dvec3 normal;
+        double offset;
+    };
+    Plane choosePlane(const std::vector<uint32_t>& items, bool axisPlanes, bool& fromTriangle) const;
+    void partition(const Plane& plane, int32_t node, std::vector<uint32_t>& items, std::vector<uint32_t>& front,
+                   std::vector<uint32_t>& back);
+    void cut(uint32_t item, const double distance[3], std::vector<uint32_t>& front, std::vector<uint32_t>& back);
+    uint64_t freshLine(const glm::dvec3& a, const glm::dvec3& b);
+    void recordCutPoint(uint64_t line, const glm::dvec3& point);
+    double lineParameter(uint64_t line, const glm::dvec3& point) const;
+    void closeTJunctions();
+    void compact();
     template <typename Side>
-    void traverse(int32_t node, Side side, std::vector<uint32_t>& order) const;
+    void traverse(Side side, uint32_t offset, std::vector<uint32_t>& order) const;
+
+    std::vector<Node> nodes_;
+    std::vector<BspTriangle> triangles_;   // in node order: node.first .. first + count
+    std::vector<glm::dvec3> sourceCorners_;
+    std::vector<glm::dvec4> sourcePlanes_;
+    double epsilon_ = 0.0;
+    double insertMs_ = 0.0;
+
+    // Only while inserting: the new triangles, where they went, and the
+    // points cuts left on each line (parameters along it).
+    std::vector<BspTriangle> work_;
+    std::vector<Placed> placed_;
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> freshLines_;  // origin, direction
+    struct EdgeKey {
+        glm::dvec3 low, high;  // an inserted edge's ends, in a fixed order
+        bool operator==(const EdgeKey& other) const { return low == other.low && high == other.high; }
+    };
+    struct EdgeKeyHash {
+        size_t operator()(const EdgeKey& key) const;
+    };
+    EdgeKey edgeKey(uint64_t line) const;
+    std::unordered_map<uint64_t, std::vector<double>> freshLinePoints_;
+    std::unordered_map<EdgeKey, std::vector<double>, EdgeKeyHash> edgePoints_;
+    std::vector<double>* pointsOn(uint64_t line, bool create);
 
     struct Step {
         int32_t node;
         bool emit;
     };
     mutable std::vector<Step> stack_;
-    std::vector<BspTriangle> triangles_;
-    std::vector<Node> nodes_;
-    size_t sourceCount_ = 0;
-    double epsilon_ = 1e-9;
-    double buildMs_ = 0.0;
 };
 
 }  // namespace dovetail

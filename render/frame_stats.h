@@ -19,9 +19,12 @@ struct FrameStats {
     double drawnRatio() const {
         return translucentTriangles ? double(trianglesDrawn) / translucentTriangles : 0.0;
     }
-    // The bsp order: building the tree (only when translucent meshes moved
-    // relative to each other) and walking it from the eye, and its growth.
+    // The bsp order: building trees (a mesh's once, a group's when its
+    // members moved relative to each other), walking them from the eye, and
+    // the growth from splitting.
     double bspBuildMs = 0.0;
+    int bspTreesBuilt = 0;
+    int bspGroups = 0;
     double bspTraversalMs = 0.0;
     size_t trianglesAfterSplit = 0;
     // The adaptive order: slabs sorted, and the largest bound left unsorted.

@@ -62,7 +62,8 @@ void SlabRenderer::setScene(const Scene& scene) {
                                  " volumes at once");
     volumes_.upload(scene.volumes);
     meshes_.upload(scene.meshes);
-    bspBuilt_ = false;
+    bsp_.clear();
+    bspPiecesUploaded_ = false;
     if (scene.volumes.size() == 1) bricks_.build(scene.volumes[0]);
 
     // Both programs are built for exactly the scene's volumes and transfer
@@ -185,49 +186,16 @@ void SlabRenderer::prepareSlices(const Scene& scene) {
     slicePolygons_.build(layout_, eyeCorners, visible);
 }
 
-// The BSP tree over the translucent triangles, rebuilt only when a mesh's
-// transform or translucency changed since it was built; its split pieces go
-// to the GPU after the meshes' own triangles, in their source mesh's frame.
+// The bsp trees, rebuilt only for what the meshes' motion invalidated; their
+// pieces go to the GPU after the meshes' own triangles, in their mesh's frame.
 void SlabRenderer::updateBspTree(const Scene& scene) {
-    bool same = bspBuilt_ && bspKey_.size() == scene.meshes.size();
-    for (size_t m = 0; same && m < scene.meshes.size(); ++m)
-        same = bspKey_[m].first == scene.meshes[m].transform && bspKey_[m].second == scene.meshes[m].translucent();
-    if (same) return;
-    std::vector<glm::dvec3> world;
-    std::vector<std::pair<uint32_t, uint32_t>> sources;  // mesh, triangle
-    for (size_t m = 0; m < scene.meshes.size(); ++m) {
-        const Mesh& mesh = scene.meshes[m];
-        if (!mesh.translucent()) continue;
-        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
-            for (int c = 0; c < 3; ++c) world.push_back(glm::dvec3(mesh.transform * glm::dvec4(mesh.positions[3 * t + c], 1.0)));
-            sources.push_back({static_cast<uint32_t>(m), static_cast<uint32_t>(t)});
-        }
-    }
-    bsp_.build(world);
-    std::vector<glm::vec3> positions, normals;
-    bspMesh_.clear();
-    std::vector<glm::dmat4> meshFromWorld;
-    for (const Mesh& mesh : scene.meshes) meshFromWorld.push_back(glm::inverse(mesh.transform));
-    for (const BspTriangle& piece : bsp_.triangles()) {
-        auto [m, t] = sources[piece.source];
-        const Mesh& mesh = scene.meshes[m];
-        bspMesh_.push_back(m);
-        for (int c = 0; c < 3; ++c) {
-            positions.push_back(glm::vec3(meshFromWorld[m] * glm::dvec4(piece.position[c], 1.0)));
-            glm::dvec3 n(0, 0, 1);
-            if (!mesh.normals.empty()) {
-                const glm::dvec3& b = piece.barycentric[c];
-                n = b.x * glm::dvec3(mesh.normals[3 * t]) + b.y * glm::dvec3(mesh.normals[3 * t + 1]) +
-                    b.z * glm::dvec3(mesh.normals[3 * t + 2]);
-            }
-            normals.push_back(glm::vec3(n));
-        }
-    }
-    meshes_.setExtraTriangles(positions, normals, bspMesh_);
-    bspKey_.clear();
-    for (const Mesh& mesh : scene.meshes) bspKey_.push_back({mesh.transform, mesh.translucent()});
-    bspBuilt_ = true;
-    stats_.bspBuildMs = bsp_.buildMs();
+    const BspForestUpdate& update = bsp_.update(scene.meshes);
+    if (update.piecesChanged || !bspPiecesUploaded_)
+        meshes_.setExtraTriangles(bsp_.piecePositions(), bsp_.pieceNormals(), bsp_.pieceMeshes());
+    bspPiecesUploaded_ = true;
+    stats_.bspBuildMs = update.buildMs;
+    stats_.bspTreesBuilt = update.meshTreesBuilt + update.groupTreesBuilt;
+    stats_.bspGroups = update.groups;
 }
 
 void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
@@ -284,14 +252,15 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
         stats_.bspTraversalMs = milliseconds(std::chrono::steady_clock::now() - start);
         uint32_t base = meshes_.baseTriangleCount();
         bspDepths_.clear();
-        for (size_t k = 0; k < bsp_.triangles().size(); ++k) {
-            const glm::dvec4& row = depthRows[bspMesh_[k]];
+        const std::vector<uint32_t>& pieceMeshes = bsp_.pieceMeshes();
+        for (size_t k = 0; k < pieceMeshes.size(); ++k) {
+            const glm::dvec4& row = depthRows[pieceMeshes[k]];
             for (int corner = 0; corner < 3; ++corner) {
                 const glm::vec3& p = positions[3 * (base + k) + corner];
                 bspDepths_.push_back(depthOf(row, p));
             }
         }
-        stats_.trianglesAfterSplit = bsp_.triangles().size();
+        stats_.trianglesAfterSplit = bsp_.pieceCount();
         bspBuckets_.build(layout_, bspDepths_, bspOrder_, tolerance);
     }
 
@@ -425,7 +394,7 @@ void SlabRenderer::clipOnCpu() {
         drawOffsets_[b + 1] = static_cast<uint32_t>(uploadEntries_.size());
     }
     meshes_.setExtraTriangles(piecePositions, pieceNormals, pieceMesh);
-    bspBuilt_ = false;  // the tree's pieces were replaced
+    bspPiecesUploaded_ = false;  // the forest's pieces were replaced
 }
 
 // The paper's bound on the storage-order error of each slab: the sum over

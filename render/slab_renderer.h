@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "render/brick_occupancy.h"
-#include "render/bsp_tree.h"
+#include "render/bsp_forest.h"
 #include "render/frame_stats.h"
 #include "render/frame_view.h"
 #include "render/mesh_buffers.h"
@@ -83,10 +83,9 @@ private:
     SlabBuckets buckets_;
     SlicePolygons slicePolygons_;
     BrickOccupancy bricks_;
-    BspTree bsp_;
-    bool bspBuilt_ = false;
-    std::vector<std::pair<glm::dmat4, bool>> bspKey_;  // each mesh's transform and translucency at build
-    std::vector<uint32_t> bspMesh_, bspOrder_;
+    BspForest bsp_;
+    bool bspPiecesUploaded_ = false;  // the extra triangles on the GPU are the forest's pieces
+    std::vector<uint32_t> bspOrder_;
     std::vector<glm::dvec4> depthRows_;
     SlabBuckets bspBuckets_;
     std::vector<float> bspDepths_;

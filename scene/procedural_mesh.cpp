@@ -23,14 +23,17 @@ struct MeshBuilder {
     }
 };
 
-// A surface of revolution sampled on a (u, v) grid; `point` and `normal` map it.
+// A surface of revolution sampled on a (u, v) grid; `point` and `normal` map
+// it. u wraps around: the seam's vertices are the very same numbers on both
+// sides, so neighbours share edges exactly (a closed mesh stays closed).
 template <typename Point, typename Normal>
 void gridSurface(MeshBuilder& builder, int uCount, int vCount, Point point, Normal normal) {
     for (int v = 0; v < vCount; ++v)
         for (int u = 0; u < uCount; ++u) {
-            glm::dvec3 p00 = point(u, v), p10 = point(u + 1, v), p11 = point(u + 1, v + 1),
+            int next = (u + 1) % uCount;
+            glm::dvec3 p00 = point(u, v), p10 = point(next, v), p11 = point(next, v + 1),
                        p01 = point(u, v + 1);
-            glm::dvec3 n00 = normal(u, v), n10 = normal(u + 1, v), n11 = normal(u + 1, v + 1),
+            glm::dvec3 n00 = normal(u, v), n10 = normal(next, v), n11 = normal(next, v + 1),
                        n01 = normal(u, v + 1);
             // Skip the degenerate half of quads that touch a pole.
             if (glm::length(p10 - p00) > 1e-12)
@@ -71,6 +74,7 @@ void generateMesh(const ProceduralMesh& d, Mesh& mesh) {
         }
         case MeshShape::Sphere: {
             auto direction = [&](int u, int v) {
+                if (v == 0 || v == d.rings) return glm::dvec3(0.0, 0.0, v == 0 ? -1.0 : 1.0);  // exact poles
                 double phi = 2 * pi * u / d.segments, theta = pi * v / d.rings;
                 return glm::dvec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
                                   -std::cos(theta));
@@ -89,7 +93,7 @@ void generateMesh(const ProceduralMesh& d, Mesh& mesh) {
                         [&](int u, int v) { return d.radius * radial(u) + glm::dvec3(0, 0, v ? h : -h); },
                         [&](int u, int) { return radial(u); });
             for (int u = 0; u < d.segments; ++u) {
-                glm::dvec3 a = d.radius * radial(u), b = d.radius * radial(u + 1);
+                glm::dvec3 a = d.radius * radial(u), b = d.radius * radial((u + 1) % d.segments);
                 glm::dvec3 top(0, 0, h), up(0, 0, 1);
                 builder.triangle(top, a + top, b + top, up, up, up);
                 builder.triangle(-top, b - top, a - top, -up, -up, -up);
@@ -98,7 +102,7 @@ void generateMesh(const ProceduralMesh& d, Mesh& mesh) {
         }
         case MeshShape::Torus: {
             auto frame = [&](int u, int v, bool wantNormal) {
-                double phi = 2 * pi * u / d.segments, theta = 2 * pi * v / d.rings;
+                double phi = 2 * pi * u / d.segments, theta = 2 * pi * (v % d.rings) / d.rings;
                 glm::dvec3 radial(std::cos(phi), std::sin(phi), 0.0);
                 glm::dvec3 normal = std::cos(theta) * radial + glm::dvec3(0, 0, std::sin(theta));
                 return wantNormal ? normal : d.radius * radial + d.tubeRadius * normal;

@@ -130,10 +130,10 @@ TEST(HardCases, FlyingThroughTheVolume) {
 
 // Where the order matters, storage order shows the error the bound allows
 // (so the bound is not vacuous), and the bsp order removes it: within 1/255
-// of the slab reference, which orders exactly. Splitting leaves T-junctions
-// where a cut ends on an uncut neighbour's edge; rasterisation is not
-// watertight there, so one or two pixels of a split mesh may miss or double a
-// layer: at most 0.02% of the pixels are allowed over 1/255 (measured: 1).
+// of the slab reference, which orders exactly, on every pixel whose coverage
+// is defined. The tree hands its cut points to the uncut neighbours, so the
+// pieces meet edge to edge and the rasteriser leaves no crack and no double
+// hit (before that, one pixel in 5000 could miss or double a layer).
 TEST(HardCases, BspOrderIsExactWhereStorageOrderIsNot) {
     for (const char* name : {"depth_cycle", "interpenetrating_meshes", "offset_1e5_mm"}) {
         Scene scene = loadCase(name);
@@ -142,13 +142,10 @@ TEST(HardCases, BspOrderIsExactWhereStorageOrderIsNot) {
         double none = worstDefinedError(scene, excluded, &noneOver);
         scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
         double bsp = worstDefinedError(scene, excluded, &bspOver);
-        size_t pixels = size_t(scene.render.width) * scene.render.height;
         EXPECT_GT(none, 4.0 / 255) << name;
         EXPECT_GT(noneOver, 10u) << name;
-        EXPECT_LE(bspOver, pixels / 5000) << name << " (worst " << bsp * 255 << "/255)";
-        if (std::string(name) == "depth_cycle") {
-            EXPECT_LE(bsp, 1.0 / 255);  // no shared edges, no T-junction
-        }
+        EXPECT_EQ(bspOver, 0u) << name << " (worst " << bsp * 255 << "/255)";
+        EXPECT_LE(bsp, 1.0 / 255) << name;
     }
 }
 
@@ -162,8 +159,8 @@ TEST(HardCases, AdaptiveSortsOnlyWhereTheBoundSaysSo) {
         scene.render.intraSlabOrder = IntraSlabOrder::Adaptive;
         Image adaptive = render(scene);
         ErrorMetrics difference = compareImages(bsp, adaptive);
-        // Unsorted slabs draw the unsplit triangles: equal but for T-junction pixels.
-        EXPECT_LE(difference.shareOver1, 0.0005) << name;
+        // Unsorted slabs draw the unsplit triangles, sorted ones the pieces.
+        EXPECT_LE(difference.maxAbs, 1.0 / 255) << name;
     }
     Scene same = loadCase("interpenetrating_meshes");
     for (Mesh& mesh : same.meshes) mesh.color = glm::vec4(0.3f, 0.6f, 0.9f, 0.4f);
@@ -208,7 +205,7 @@ TEST(HardCases, AlternativesToBucketingGiveTheSameImage) {
 
 // A liquid inside a glass container, both translucent, in the gel: the wall,
 // the liquid's surface and the far wall share slabs, so storage order errs
-// and bsp does not (the same allowances as above).
+// and bsp does not (within 1/255 everywhere coverage is defined).
 TEST(HardCases, LiquidInAGlassContainer) {
     Scene scene = loadCase("beside_behind_in_front");
     // The liquid stands 0.5 mm clear of the glass: coincident surfaces have no order.
@@ -226,9 +223,9 @@ TEST(HardCases, LiquidInAGlassContainer) {
     worstDefinedError(scene, excluded, &noneOver);
     scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
     double bsp = worstDefinedError(scene, excluded, &bspOver);
-    size_t pixels = size_t(scene.render.width) * scene.render.height;
     EXPECT_GT(noneOver, 10u);
-    EXPECT_LE(bspOver, pixels / 5000) << "worst " << bsp * 255 << "/255";
+    EXPECT_EQ(bspOver, 0u) << "worst " << bsp * 255 << "/255";
+    EXPECT_LE(bsp, 1.0 / 255);
 }
 
 // per-pixel: the fragments of each slab sorted per pixel on the GPU: within
