@@ -54,22 +54,20 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
         clear();
         trees_.resize(meshes.size());
     }
-    // Each translucent mesh's tree (built once) and its box in the world.
+    // Each translucent mesh's box in the world.
     std::vector<Box> boxes;
     for (uint32_t m = 0; m < meshes.size(); ++m) {
         const Mesh& mesh = meshes[m];
         if (!mesh.translucent() || mesh.triangleCount() == 0) continue;
         MeshTree& tree = trees_[m];
-        if (!tree.built) {
-            tree.tree.build(mesh.positions);
+        if (!tree.boxKnown) {
             tree.low = glm::dvec3(std::numeric_limits<double>::max());
             tree.high = -tree.low;
             for (const glm::dvec3& p : mesh.positions) {
                 tree.low = glm::min(tree.low, p);
                 tree.high = glm::max(tree.high, p);
             }
-            tree.built = true;
-            ++report_.meshTreesBuilt;
+            tree.boxKnown = true;
         }
         Box box{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max()), {m}};
         for (int corner = 0; corner < 8; ++corner) {
@@ -115,12 +113,16 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
         bool found = false;
         for (size_t g = 0; g < groups_.size() && !found; ++g) {
             if (taken[g] || groups_[g].members != members) continue;
-            bool same = true;
-            for (size_t i = 1; i < members.size() && same; ++i) same = sameTransform(groups_[g].relative[i], relative[i]);
-            if (!same) continue;
             taken[g] = found = true;
             next[w] = std::move(groups_[g]);
             changed |= g != w;
+            bool same = true;
+            for (size_t i = 1; i < members.size() && same; ++i) same = sameTransform(next[w].relative[i], relative[i]);
+            if (same) continue;
+            // Moved relative to each other: rebuilt in place (its tree keeps its working memory).
+            next[w].relative = relative;
+            buildGroup(next[w], meshes);
+            changed = true;
         }
         if (!found) {
             next[w].members = members;
@@ -198,21 +200,34 @@ const BspTree& BspForest::treeOf(const Group& group) const {
     return group.members.size() == 1 ? trees_[group.members[0]].tree : group.combined;
 }
 
-// A group's tree (a copy of the base's tree, the other members cut into it in
-// the base's frame) and its pieces, each in its own mesh's frame.
+// A group's tree, built over all its members' triangles in the base's frame
+// (cutting one mesh's triangles into a copy of another's tree was tried: the
+// first mesh's planes, a chain of them on a convex part, cut the second into
+// ten times its triangles), and its pieces, each in its own mesh's frame.
 void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
-    const uint32_t baseMesh = group.members[0];
-    group.sourceStart = {0};
+    group.sourceStart.clear();
     if (group.members.size() > 1) {
-        group.combined = trees_[baseMesh].tree;
         std::vector<glm::dvec3> positions;
-        for (size_t i = 1; i < group.members.size(); ++i) {
+        for (size_t i = 0; i < group.members.size(); ++i) {
             const Mesh& mesh = meshes[group.members[i]];
-            group.sourceStart.push_back(static_cast<uint32_t>(group.combined.sourceCount() + positions.size() / 3));
-            for (const glm::dvec3& p : mesh.positions) positions.push_back(glm::dvec3(group.relative[i] * glm::dvec4(p, 1.0)));
+            group.sourceStart.push_back(static_cast<uint32_t>(positions.size() / 3));
+            for (const glm::dvec3& p : mesh.positions)
+                positions.push_back(i == 0 ? p : glm::dvec3(group.relative[i] * glm::dvec4(p, 1.0)));
         }
-        group.combined.insert(positions);
+        group.combined.build(positions);
         ++report_.groupTreesBuilt;
+    } else {
+        group.sourceStart = {0};
+    }
+    if (group.members.size() == 1) {
+        // A mesh on its own: its tree, built the first time it is alone.
+        MeshTree& tree = trees_[group.members[0]];
+        if (!tree.built) {
+            tree.tree.build(meshes[group.members[0]].positions);
+            tree.tree.releaseWorkingMemory();  // built once
+            tree.built = true;
+            ++report_.meshTreesBuilt;
+        }
     }
     std::vector<glm::dmat4> memberFromBase;
     for (const glm::dmat4& relative : group.relative) memberFromBase.push_back(glm::inverse(relative));

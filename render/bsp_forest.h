@@ -2,9 +2,8 @@
 // The bsp order for a scene's translucent meshes, rebuilding only what motion
 // invalidates. Each mesh has a BSP tree in its own frame, valid wherever the
 // mesh is placed (planes and sides survive any affine map). Meshes whose world
-// boxes overlap form a group with one tree: a copy of its largest member's
-// tree with the others' triangles cut into it, rebuilt only when they move
-// relative to each other. Between groups, axis-aligned planes that separate
+// boxes overlap form a group with one tree over all their triangles, in its
+// largest member's frame, rebuilt only when they move relative to each other. Between groups, axis-aligned planes that separate
 // their world boxes give the order from the eye, found anew each frame.
 #include <cstdint>
 #include <vector>
@@ -44,7 +43,8 @@ public:
 private:
     struct MeshTree {
         BspTree tree;
-        bool built = false;
+        bool built = false;  // only once the mesh is on its own in a group
+        bool boxKnown = false;
         glm::dvec3 low{0.0}, high{0.0};  // the mesh's box in its frame
     };
     struct Group {

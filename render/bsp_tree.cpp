@@ -9,8 +9,9 @@
 namespace dovetail {
 namespace {
 
-// Lines below this are inserted triangles' edges, numbered 3 * source + edge.
-constexpr uint64_t kFreshLine = uint64_t(1) << 40;
+// Lines below this are inserted triangles' edges, numbered 3 * source + edge
+// (so a tree holds at most 700 million triangles).
+constexpr uint32_t kFreshLine = uint32_t(1) << 31;
 // Sets smaller than this are split by their triangles' planes only.
 // (Measured on a sphere and a torus of 4k triangles: 256 grew the sphere 1.7
 // times, 512 1.4 times, no axis planes built it slower as a chain.)
@@ -18,7 +19,7 @@ constexpr size_t kAxisPlaneMinimum = 512;
 // A cut costs more than imbalance: its pieces are drawn every frame.
 constexpr long kCutWeight = 8;
 // The spokes of a fan that closes a T-junction: nothing is cut after it.
-constexpr uint64_t kNoLine = ~uint64_t(0);
+constexpr uint32_t kNoLine = ~uint32_t(0);
 
 bool lexicographicLess(const glm::dvec3& a, const glm::dvec3& b) {
     if (a.x != b.x) return a.x < b.x;
@@ -47,6 +48,14 @@ void BspTree::clear() {
     epsilon_ = 0.0;
 }
 
+void BspTree::releaseWorkingMemory() {
+    work_ = {};
+    placed_ = {};
+    freshLines_ = {};
+    sample_ = {};
+    centres_ = {};
+}
+
 void BspTree::insert(const std::vector<glm::dvec3>& positions) {
     auto start = std::chrono::steady_clock::now();
     const size_t count = positions.size() / 3;
@@ -64,7 +73,11 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
     freshLines_.clear();
     freshLinePoints_.clear();
     edgePoints_.clear();
+    // Room for the growth splitting usually brings, so the pieces are not moved.
+    work_.reserve(3 * count);
+    placed_.reserve(3 * count);
     std::vector<uint32_t> items;
+    items.reserve(count);
     for (size_t t = 0; t < count; ++t) {
         const glm::dvec3 &a = positions[3 * t], &b = positions[3 * t + 1], &c = positions[3 * t + 2];
         sourceCorners_.insert(sourceCorners_.end(), {a, b, c});
@@ -81,7 +94,7 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
         triangle.position[1] = b;
         triangle.position[2] = c;
         triangle.source = firstSource + static_cast<uint32_t>(t);
-        for (int k = 0; k < 3; ++k) triangle.edgeLine[k] = 3 * uint64_t(triangle.source) + k;
+        for (int k = 0; k < 3; ++k) triangle.edgeLine[k] = 3 * uint32_t(triangle.source) + k;
         items.push_back(static_cast<uint32_t>(work_.size()));
         work_.push_back(triangle);
     }
@@ -127,8 +140,10 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
     }
     closeTJunctions();
     compact();
-    work_ = {};
-    placed_ = {};
+    // The working memory stays for the next build (see releaseWorkingMemory).
+    work_.clear();
+    placed_.clear();
+    freshLines_.clear();
     freshLinePoints_.clear();
     edgePoints_.clear();
     insertMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -138,7 +153,7 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
 // median centre, the one whose split of a sample of the items cuts least and
 // balances best. Small sets take their first triangle's plane: a chain of a
 // few costs less than choosing.
-BspTree::Plane BspTree::choosePlane(const std::vector<uint32_t>& items, bool axisPlanes, bool& fromTriangle) const {
+BspTree::Plane BspTree::choosePlane(const std::vector<uint32_t>& items, bool axisPlanes, bool& fromTriangle) {
     const size_t n = items.size();
     fromTriangle = true;
     auto trianglePlane = [&](uint32_t item) {
@@ -147,7 +162,8 @@ BspTree::Plane BspTree::choosePlane(const std::vector<uint32_t>& items, bool axi
     };
     if (n <= 16) return trianglePlane(items[0]);
     const size_t sampleCount = std::min<size_t>(n, 48);
-    std::vector<uint32_t> sample(sampleCount);
+    std::vector<uint32_t>& sample = sample_;
+    sample.resize(sampleCount);
     for (size_t i = 0; i < sampleCount; ++i) sample[i] = items[(i * n) / sampleCount];
 
     auto score = [&](const Plane& plane) {
@@ -179,7 +195,8 @@ BspTree::Plane BspTree::choosePlane(const std::vector<uint32_t>& items, bool axi
     // Axis planes cut a surface along a whole line, and the pieces' neighbours
     // take the cut points: worth it only to keep large sets from chains.
     if (!axisPlanes || n < kAxisPlaneMinimum) return best;
-    std::vector<double> centres(sampleCount);
+    std::vector<double>& centres = centres_;
+    centres.resize(sampleCount);
     for (int axis = 0; axis < 3; ++axis) {
         for (size_t i = 0; i < sampleCount; ++i) {
             const BspTriangle& t = work_[sample[i]];
@@ -250,12 +267,13 @@ void BspTree::cut(uint32_t item, const double distance[3], std::vector<uint32_t>
     int ends = 0;
     for (int i = 0; i < sizes[0]; ++i)
         if (sides[0][i].onPlane && ends < 2) cutEnds[ends++] = sides[0][i].position;
-    const uint64_t cutLine = freshLine(cutEnds[0], cutEnds[1]);
+    const uint32_t cutLine = freshLine(cutEnds[0], cutEnds[1]);
+    bool reused = false;
 
     for (int s = 0; s < 2; ++s) {
         const Corner* polygon = sides[s];
         const int m = sizes[s];
-        uint64_t lines[4];
+        uint32_t lines[4];
         for (int i = 0; i < m; ++i) {
             const Corner &a = polygon[i], &b = polygon[(i + 1) % m];
             if (a.onPlane && b.onPlane) {
@@ -266,7 +284,7 @@ void BspTree::cut(uint32_t item, const double distance[3], std::vector<uint32_t>
             if (common != b.edges[0] && common != b.edges[1]) common = a.edges[1];
             lines[i] = source.edgeLine[common];
         }
-        auto emit = [&](int i, int j, int k, uint64_t lineIJ, uint64_t lineJK, uint64_t lineKI) {
+        auto emit = [&](int i, int j, int k, uint32_t lineIJ, uint32_t lineJK, uint32_t lineKI) {
             BspTriangle piece;
             piece.source = source.source;
             piece.position[0] = polygon[i].position;
@@ -276,32 +294,39 @@ void BspTree::cut(uint32_t item, const double distance[3], std::vector<uint32_t>
             piece.edgeLine[1] = lineJK;
             piece.edgeLine[2] = lineKI;
             if (!hasArea(piece.position[0], piece.position[1], piece.position[2])) return;
+            // The first piece takes the cut triangle's place: it is gone.
+            if (!reused) {
+                work_[item] = piece;
+                reused = true;
+                (s == 0 ? front : back).push_back(item);
+                return;
+            }
             (s == 0 ? front : back).push_back(static_cast<uint32_t>(work_.size()));
             work_.push_back(piece);
         };
         if (m == 3) {
             emit(0, 1, 2, lines[0], lines[1], lines[2]);
         } else if (m == 4) {
-            uint64_t diagonal = freshLine(polygon[0].position, polygon[2].position);
+            uint32_t diagonal = freshLine(polygon[0].position, polygon[2].position);
             emit(0, 1, 2, lines[0], lines[1], diagonal);
             emit(0, 2, 3, diagonal, lines[2], lines[3]);
         }
     }
 }
 
-uint64_t BspTree::freshLine(const glm::dvec3& a, const glm::dvec3& b) {
+uint32_t BspTree::freshLine(const glm::dvec3& a, const glm::dvec3& b) {
     freshLines_.push_back({a, b - a});
     return kFreshLine + freshLines_.size() - 1;
 }
 
-BspTree::EdgeKey BspTree::edgeKey(uint64_t line) const {
-    const uint64_t source = line / 3, edge = line % 3;
+BspTree::EdgeKey BspTree::edgeKey(uint32_t line) const {
+    const uint32_t source = line / 3, edge = line % 3;
     const glm::dvec3& a = sourceCorners_[3 * source + edge];
     const glm::dvec3& b = sourceCorners_[3 * source + (edge + 1) % 3];
     return lexicographicLess(a, b) ? EdgeKey{a, b} : EdgeKey{b, a};
 }
 
-double BspTree::lineParameter(uint64_t line, const glm::dvec3& point) const {
+double BspTree::lineParameter(uint32_t line, const glm::dvec3& point) const {
     glm::dvec3 origin, direction;
     if (line < kFreshLine) {
         EdgeKey key = edgeKey(line);
@@ -315,7 +340,7 @@ double BspTree::lineParameter(uint64_t line, const glm::dvec3& point) const {
     return length2 > 0 ? glm::dot(point - origin, direction) / length2 : 0.0;
 }
 
-std::vector<double>* BspTree::pointsOn(uint64_t line, bool create) {
+std::vector<double>* BspTree::pointsOn(uint32_t line, bool create) {
     if (line == kNoLine) return nullptr;
     if (line < kFreshLine) {
         EdgeKey key = edgeKey(line);
@@ -330,7 +355,7 @@ std::vector<double>* BspTree::pointsOn(uint64_t line, bool create) {
 
 // Points are kept as (parameter, x, y, z) so the very position a cut made is
 // the one the neighbour takes.
-void BspTree::recordCutPoint(uint64_t line, const glm::dvec3& point) {
+void BspTree::recordCutPoint(uint32_t line, const glm::dvec3& point) {
     std::vector<double>& points = *pointsOn(line, true);
     points.insert(points.end(), {lineParameter(line, point), point.x, point.y, point.z});
 }
@@ -353,14 +378,14 @@ void BspTree::closeTJunctions() {
 
     std::vector<Placed> closed;
     closed.reserve(placed_.size());
-    std::vector<std::pair<glm::dvec3, uint64_t>> boundary;  // a vertex and the line of the edge leaving it
+    std::vector<std::pair<glm::dvec3, uint32_t>> boundary;  // a vertex and the line of the edge leaving it
     for (const Placed& entry : placed_) {
         const BspTriangle triangle = work_[entry.item];
         boundary.clear();
         bool extra = false;
         for (int k = 0; k < 3; ++k) {
             const glm::dvec3 &a = triangle.position[k], &b = triangle.position[(k + 1) % 3];
-            const uint64_t line = triangle.edgeLine[k];
+            const uint32_t line = triangle.edgeLine[k];
             boundary.push_back({a, line});
             const std::vector<double>* points = pointsOn(line, false);
             if (!points) continue;

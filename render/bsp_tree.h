@@ -21,25 +21,24 @@ struct BspTriangle {
     uint32_t source = 0;  // the inserted triangle it was cut from
     // The line edge k (corner k to k+1) lies on, shared with every piece along
     // it: an inserted triangle's edge, a cut or a piece's diagonal.
-    uint64_t edgeLine[3] = {0, 0, 0};
+    uint32_t edgeLine[3] = {0, 0, 0};
 };
 
 class BspTree {
 public:
     void clear();
-    // Adds triangles (three positions each, in the tree's frame) as sources
-    // sourceCount(), sourceCount() + 1, ...; the triangles already in the tree
-    // are not cut again (so a copy of a mesh's tree takes another mesh's
-    // triangles at the cost of cutting those alone). Zero-area triangles are
-    // left out: they are never drawn.
-    void insert(const std::vector<glm::dvec3>& positions);
+    // Three positions per triangle, in the tree's frame; the sources are
+    // numbered in that order. Zero-area triangles are left out: never drawn.
     void build(const std::vector<glm::dvec3>& positions) {
         clear();
         insert(positions);
     }
+    // Building keeps its working memory for the next build (a group's tree is
+    // rebuilt as its members move); a tree built once can let it go.
+    void releaseWorkingMemory();
     const std::vector<BspTriangle>& triangles() const { return triangles_; }
     size_t sourceCount() const { return sourceCorners_.size() / 3; }
-    double insertMs() const { return insertMs_; }  // the last insert's time
+    double buildMs() const { return insertMs_; }
     size_t nodeCount() const { return nodes_.size(); }
 
     // Appends offset + the indices of triangles(), farthest from the eye first;
@@ -53,6 +52,8 @@ public:
     }
 
 private:
+    // Adds triangles after those in the tree, which are not cut again.
+    void insert(const std::vector<glm::dvec3>& positions);
     struct Node {
         glm::dvec3 normal{0.0};
         double offset = 0.0;  // plane: dot(normal, p) = offset
@@ -74,13 +75,13 @@ private:
         glm::dvec3 normal;
         double offset;
     };
-    Plane choosePlane(const std::vector<uint32_t>& items, bool axisPlanes, bool& fromTriangle) const;
+    Plane choosePlane(const std::vector<uint32_t>& items, bool axisPlanes, bool& fromTriangle);
     void partition(const Plane& plane, int32_t node, std::vector<uint32_t>& items, std::vector<uint32_t>& front,
                    std::vector<uint32_t>& back);
     void cut(uint32_t item, const double distance[3], std::vector<uint32_t>& front, std::vector<uint32_t>& back);
-    uint64_t freshLine(const glm::dvec3& a, const glm::dvec3& b);
-    void recordCutPoint(uint64_t line, const glm::dvec3& point);
-    double lineParameter(uint64_t line, const glm::dvec3& point) const;
+    uint32_t freshLine(const glm::dvec3& a, const glm::dvec3& b);
+    void recordCutPoint(uint32_t line, const glm::dvec3& point);
+    double lineParameter(uint32_t line, const glm::dvec3& point) const;
     void closeTJunctions();
     void compact();
     template <typename Side>
@@ -97,6 +98,8 @@ private:
     // points cuts left on each line (parameters along it).
     std::vector<BspTriangle> work_;
     std::vector<Placed> placed_;
+    std::vector<uint32_t> sample_;
+    std::vector<double> centres_;
     std::vector<std::pair<glm::dvec3, glm::dvec3>> freshLines_;  // origin, direction
     struct EdgeKey {
         glm::dvec3 low, high;  // an inserted edge's ends, in a fixed order
@@ -105,10 +108,10 @@ private:
     struct EdgeKeyHash {
         size_t operator()(const EdgeKey& key) const;
     };
-    EdgeKey edgeKey(uint64_t line) const;
-    std::unordered_map<uint64_t, std::vector<double>> freshLinePoints_;
+    EdgeKey edgeKey(uint32_t line) const;
+    std::unordered_map<uint32_t, std::vector<double>> freshLinePoints_;
     std::unordered_map<EdgeKey, std::vector<double>, EdgeKeyHash> edgePoints_;
-    std::vector<double>* pointsOn(uint64_t line, bool create);
+    std::vector<double>* pointsOn(uint32_t line, bool create);
 
     struct Step {
         int32_t node;
