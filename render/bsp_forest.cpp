@@ -42,6 +42,7 @@ void BspForest::clear() {
     groups_.clear();
     splits_.clear();
     root_ = -1;
+    placements_.clear();
     positions_.clear();
     normals_.clear();
     meshes_.clear();
@@ -54,6 +55,14 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
         clear();
         trees_.resize(meshes.size());
     }
+    // Nothing moved (the camera may have): nothing to do, nothing allocated.
+    bool same = placements_.size() == meshes.size();
+    for (size_t m = 0; same && m < meshes.size(); ++m)
+        same = placements_[m].first == meshes[m].transform && placements_[m].second == meshes[m].translucent();
+    report_.groups = static_cast<int>(groups_.size());
+    if (same) return report_;
+    placements_.clear();
+    for (const Mesh& mesh : meshes) placements_.push_back({mesh.transform, mesh.translucent()});
     // Each translucent mesh's box in the world.
     std::vector<Box> boxes;
     for (uint32_t m = 0; m < meshes.size(); ++m) {

@@ -75,6 +75,7 @@ private:
     void pieceOrder(const glm::dvec3* eye, const glm::dvec3* viewDirection, std::vector<uint32_t>& order) const;
 
     std::vector<MeshTree> trees_;
+    std::vector<std::pair<glm::dmat4, bool>> placements_;  // each mesh's transform and translucency, last update
     std::vector<Group> groups_;
     std::vector<Split> splits_;
     int32_t root_ = -1;

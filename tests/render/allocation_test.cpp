@@ -47,20 +47,26 @@ TEST(SteadyState, AFrameAllocatesNothing) {
     scene.render.width = scene.render.height = 64;
     scene.render.slices = 64;
 
-    SlabRenderer renderer;
-    renderer.setScene(scene);
-    // A moving camera re-buckets every frame. The first pass along the path
-    // may grow the arrays; the second, along the same path, must not.
-    const double path[] = {16.0, 40.0, -20.0, 16.0};
-    for (double x : path) {
-        scene.camera.eye.x = x;
-        renderer.render(scene);
+    // Every intra-slab order: the bsp trees are built on the first frame and
+    // only walked afterwards.
+    for (IntraSlabOrder order : {IntraSlabOrder::None, IntraSlabOrder::Bsp, IntraSlabOrder::Adaptive,
+                                 IntraSlabOrder::PerPixel}) {
+        scene.render.intraSlabOrder = order;
+        SlabRenderer renderer;
+        renderer.setScene(scene);
+        // A moving camera re-buckets every frame. The first pass along the path
+        // may grow the arrays; the second, along the same path, must not.
+        const double path[] = {16.0, 40.0, -20.0, 16.0};
+        for (double x : path) {
+            scene.camera.eye.x = x;
+            renderer.render(scene);
+        }
+        long before = allocations.load();
+        for (double x : path) {
+            scene.camera.eye.x = x;
+            renderer.render(scene);
+        }
+        EXPECT_EQ(allocations.load() - before, 0) << intraSlabOrderName(order);
+        EXPECT_GT(renderer.stats().trianglesDrawn, 0u) << intraSlabOrderName(order);
     }
-    long before = allocations.load();
-    for (double x : path) {
-        scene.camera.eye.x = x;
-        renderer.render(scene);
-    }
-    EXPECT_EQ(allocations.load() - before, 0);
-    EXPECT_GT(renderer.stats().trianglesDrawn, 0u);
 }
