@@ -67,8 +67,10 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
 }
 
 void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
-    for (int i = 0; i < 3; ++i) renderer.render(scene);
-    std::vector<double> total, bucketing, upload, drawing;
+    renderer.render(scene);
+    const FrameStats first = renderer.stats();  // builds what later frames reuse (the bsp trees)
+    for (int i = 0; i < 2; ++i) renderer.render(scene);
+    std::vector<double> total, bucketing, upload, drawing, traversal;
     for (int i = 0; i < frames; ++i) {
         renderer.render(scene);
         const FrameStats& s = renderer.stats();
@@ -76,6 +78,7 @@ void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
         bucketing.push_back(s.bucketingMs);
         upload.push_back(s.uploadMs);
         drawing.push_back(s.drawingMs);
+        traversal.push_back(s.bspTraversalMs);
     }
     const FrameStats& s = renderer.stats();
     double frame = median(total);
@@ -90,6 +93,9 @@ void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
     if (s.translucentTriangles)
         std::printf("bucketing per 10k triangles: %.3f ms\n",
                     median(bucketing) * 10000.0 / s.translucentTriangles);
+    if (first.bspTreesBuilt)
+        std::printf("bsp: first frame built %d trees in %.2f ms (%d groups, %zu pieces); traversal median %.3f ms\n",
+                    first.bspTreesBuilt, first.bspBuildMs, first.bspGroups, s.trianglesAfterSplit, median(traversal));
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {

@@ -34,12 +34,14 @@ echo "|---|---|---|---|---|---|"
 setting "300x300, 100 slices, MSAA off (paper)" --width 300 --height 300 --slices 100 --msaa 1
 setting "the same, slab correction off" --width 300 --height 300 --slices 100 --msaa 1 --attenuation-correction off
 setting "the same, order bsp" --width 300 --height 300 --slices 100 --msaa 1 --order bsp
+setting "the same, order adaptive" --width 300 --height 300 --slices 100 --msaa 1 --order adaptive
+setting "the same, order per-pixel" --width 300 --height 300 --slices 100 --msaa 1 --order per-pixel
 setting "300x300, 100 slices, MSAA 4" --width 300 --height 300 --slices 100 --msaa 4
 setting "512x512, 256 slices, MSAA off" --width 512 --height 512 --slices 256 --msaa 1
 echo
 stats=$(mktemp)
-"$DOVETAIL" render "$SCENE" --width 300 --height 300 --slices 100 --order bsp --bench 5 --stats "$stats" >/dev/null
-echo "bsp (one run): $(tr -d ' \n' < "$stats" | grep -oE '"(bsp_build_ms|bsp_traversal_ms|bucketing_ms|translucent_triangles|triangles_after_split)":[0-9.e+-]*' | tr '\n' ' ')"
+"$DOVETAIL" render "$SCENE" --width 300 --height 300 --slices 100 --order bsp --stats "$stats" >/dev/null
+echo "bsp, first frame of one run (the tree is built on it): $(tr -d ' \n' < "$stats" | grep -oE '"(bsp_build_ms|bsp_trees_built|bsp_groups|bsp_traversal_ms|bucketing_ms|translucent_triangles|triangles_after_split)":[0-9.e+-]*' | tr '\n' ' ')"
 rm -f "$stats"
 echo
 build/bench/bucketing_benchmark --benchmark_repetitions="$RUNS" --benchmark_report_aggregates_only=true \
