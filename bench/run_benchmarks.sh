@@ -55,3 +55,6 @@ series=$(mktemp -d)
 build/bench/volume_load_benchmark sample_data/generated/Cranium.inv3 sample_data/generated/ch2.nii.gz \
   --make-series "$series/series" 512
 rm -rf "$series"
+echo
+# Every order against triangle count (the bench scene tessellated finer).
+bench/order_scaling.sh
