@@ -10,12 +10,13 @@ ScenePanel::ScenePanel(const Scene& scene) {
     for (const Mesh& mesh : scene.meshes) placements_.push_back({mesh.transform});
 }
 
-bool ScenePanel::draw(Scene& scene, double frameMs) {
+bool ScenePanel::draw(Scene& scene, const FrameStats& stats) {
     bool changed = false;
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Dovetail");
-    ImGui::Text("%.1f ms per frame", frameMs);
+    // A column of its own at the left, so it never covers the image.
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(float(kPanelWidth), ImGui::GetIO().DisplaySize.y), ImGuiCond_Always);
+    ImGui::Begin("Dovetail", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Text("%.1f ms per frame", stats.frameMs());
     changed |= ImGui::SliderInt("slices", &scene.render.slices, 8, 1024);
     int msaa = scene.render.msaa;
     const char* sampleNames[] = {"1", "2", "4", "8"};
@@ -32,6 +33,20 @@ bool ScenePanel::draw(Scene& scene, double frameMs) {
     }
     // The per-pixel lists are per pixel: they need multisampling off.
     if (scene.render.intraSlabOrder == IntraSlabOrder::PerPixel) scene.render.msaa = 1;
+    if (stats.bspTreesBuilt) {
+        lastBuildMs_ = stats.bspBuildMs;
+        lastTreesBuilt_ = stats.bspTreesBuilt;
+    }
+    if (scene.render.intraSlabOrder == IntraSlabOrder::Bsp || scene.render.intraSlabOrder == IntraSlabOrder::Adaptive)
+    {
+        ImGui::Text("bsp: %d groups, %zu pieces", stats.bspGroups, stats.trianglesAfterSplit);
+        ImGui::Text("last build: %d trees, %.1f ms", lastTreesBuilt_, lastBuildMs_);
+    }
+    if (scene.render.intraSlabOrder == IntraSlabOrder::Adaptive)
+        ImGui::Text("adaptive: %d slabs sorted, bound left %.4f", stats.slabsSorted, stats.largestUnsortedBound);
+    if (scene.render.intraSlabOrder == IntraSlabOrder::PerPixel && stats.fragmentOverflow)
+        ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.3f, 1.0f), "per-pixel: %llu fragments over budget",
+                           static_cast<unsigned long long>(stats.fragmentOverflow));
     changed |= ImGui::Checkbox("slab attenuation correction", &scene.render.attenuationCorrection);
     if (!scene.meshes.empty()) {
         ImGui::Separator();

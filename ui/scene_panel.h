@@ -3,6 +3,7 @@
 
 #include <glm/glm.hpp>
 
+#include "render/frame_stats.h"
 #include "scene/scene.h"
 
 namespace dovetail {
@@ -11,9 +12,10 @@ namespace dovetail {
 // translation and rotation on top of the placement the scene file gave.
 class ScenePanel {
 public:
+    static constexpr int kPanelWidth = 340;  // pixels left of the image
     explicit ScenePanel(const Scene& scene);
     // Draws the panel; returns true when the scene changed.
-    bool draw(Scene& scene, double frameMs);
+    bool draw(Scene& scene, const FrameStats& stats);
 
 private:
     struct MeshPlacement {
@@ -23,6 +25,8 @@ private:
     };
     std::vector<MeshPlacement> placements_;
     int selected_ = 0;
+    double lastBuildMs_ = 0.0;  // the bsp build, shown after the frame that paid it
+    int lastTreesBuilt_ = 0;
 };
 
 }  // namespace dovetail

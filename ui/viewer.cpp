@@ -1,5 +1,6 @@
 #include "ui/viewer.h"
 
+#include <algorithm>
 #include <iostream>
 
 #define GLFW_INCLUDE_NONE
@@ -65,7 +66,10 @@ int runViewer(const std::vector<std::string>& arguments) {
         return 2;
     }
     try {
-        GlfwWindowContext context(scene.render.width, scene.render.height, "Dovetail - " + scenePath, true);
+        // The panel's column, then the image at the scene's size (or the window's rest).
+        const int panelWidth = ScenePanel::kPanelWidth;
+        GlfwWindowContext context(panelWidth + scene.render.width, std::max(scene.render.height, 480),
+                                  "Dovetail - " + scenePath, true);
         loadFunctionsFor(context);
         GLFWwindow* window = context.window();
         MouseState mouse;
@@ -86,8 +90,8 @@ int runViewer(const std::vector<std::string>& arguments) {
             glfwPollEvents();
             int width = 0, height = 0;
             glfwGetFramebufferSize(window, &width, &height);
-            if (width <= 0 || height <= 0) continue;
-            scene.render.width = width;
+            if (width <= panelWidth || height <= 0) continue;
+            scene.render.width = width - panelWidth;
             scene.render.height = height;
 
             ImGui_ImplOpenGL3_NewFrame();
@@ -105,12 +109,15 @@ int runViewer(const std::vector<std::string>& arguments) {
                 if (mouse.wheel != 0) zoomCamera(scene.camera, mouse.wheel);
             }
             mouse.wheel = 0;
-            panel.draw(scene, renderer.stats().frameMs());
+            panel.draw(scene, renderer.stats());
 
             renderer.render(scene);
             gl::BindFramebuffer(GL_READ_FRAMEBUFFER, renderer.resolvedFramebuffer());
             gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-            gl::BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            gl::ClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+            gl::Clear(GL_COLOR_BUFFER_BIT);
+            gl::BlitFramebuffer(0, 0, scene.render.width, height, panelWidth, 0, width, height, GL_COLOR_BUFFER_BIT,
+                                GL_NEAREST);
             gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
