@@ -151,8 +151,7 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
 
 // Of a few triangles' planes and (where allowed) the axis planes through the
 // median centre, the one whose split of a sample of the items cuts least and
-// balances best. Small sets take their first triangle's plane: a chain of a
-// few costs less than choosing.
+// balances best.
 BspTree::Plane BspTree::choosePlane(const std::vector<uint32_t>& items, bool axisPlanes, bool& fromTriangle) {
     const size_t n = items.size();
     fromTriangle = true;
@@ -160,7 +159,7 @@ BspTree::Plane BspTree::choosePlane(const std::vector<uint32_t>& items, bool axi
         const glm::dvec4& plane = sourcePlanes_[work_[item].source];
         return Plane{glm::dvec3(plane), plane.w};
     };
-    if (n <= 16) return trianglePlane(items[0]);
+    if (n == 1) return trianglePlane(items[0]);
     const size_t sampleCount = std::min<size_t>(n, 48);
     std::vector<uint32_t>& sample = sample_;
     sample.resize(sampleCount);
@@ -181,7 +180,7 @@ BspTree::Plane BspTree::choosePlane(const std::vector<uint32_t>& items, bool axi
         }
         return kCutWeight * cuts + std::abs(front - back);
     };
-    const size_t triangleCandidates = n > 48 ? 6 : 4;
+    const size_t triangleCandidates = std::min<size_t>(n, n > 48 ? 6 : 4);
     Plane best = trianglePlane(items[0]);
     long bestScore = score(best);
     for (size_t c = 1; c < triangleCandidates; ++c) {
