@@ -5,20 +5,22 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DOVETAIL=build/app/dovetail
-MODES=${MODES:-"none:off none:on bsp:off bsp:on"}  # intra-slab order : attenuation correction
+MODES=${MODES:-"none:off none:on bsp:off bsp:on adaptive:off adaptive:on per-pixel:off per-pixel:on"}  # order : correction
+SCENES=${SCENES:-"tests/scenes/*.json sample_data/scenes/quad_in_gel.json"}
+EXTRA=${EXTRA:-}  # more render options for every row, e.g. "--width 256 --height 256 --msaa 1"
 
 field() { sed -n "s/.*\"$1\": \([0-9.e+-]*\).*/\1/p"; }
 
 echo "| case | order, correction | GL ms | max vs slab (/255) | RMSE vs slab | > 1/255 vs slab | max vs exact (/255) | RMSE vs exact | > 1/255 vs exact |"
 echo "|---|---|---|---|---|---|---|---|---|"
-for scene in tests/scenes/*.json sample_data/scenes/quad_in_gel.json; do
+for scene in $SCENES; do
   name=$(basename "$scene" .json)
   for mode in $MODES; do
     order=${mode%%:*} correction=${mode##*:}
     row="| $name | $order, $correction"
     gl=""
     for reference in slab exact; do
-      json=$("$DOVETAIL" render "$scene" --order "$order" --attenuation-correction "$correction" --error-vs "$reference" --json -o /tmp/dovetail_accuracy.pfm | tail -1)
+      json=$("$DOVETAIL" render "$scene" --order "$order" --attenuation-correction "$correction" --error-vs "$reference" --json $EXTRA -o /tmp/dovetail_accuracy.pfm | tail -1)
       gl=$(field gl_frame_ms <<<"$json")
       max=$(field max_abs <<<"$json")
       rmse=$(field rmse <<<"$json")

@@ -147,6 +147,11 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
         positions_.clear();
         normals_.clear();
         meshes_.clear();
+        size_t total = 0;
+        for (const Group& group : groups_) total += group.meshes.size();
+        positions_.reserve(3 * total);
+        normals_.reserve(3 * total);
+        meshes_.reserve(total);
         for (Group& group : groups_) {
             group.pieceOffset = static_cast<uint32_t>(meshes_.size());
             positions_.insert(positions_.end(), group.positions.begin(), group.positions.end());
@@ -240,10 +245,14 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
     }
     std::vector<glm::dmat4> memberFromBase;
     for (const glm::dmat4& relative : group.relative) memberFromBase.push_back(glm::inverse(relative));
+    const std::vector<BspTriangle>& pieces = treeOf(group).triangles();
     group.positions.clear();
     group.normals.clear();
     group.meshes.clear();
-    for (const BspTriangle& piece : treeOf(group).triangles()) {
+    group.positions.reserve(3 * pieces.size());
+    group.normals.reserve(3 * pieces.size());
+    group.meshes.reserve(pieces.size());
+    for (const BspTriangle& piece : pieces) {
         size_t member = std::upper_bound(group.sourceStart.begin(), group.sourceStart.end(), piece.source) -
                         group.sourceStart.begin() - 1;
         const uint32_t m = group.members[member];

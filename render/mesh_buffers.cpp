@@ -60,6 +60,8 @@ void MeshBuffers::setExtraTriangles(const std::vector<glm::vec3>& positions, con
                                     const std::vector<uint32_t>& meshIndex) {
     positions_.resize(3 * static_cast<size_t>(baseTriangles_));
     baseVertices_.resize(6 * static_cast<size_t>(baseTriangles_));
+    positions_.reserve(positions_.size() + positions.size());
+    baseVertices_.reserve(baseVertices_.size() + 2 * positions.size());
     for (size_t i = 0; i < positions.size(); ++i) {
         positions_.push_back(positions[i]);
         baseVertices_.push_back(glm::vec4(positions[i], static_cast<float>(meshIndex[i / 3])));
