@@ -52,8 +52,11 @@ double hitDistance(const glm::dvec3& origin, const glm::dvec3& direction, const 
 // every piece hit farther away. Returns the number of rays that hit two
 // pieces or more (so the check is not vacuous). Hits closer than `slack`
 // (shared edges, coplanar pieces) have no order to check.
+// With `parallel`, the rays share the direction target - eye and start on a
+// plane far behind `eye` (an orthographic view).
 int expectVisibilityOrder(const std::vector<std::array<glm::dvec3, 3>>& pieces, const std::vector<uint32_t>& order,
-                          const glm::dvec3& eye, const glm::dvec3& target, double spread, int rays, double slack) {
+                          const glm::dvec3& eye, const glm::dvec3& target, double spread, int rays, double slack,
+                          bool parallel = false) {
     std::vector<int> rank(pieces.size(), -1);
     for (size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<int>(i);
     for (size_t i = 0; i < pieces.size(); ++i) EXPECT_GE(rank[i], 0) << "piece " << i << " missing from the order";
@@ -62,10 +65,12 @@ int expectVisibilityOrder(const std::vector<std::array<glm::dvec3, 3>>& pieces, 
     std::uniform_real_distribution<double> offset(-spread, spread);
     int layered = 0;
     for (int r = 0; r < rays; ++r) {
-        glm::dvec3 direction = glm::normalize(target + glm::dvec3(offset(random), offset(random), offset(random)) - eye);
+        glm::dvec3 jitter(offset(random), offset(random), offset(random));
+        glm::dvec3 direction = glm::normalize(parallel ? target - eye : target + jitter - eye);
+        glm::dvec3 origin = parallel ? eye + jitter - 1000.0 * direction : eye;
         std::vector<std::pair<double, int>> hits;
         for (size_t i = 0; i < pieces.size(); ++i) {
-            double t = hitDistance(eye, direction, pieces[i][0], pieces[i][1], pieces[i][2]);
+            double t = hitDistance(origin, direction, pieces[i][0], pieces[i][1], pieces[i][2]);
             if (t > 0.0) hits.push_back({t, rank[i]});
         }
         std::sort(hits.begin(), hits.end());
@@ -222,7 +227,8 @@ TEST(BspForest, OrdersInterlockedAndSeparateMeshes) {
     Mesh far = proceduralMesh(MeshShape::Sphere, 10.0, 0.0, 16, 8);
     torus.transform = glm::dmat4(glm::dmat3(1, 0, 0, 0, 0, 1, 0, -1, 0));
     sphere.transform = translation({38.0, 0.0, 0.0});
-    far.transform = translation({0.0, 0.0, -150.0});
+    // Mirrored and stretched: a tree's planes and sides survive any affine map.
+    far.transform = glm::scale(translation({0.0, 0.0, -150.0}), glm::dvec3(-1.5, 1.0, 2.0));
     std::vector<Mesh> meshes = {torus, sphere, far};
     BspForest forest;
     forest.update(meshes);
@@ -239,6 +245,10 @@ TEST(BspForest, OrdersInterlockedAndSeparateMeshes) {
         forest.backToFront(eye, order);
         // Float corners: pieces on shared edges agree to 1e-5 mm.
         EXPECT_GT(expectVisibilityOrder(pieces, order, eye, glm::dvec3(0.0, 0.0, -40.0), 45.0, 400, 1e-4), 50);
+        // The same eye at infinity: an orthographic view along its direction.
+        glm::dvec3 direction = glm::normalize(glm::dvec3(0.0, 0.0, -40.0) - eye);
+        forest.backToFrontOrthographic(direction, order);
+        EXPECT_GT(expectVisibilityOrder(pieces, order, eye, glm::dvec3(0.0, 0.0, -40.0), 45.0, 400, 1e-4, true), 50);
     }
 }
 
