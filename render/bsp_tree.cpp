@@ -360,7 +360,9 @@ void BspTree::recordCutPoint(uint32_t line, const glm::dvec3& point) {
 }
 
 // Every placed triangle whose edges hold cut points of a neighbour is fanned
-// from its centre through those points, so both sides of every edge have the
+// from its centre through those points (a fan from the opposite corner, when
+// the points are on one edge, makes 8% fewer pieces but slivers whose float
+// planes put a sample in the wrong slab: a pixel 4.6/255 off, measured), so both sides of every edge have the
 // same vertices and the rasteriser leaves no crack and no double hit.
 void BspTree::closeTJunctions() {
     if (edgePoints_.empty() && freshLinePoints_.empty()) return;
