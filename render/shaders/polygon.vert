@@ -21,6 +21,7 @@ uniform bool clipToSlab;
 uniform vec2 slabRange;      // [near, far) in eye depth
 uniform float clipMargin;    // the least margin around the slab, in depth
 uniform vec2 viewportSize;   // pixels
+const float kUnclippedSlabs = 8.0;  // triangles at most this many slabs deep are not clipped
 
 out float eyeDepth;
 sample out vec3 eyePosition;
@@ -61,7 +62,16 @@ void main() {
     vec4 corners[3];
     for (uint i = 0u; i < 3u; ++i)
         corners[i] = mesh.eyeFromMesh * vec4(vertices[3u * triangle + i].position.xyz, 1.0);
-    if (clipToSlab) margin = max(margin, pixelDepthMargin(corners));
+    // Clip planes only for triangles deep enough to cross many slabs: the
+    // clipper computes a shared edge's cut in each triangle on its own, and
+    // after snapping the two cuts can leave a hairline wedge between them
+    // (measured: isolated pixels missing a layer). Shallower triangles are
+    // drawn whole in each of their slabs, the exact per-sample test keeping
+    // each sample in one; their shared edges stay watertight.
+    float span = max(max(-corners[0].z, -corners[1].z), -corners[2].z) -
+                 min(min(-corners[0].z, -corners[1].z), -corners[2].z);
+    bool clip = clipToSlab && span > kUnclippedSlabs * (slabRange.y - slabRange.x);
+    if (clip) margin = max(margin, pixelDepthMargin(corners));
     vec3 normal = cross(corners[1].xyz - corners[0].xyz, corners[2].xyz - corners[0].xyz);
     trianglePlane = vec4(normal, dot(normal, corners[0].xyz));
     triangleDepthRange = vec2(-max(max(corners[0].z, corners[1].z), corners[2].z),
@@ -71,7 +81,7 @@ void main() {
     eyeNormal = mat3(mesh.normalFromMesh) * v.normal.xyz;
     meshColor = mesh.color;
     lit = mesh.options.x;
-    gl_ClipDistance[0] = clipToSlab ? eyeDepth - (slabRange.x - margin) : 1.0;
-    gl_ClipDistance[1] = clipToSlab ? (slabRange.y + margin) - eyeDepth : 1.0;
+    gl_ClipDistance[0] = clip ? eyeDepth - (slabRange.x - margin) : 1.0;
+    gl_ClipDistance[1] = clip ? (slabRange.y + margin) - eyeDepth : 1.0;
     gl_Position = projection * eye;
 }

@@ -164,14 +164,14 @@ TEST(HardCases, BspFollowsAMeshMovingThroughAnother) {
     render(scene);  // makes the shared context current
     SlabRenderer renderer;
     renderer.setScene(scene);
-    auto expectExact = [&](const std::string& step, int treesBuilt, bool againstReference = true) {
+    auto expectExact = [&](const std::string& step, int treesBuilt) {
         renderer.render(scene);
         EXPECT_EQ(renderer.stats().bspTreesBuilt, treesBuilt) << step;
         Image image;
         renderer.readImage(image);
         size_t excluded = 0, over = 0;
         double worst = worstDefinedErrorOf(scene, image, excluded, &over);
-        if (againstReference) EXPECT_EQ(over, 0u) << step << " (worst " << worst * 255 << "/255)";
+        EXPECT_EQ(over, 0u) << step << " (worst " << worst * 255 << "/255)";
         // What a fresh renderer makes of the same scene (trees built anew).
         EXPECT_LE(compareImages(image, render(scene)).maxAbs, 1.0 / 255) << step;
     };
@@ -179,16 +179,12 @@ TEST(HardCases, BspFollowsAMeshMovingThroughAnother) {
     glm::dmat4 nudge = glm::translate(glm::dmat4(1.0), glm::dvec3(3.0, -2.0, 1.5));
     scene.meshes[1].transform = nudge * scene.meshes[1].transform;
     expectExact("one mesh moved through the other", 1);
-    // From this eye (and others tried) a few isolated pixels of every order,
-    // storage and per-pixel order included, differ from the reference where
-    // the coverage filter does not catch them (measured: 4 of 16k, up to
-    // 23/255): not an order effect, so this step is checked against a fresh
-    // renderer only.
+    // This eye found the clip planes' hairline cracks (docs/design.md).
     scene.camera.eye += glm::dvec3(10.0, -6.0, 0.0);
-    expectExact("the camera moved", 0, false);
+    expectExact("the camera moved", 0);
     glm::dmat4 carry = glm::translate(glm::dmat4(1.0), glm::dvec3(-4.0, 3.0, -2.0));
     for (Mesh& mesh : scene.meshes) mesh.transform = carry * mesh.transform;
-    expectExact("both carried together", 0, false);
+    expectExact("both carried together", 0);
 }
 
 // adaptive: the same image as bsp where the bound asks for sorting, and the
