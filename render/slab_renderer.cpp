@@ -91,7 +91,7 @@ void SlabRenderer::setScene(const Scene& scene) {
                      p.location("slabRange"),         p.location("opaquePass"),   p.location("clipMargin"),
                      p.location("viewportSize"),      p.location("inverseProjection"),
                      p.location("correctAttenuation"), p.location("sliceSpacing"), p.location("orthographic"),
-                     p.location("sliceExtent")};
+                     p.location("sliceExtent"),       p.location("piecesClippedOnCpu")};
         medium->locate(p, count);
     }
     updateTransferFunctions(scene);
@@ -373,10 +373,15 @@ void SlabRenderer::clipOnCpu() {
                     float dj = side == 0 ? depths[j] - float(low) : float(high) - depths[j];
                     if (dk >= 0) next[m] = polygon[k], nextNormals[m] = normals[k], nextDepths[m++] = depths[k];
                     if ((dk >= 0) != (dj >= 0)) {
-                        float t = dk / (dk - dj);
-                        next[m] = polygon[k] + (polygon[j] - polygon[k]) * t;
-                        nextNormals[m] = normals[k] + (normals[j] - normals[k]) * t;
-                        nextDepths[m++] = depths[k] + (depths[j] - depths[k]) * t;
+                        // From the inside end, so the neighbour sharing this
+                        // edge (which walks it the other way) cuts it at the
+                        // very same point: the pieces stay watertight.
+                        int a = dk >= 0 ? k : j, z = dk >= 0 ? j : k;
+                        float da = dk >= 0 ? dk : dj, dz = dk >= 0 ? dj : dk;
+                        float t = da / (da - dz);
+                        next[m] = polygon[a] + (polygon[z] - polygon[a]) * t;
+                        nextNormals[m] = normals[a] + (normals[z] - normals[a]) * t;
+                        nextDepths[m++] = depths[a] + (depths[z] - depths[a]) * t;
                     }
                 }
                 n = m;
@@ -529,6 +534,9 @@ void SlabRenderer::draw(const Scene& scene) {
         setUniform(u->correctAttenuation, correct ? 1 : 0);
         setUniform(u->useEntries, 1);
         setUniform(u->clipToSlab, layout_.sliceCount > 0 ? 1 : 0);
+        const bool clippedOnCpu =
+            settings.intraSlabOrder == IntraSlabOrder::None && settings.slabAssignment == SlabAssignment::CpuClip;
+        setUniform(u->piecesClippedOnCpu, clippedOnCpu ? 1 : 0);
         setUniform(u->opaquePass, 0);
         // Covers float rounding of depth between clipping and the fragment test.
         setUniform(u->clipMargin, static_cast<float>(0.01 * layout_.spacing));

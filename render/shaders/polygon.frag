@@ -12,6 +12,7 @@ flat in vec4 meshColor;
 flat in float lit;
 
 uniform bool clipToSlab;
+uniform bool piecesClippedOnCpu;  // the cpu-clip slab assignment
 uniform vec2 slabRange;  // [near, far) in eye depth
 uniform bool opaquePass;
 uniform mat4 inverseProjection;
@@ -111,7 +112,9 @@ void main() {
     float depth = 0.0;
     if (clipToSlab) {
         depth = sampleDepth();
-        if (!(depth >= slabRange.x && depth < slabRange.y)) discard;
+        // Pieces the CPU cut to this slab meet edge to edge on the cuts; the
+        // test against their own (rounded) planes would drop samples there.
+        if (!piecesClippedOnCpu && !(depth >= slabRange.x && depth < slabRange.y)) discard;
     }
     vec3 color = meshColor.rgb;
     if (lit > 0.5) {

@@ -225,9 +225,12 @@ TEST(HardCases, AdaptiveReportsWhatItSorted) {
 
 // The paper's rejected alternatives give the bucketing's image: every
 // triangle in every slab (naive) and the active triangle list exactly (1/255,
-// the bound; measured: identical); CPU clipping too, but for the few
-// pixels on cuts where neighbouring triangles' pieces meet with rounding-level
-// cracks (at most 0.05% of the pixels over 1/255).
+// the bound; measured: identical). CPU clipping too, cut from each
+// edge's inside end so neighbours' pieces meet edge to edge, but for samples
+// that lie on a cut within rounding: the rasteriser's tie rule puts them in
+// one slab, the depth test of bucketing may put them in the other, and where
+// another mesh shares that pixel and slab their storage order flips
+// (measured: one pixel of 16k; allowed: three).
 TEST(HardCases, AlternativesToBucketingGiveTheSameImage) {
     for (const char* name : {"interpenetrating_meshes", "triangle_spanning_every_slab", "depth_cycle"}) {
         Scene scene = loadCase(name);
@@ -235,7 +238,7 @@ TEST(HardCases, AlternativesToBucketingGiveTheSameImage) {
         for (SlabAssignment assignment : {SlabAssignment::Naive, SlabAssignment::ActiveList, SlabAssignment::CpuClip}) {
             scene.render.slabAssignment = assignment;
             ErrorMetrics difference = compareImages(buckets, render(scene));
-            if (assignment == SlabAssignment::CpuClip) EXPECT_LE(difference.shareOver1, 0.0005) << name;
+            if (assignment == SlabAssignment::CpuClip) EXPECT_LE(difference.shareOver1, 3.0 / (128 * 128)) << name;
             else EXPECT_LE(difference.maxAbs, 1.0 / 255) << name << " " << slabAssignmentName(assignment);
         }
     }
