@@ -91,7 +91,7 @@ void SlabRenderer::setScene(const Scene& scene) {
                      p.location("slabRange"),         p.location("opaquePass"),   p.location("clipMargin"),
                      p.location("viewportSize"),      p.location("inverseProjection"),
                      p.location("correctAttenuation"), p.location("sliceSpacing"), p.location("orthographic"),
-                     p.location("sliceExtent"),       p.location("piecesClippedOnCpu")};
+                     p.location("sliceExtent"),       p.location("piecesClippedOnCpu"), p.location("unclippedSlabs")};
         medium->locate(p, count);
     }
     updateTransferFunctions(scene);
@@ -537,6 +537,9 @@ void SlabRenderer::draw(const Scene& scene) {
         const bool clippedOnCpu =
             settings.intraSlabOrder == IntraSlabOrder::None && settings.slabAssignment == SlabAssignment::CpuClip;
         setUniform(u->piecesClippedOnCpu, clippedOnCpu ? 1 : 0);
+        const bool naive =
+            settings.intraSlabOrder == IntraSlabOrder::None && settings.slabAssignment == SlabAssignment::Naive;
+        setUniform(u->unclippedSlabs, naive ? 0.0f : 8.0f);
         setUniform(u->opaquePass, 0);
         // Covers float rounding of depth between clipping and the fragment test.
         setUniform(u->clipMargin, static_cast<float>(0.01 * layout_.spacing));

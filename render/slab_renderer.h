@@ -106,7 +106,7 @@ private:
 
     struct PolygonUniforms {
         GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;
-        GLint correctAttenuation, sliceSpacing, orthographic, sliceExtent, piecesClippedOnCpu;
+        GLint correctAttenuation, sliceSpacing, orthographic, sliceExtent, piecesClippedOnCpu, unclippedSlabs;
     } polygonUniforms_{}, listUniforms_{};
     struct SliceUniforms {
         GLint projection = -1, sliceSpacing = -1, orthographic = -1;

@@ -21,7 +21,7 @@ uniform bool clipToSlab;
 uniform vec2 slabRange;      // [near, far) in eye depth
 uniform float clipMargin;    // the least margin around the slab, in depth
 uniform vec2 viewportSize;   // pixels
-const float kUnclippedSlabs = 8.0;  // triangles at most this many slabs deep are not clipped
+uniform float unclippedSlabs;  // triangles at most this many slabs deep are not clipped
 
 out float eyeDepth;
 sample out vec3 eyePosition;
@@ -67,10 +67,11 @@ void main() {
     // after snapping the two cuts can leave a hairline wedge between them
     // (measured: isolated pixels missing a layer). Shallower triangles are
     // drawn whole in each of their slabs, the exact per-sample test keeping
-    // each sample in one; their shared edges stay watertight.
+    // each sample in one; their shared edges stay watertight. (The naive
+    // assignment, every triangle in every slab, clips everything: 0 here.)
     float span = max(max(-corners[0].z, -corners[1].z), -corners[2].z) -
                  min(min(-corners[0].z, -corners[1].z), -corners[2].z);
-    bool clip = clipToSlab && span > kUnclippedSlabs * (slabRange.y - slabRange.x);
+    bool clip = clipToSlab && span > unclippedSlabs * (slabRange.y - slabRange.x);
     if (clip) margin = max(margin, pixelDepthMargin(corners));
     vec3 normal = cross(corners[1].xyz - corners[0].xyz, corners[2].xyz - corners[0].xyz);
     trianglePlane = vec4(normal, dot(normal, corners[0].xyz));
