@@ -187,6 +187,34 @@ TEST(HardCases, BspFollowsAMeshMovingThroughAnother) {
     expectExact("both carried together", 0);
 }
 
+// The exact orders from several eyes around the interpenetrating spheres
+// (each eye is a new set of slab planes cutting the meshes elsewhere): every
+// defined pixel within 1/255 of the slab reference. Hairline cracks from the
+// clip planes showed here as isolated pixels missing a layer. One allowance,
+// for bsp only: next to the curve where the spheres cross, the cuts leave
+// slivers a fraction of a pixel wide, and one of them snapped to llvmpipe's
+// 1/256-pixel grid can miss or double a sample (measured: one pixel, at one
+// of the five eyes, beside that curve; the pieces there meet edge to edge in
+// float, checked on the CPU). At most one such pixel per image is allowed.
+TEST(HardCases, ExactOrdersHoldFromManyEyes) {
+    Scene scene = loadCase("interpenetrating_meshes");
+    const glm::dvec3 centre = scene.camera.center;
+    const glm::dvec3 offsets[] = {{10.0, -6.0, 0.0}, {-14.0, 9.0, -10.0}, {25.0, 20.0, -30.0}, {-30.0, -25.0, 5.0},
+                                  {3.0, 31.0, -20.0}};
+    for (IntraSlabOrder order : {IntraSlabOrder::Bsp, IntraSlabOrder::PerPixel}) {
+        scene.render.intraSlabOrder = order;
+        for (const glm::dvec3& offset : offsets) {
+            Scene view = scene;
+            view.camera.eye = scene.camera.eye + offset;
+            view.camera.center = centre;
+            size_t excluded = 0, over = 0;
+            double worst = worstDefinedError(view, excluded, &over);
+            EXPECT_LE(over, order == IntraSlabOrder::Bsp ? 1u : 0u) << intraSlabOrderName(order) << " eye offset " << offset.x << " " << offset.y << " "
+                                << offset.z << " (worst " << worst * 255 << "/255)";
+        }
+    }
+}
+
 // adaptive: the same image as bsp where the bound asks for sorting, and the
 // storage-order image (bit for bit, nothing sorted) where colours match.
 TEST(HardCases, AdaptiveSortsOnlyWhereTheBoundSaysSo) {
