@@ -9,7 +9,7 @@
 namespace dovetail {
 namespace {
 
-// Lines below this are inserted triangles' edges, numbered 3 * source + edge
+// Lines below this are input triangles' edges, numbered 3 * source + edge
 // (so a tree holds at most 700 million triangles).
 constexpr uint32_t kFreshLine = uint32_t(1) << 31;
 // Sets smaller than this are split by their triangles' planes only.
@@ -40,13 +40,6 @@ size_t BspTree::EdgeKeyHash::operator()(const EdgeKey& key) const {
     return seed;
 }
 
-void BspTree::clear() {
-    nodes_.clear();
-    triangles_.clear();
-    sourceCorners_.clear();
-    sourcePlanes_.clear();
-    epsilon_ = 0.0;
-}
 
 void BspTree::releaseWorkingMemory() {
     work_ = {};
@@ -56,17 +49,20 @@ void BspTree::releaseWorkingMemory() {
     centres_ = {};
 }
 
-void BspTree::insert(const std::vector<glm::dvec3>& positions) {
+void BspTree::build(const std::vector<glm::dvec3>& positions) {
     auto start = std::chrono::steady_clock::now();
     const size_t count = positions.size() / 3;
-    const uint32_t firstSource = static_cast<uint32_t>(sourceCount());
+    nodes_.clear();
+    triangles_.clear();
+    sourceCorners_.clear();
+    sourcePlanes_.clear();
     glm::dvec3 low(std::numeric_limits<double>::max()), high(-std::numeric_limits<double>::max());
     for (const glm::dvec3& p : positions) {
         low = glm::min(low, p);
         high = glm::max(high, p);
     }
     // Distances below this count as on the plane: a billionth of the extent.
-    if (count) epsilon_ = std::max(epsilon_, 1e-9 * std::max(1.0, glm::length(high - low)));
+    epsilon_ = count ? 1e-9 * std::max(1.0, glm::length(high - low)) : 0.0;
 
     work_.clear();
     placed_.clear();
@@ -93,7 +89,7 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
         triangle.position[0] = a;
         triangle.position[1] = b;
         triangle.position[2] = c;
-        triangle.source = firstSource + static_cast<uint32_t>(t);
+        triangle.source = static_cast<uint32_t>(t);
         for (int k = 0; k < 3; ++k) triangle.edgeLine[k] = 3 * uint32_t(triangle.source) + k;
         items.push_back(static_cast<uint32_t>(work_.size()));
         work_.push_back(triangle);
@@ -102,27 +98,20 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
     // Depth first, without recursion: a convex part can make a deep chain.
     constexpr int kAxisSplitBudget = 48;
     std::vector<Task> tasks;
-    if (!items.empty()) tasks.push_back({nodes_.empty() ? -1 : 0, -1, false, kAxisSplitBudget, std::move(items)});
+    if (!items.empty()) tasks.push_back({-1, false, kAxisSplitBudget, std::move(items)});
     std::vector<uint32_t> front, back;
     while (!tasks.empty()) {
         Task task = std::move(tasks.back());
         tasks.pop_back();
-        int32_t node = task.node;
-        bool axisSplit = false;
-        Plane plane;
-        if (node < 0) {
-            bool fromTriangle = true;
-            plane = choosePlane(task.items, task.axisBudget > 0, fromTriangle);
-            axisSplit = !fromTriangle;
-            node = static_cast<int32_t>(nodes_.size());
-            Node created;
-            created.normal = plane.normal;
-            created.offset = plane.offset;
-            nodes_.push_back(created);
-            if (task.parent >= 0) (task.front ? nodes_[task.parent].front : nodes_[task.parent].back) = node;
-        } else {
-            plane = {nodes_[node].normal, nodes_[node].offset};
-        }
+        bool fromTriangle = true;
+        const Plane plane = choosePlane(task.items, task.axisBudget > 0, fromTriangle);
+        const bool axisSplit = !fromTriangle;
+        const int32_t node = static_cast<int32_t>(nodes_.size());
+        Node created;
+        created.normal = plane.normal;
+        created.offset = plane.offset;
+        nodes_.push_back(created);
+        if (task.parent >= 0) (task.front ? nodes_[task.parent].front : nodes_[task.parent].back) = node;
         const size_t before = task.items.size();
         front.clear();
         back.clear();
@@ -133,8 +122,7 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
             // An axis plane that did not shrink a side may not be tried below it again.
             int budget = task.axisBudget;
             if (axisSplit) budget = part.size() < before ? budget - 1 : 0;
-            int32_t child = side ? nodes_[node].front : nodes_[node].back;
-            tasks.push_back({child, node, side == 1, budget, std::move(part)});
+            tasks.push_back({node, side == 1, budget, std::move(part)});
             part = {};
         }
     }
@@ -146,7 +134,7 @@ void BspTree::insert(const std::vector<glm::dvec3>& positions) {
     freshLines_.clear();
     freshLinePoints_.clear();
     edgePoints_.clear();
-    insertMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 // Of a few triangles' planes and (where allowed) the axis planes through the
@@ -425,7 +413,7 @@ void BspTree::closeTJunctions() {
     placed_ = std::move(closed);
 }
 
-// The tree's triangles in node order, the new ones after each node's old ones.
+// The tree's triangles in node order: each node's are one range.
 void BspTree::compact() {
     std::vector<uint32_t> start(nodes_.size() + 1, 0);
     for (const Placed& entry : placed_) ++start[entry.node + 1];
@@ -435,17 +423,12 @@ void BspTree::compact() {
         std::vector<uint32_t> fill(start.begin(), start.end() - 1);
         for (const Placed& entry : placed_) byNode[fill[entry.node]++] = entry.item;
     }
-    std::vector<BspTriangle> merged;
-    merged.reserve(triangles_.size() + placed_.size());
+    triangles_.reserve(placed_.size());
     for (size_t i = 0; i < nodes_.size(); ++i) {
-        Node& node = nodes_[i];
-        uint32_t first = static_cast<uint32_t>(merged.size());
-        merged.insert(merged.end(), triangles_.begin() + node.first, triangles_.begin() + node.first + node.count);
-        for (uint32_t k = start[i]; k < start[i + 1]; ++k) merged.push_back(work_[byNode[k]]);
-        node.first = first;
-        node.count = static_cast<uint32_t>(merged.size()) - first;
+        nodes_[i].first = start[i];
+        nodes_[i].count = start[i + 1] - start[i];
+        for (uint32_t k = start[i]; k < start[i + 1]; ++k) triangles_.push_back(work_[byNode[k]]);
     }
-    triangles_ = std::move(merged);
 }
 
 template <typename Side>

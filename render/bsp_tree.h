@@ -18,27 +18,23 @@ namespace dovetail {
 
 struct BspTriangle {
     glm::dvec3 position[3];
-    uint32_t source = 0;  // the inserted triangle it was cut from
+    uint32_t source = 0;  // the input triangle it was cut from
     // The line edge k (corner k to k+1) lies on, shared with every piece along
-    // it: an inserted triangle's edge, a cut or a piece's diagonal.
+    // it: an input triangle's edge, a cut or a piece's diagonal.
     uint32_t edgeLine[3] = {0, 0, 0};
 };
 
 class BspTree {
 public:
-    void clear();
     // Three positions per triangle, in the tree's frame; the sources are
     // numbered in that order. Zero-area triangles are left out: never drawn.
-    void build(const std::vector<glm::dvec3>& positions) {
-        clear();
-        insert(positions);
-    }
+    void build(const std::vector<glm::dvec3>& positions);
     // Building keeps its working memory for the next build (a group's tree is
     // rebuilt as its members move); a tree built once can let it go.
     void releaseWorkingMemory();
     const std::vector<BspTriangle>& triangles() const { return triangles_; }
     size_t sourceCount() const { return sourceCorners_.size() / 3; }
-    double buildMs() const { return insertMs_; }
+    double buildMs() const { return buildMs_; }
     size_t nodeCount() const { return nodes_.size(); }
 
     // Appends offset + the indices of triangles(), farthest from the eye first;
@@ -52,8 +48,6 @@ public:
     }
 
 private:
-    // Adds triangles after those in the tree, which are not cut again.
-    void insert(const std::vector<glm::dvec3>& positions);
     struct Node {
         glm::dvec3 normal{0.0};
         double offset = 0.0;  // plane: dot(normal, p) = offset
@@ -61,8 +55,7 @@ private:
         uint32_t first = 0, count = 0;  // its triangles, all in its plane
     };
     struct Task {
-        int32_t node;   // an existing node to pass the items through, or -1
-        int32_t parent; // for a new node: where it hangs, and on which side
+        int32_t parent;  // where the new node hangs (-1: the root), and on which side
         bool front;
         int axisBudget;  // axis-plane splits still allowed below
         std::vector<uint32_t> items;
@@ -92,9 +85,9 @@ private:
     std::vector<glm::dvec3> sourceCorners_;
     std::vector<glm::dvec4> sourcePlanes_;
     double epsilon_ = 0.0;
-    double insertMs_ = 0.0;
+    double buildMs_ = 0.0;
 
-    // Only while inserting: the new triangles, where they went, and the
+    // Only while building: the new triangles, where they went, and the
     // points cuts left on each line (parameters along it).
     std::vector<BspTriangle> work_;
     std::vector<Placed> placed_;
@@ -102,7 +95,7 @@ private:
     std::vector<double> centres_;
     std::vector<std::pair<glm::dvec3, glm::dvec3>> freshLines_;  // origin, direction
     struct EdgeKey {
-        glm::dvec3 low, high;  // an inserted edge's ends, in a fixed order
+        glm::dvec3 low, high;  // an input edge's ends, in a fixed order
         bool operator==(const EdgeKey& other) const { return low == other.low && high == other.high; }
     };
     struct EdgeKeyHash {
