@@ -6,6 +6,8 @@
 #include <limits>
 #include <numeric>
 
+#include "render/frame_view.h"
+
 namespace dovetail {
 namespace {
 
@@ -79,10 +81,9 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
             tree.boxKnown = true;
         }
         Box box{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max()), {m}};
-        for (int corner = 0; corner < 8; ++corner) {
-            glm::dvec3 local((corner & 1) ? tree.high.x : tree.low.x, (corner & 2) ? tree.high.y : tree.low.y,
-                             (corner & 4) ? tree.high.z : tree.low.z);
-            glm::dvec3 world(mesh.transform * glm::dvec4(local, 1.0));
+        glm::dvec3 corners[8];
+        boxWorldCorners(tree.low, tree.high, mesh.transform, corners);
+        for (const glm::dvec3& world : corners) {
             box.low = glm::min(box.low, world);
             box.high = glm::max(box.high, world);
         }
@@ -232,8 +233,6 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
         ++report_.groupTreesBuilt;
     } else {
         group.sourceStart = {0};
-    }
-    if (group.members.size() == 1) {
         // A mesh on its own: its tree, built the first time it is alone.
         MeshTree& tree = trees_[group.members[0]];
         if (!tree.built) {

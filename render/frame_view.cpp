@@ -7,16 +7,20 @@
 
 namespace dovetail {
 
+void boxWorldCorners(const glm::dvec3& low, const glm::dvec3& high, const glm::dmat4& transform, glm::dvec3 corners[8]) {
+    for (int i = 0; i < 8; ++i) {
+        glm::dvec3 corner((i & 1) ? high.x : low.x, (i & 2) ? high.y : low.y, (i & 4) ? high.z : low.z);
+        corners[i] = glm::dvec3(transform * glm::dvec4(corner, 1.0));
+    }
+}
+
 void meshWorldCorners(const Mesh& mesh, glm::dvec3 corners[8]) {
     glm::dvec3 low(std::numeric_limits<double>::max()), high(-std::numeric_limits<double>::max());
     for (const glm::dvec3& p : mesh.positions) {
         low = glm::min(low, p);
         high = glm::max(high, p);
     }
-    for (int i = 0; i < 8; ++i) {
-        glm::dvec3 corner((i & 1) ? high.x : low.x, (i & 2) ? high.y : low.y, (i & 4) ? high.z : low.z);
-        corners[i] = glm::dvec3(mesh.transform * glm::dvec4(corner, 1.0));
-    }
+    boxWorldCorners(low, high, mesh.transform, corners);
 }
 
 FrameView makeFrameView(const Scene& scene, int width, int height) {

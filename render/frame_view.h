@@ -28,5 +28,7 @@ FrameView makeFrameView(const Scene& scene, int width, int height);
 
 // The eight corners of a mesh's bounding box in world space.
 void meshWorldCorners(const Mesh& mesh, glm::dvec3 corners[8]);
+// The same for a box [low, high] in a frame that `transform` places in the world.
+void boxWorldCorners(const glm::dvec3& low, const glm::dvec3& high, const glm::dmat4& transform, glm::dvec3 corners[8]);
 
 }  // namespace dovetail
