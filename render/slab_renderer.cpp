@@ -28,6 +28,16 @@ float finiteOrFar(double depth) {
     return static_cast<float>(depth);
 }
 
+// The paper's alternatives replace bucketing in storage order only; the other
+// orders always bucket.
+SlabAssignment assignmentInUse(const RenderSettings& settings) {
+    return settings.intraSlabOrder == IntraSlabOrder::None ? settings.slabAssignment : SlabAssignment::Buckets;
+}
+
+// Triangles at most this many slabs deep are drawn whole in each slab they
+// reach, not clipped (polygon.vert says why).
+constexpr float kUnclippedSlabs = 8.0f;
+
 double milliseconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double, std::milli>(d).count();
 }
@@ -268,8 +278,8 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     const int count = layout_.bucketCount();
     drawOffsets_.assign(count + 1, 0);
     uploadEntries_.clear();
-    if (order == IntraSlabOrder::None && scene.render.slabAssignment != SlabAssignment::Buckets) {
-        assignWithoutBuckets(scene.render.slabAssignment, tolerance);
+    if (const SlabAssignment assignment = assignmentInUse(scene.render); assignment != SlabAssignment::Buckets) {
+        assignWithoutBuckets(assignment, tolerance);
         stats_.trianglesDrawn = uploadEntries_.size();
         stats_.slices = layout_.sliceCount;
         return;
@@ -534,12 +544,10 @@ void SlabRenderer::draw(const Scene& scene) {
         setUniform(u->correctAttenuation, correct ? 1 : 0);
         setUniform(u->useEntries, 1);
         setUniform(u->clipToSlab, layout_.sliceCount > 0 ? 1 : 0);
-        const bool clippedOnCpu =
-            settings.intraSlabOrder == IntraSlabOrder::None && settings.slabAssignment == SlabAssignment::CpuClip;
-        setUniform(u->piecesClippedOnCpu, clippedOnCpu ? 1 : 0);
-        const bool naive =
-            settings.intraSlabOrder == IntraSlabOrder::None && settings.slabAssignment == SlabAssignment::Naive;
-        setUniform(u->unclippedSlabs, naive ? 0.0f : 8.0f);
+        const SlabAssignment assignment = assignmentInUse(settings);
+        setUniform(u->piecesClippedOnCpu, assignment == SlabAssignment::CpuClip ? 1 : 0);
+        // Naive, as the paper has it: every triangle in every slab, cut by the clip planes.
+        setUniform(u->unclippedSlabs, assignment == SlabAssignment::Naive ? 0.0f : kUnclippedSlabs);
         setUniform(u->opaquePass, 0);
         // Covers float rounding of depth between clipping and the fragment test.
         setUniform(u->clipMargin, static_cast<float>(0.01 * layout_.spacing));

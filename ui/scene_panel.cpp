@@ -37,8 +37,7 @@ bool ScenePanel::draw(Scene& scene, const FrameStats& stats) {
         lastBuildMs_ = stats.bspBuildMs;
         lastTreesBuilt_ = stats.bspTreesBuilt;
     }
-    if (scene.render.intraSlabOrder == IntraSlabOrder::Bsp || scene.render.intraSlabOrder == IntraSlabOrder::Adaptive)
-    {
+    if (scene.render.intraSlabOrder == IntraSlabOrder::Bsp || scene.render.intraSlabOrder == IntraSlabOrder::Adaptive) {
         ImGui::Text("bsp: %d groups, %zu pieces", stats.bspGroups, stats.trianglesAfterSplit);
         ImGui::Text("last build: %d trees, %.1f ms", lastTreesBuilt_, lastBuildMs_);
     }
