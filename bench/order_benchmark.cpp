@@ -155,11 +155,10 @@ static void forestUpdateUnderRigidMotion(benchmark::State& state) {
     int step = 0;
     for (auto _ : state) {
         glm::dmat4 carry = glm::rotate(glm::dmat4(1.0), 0.01 * (++step % 50), glm::dvec3(0, 0, 1));
-        std::vector<Mesh>& moved = meshes;
-        moved[2].transform = glm::translate(glm::dmat4(1.0), glm::dvec3(200, 0.1 * (step % 50), 0));
-        moved[0].transform = carry * glm::translate(glm::dmat4(1.0), glm::dvec3(10, 5, 0));
-        moved[1].transform = carry * glm::rotate(glm::dmat4(1.0), glm::radians(70.0), glm::dvec3(1, 0, 0));
-        BspForestUpdate update = forest.update(moved);
+        meshes[2].transform = glm::translate(glm::dmat4(1.0), glm::dvec3(200, 0.1 * (step % 50), 0));
+        meshes[0].transform = carry * glm::translate(glm::dmat4(1.0), glm::dvec3(10, 5, 0));
+        meshes[1].transform = carry * glm::rotate(glm::dmat4(1.0), glm::radians(70.0), glm::dvec3(1, 0, 0));
+        BspForestUpdate update = forest.update(meshes);
         if (update.meshTreesBuilt + update.groupTreesBuilt != 0) state.SkipWithError("rigid motion rebuilt a tree");
     }
     state.counters["groups"] = double(forest.groupCount());

@@ -117,12 +117,6 @@ size_t unmatchedEdges(const std::vector<glm::vec3>& positions, const std::vector
     return unmatched;
 }
 
-std::vector<glm::dvec3> worldPositions(const Mesh& mesh) {
-    std::vector<glm::dvec3> world;
-    for (const glm::dvec3& p : mesh.positions) world.push_back(glm::dvec3(mesh.transform * glm::dvec4(p, 1.0)));
-    return world;
-}
-
 glm::dmat4 translation(const glm::dvec3& t) {
     glm::dmat4 m(1.0);
     m[3] = glm::dvec4(t, 1.0);
@@ -199,8 +193,7 @@ TEST(BspTree, ConvexSurfaceIsNotAChain) {
 TEST(BspTree, CutsLeaveNoTJunctions) {
     Mesh torus = proceduralMesh(MeshShape::Torus, 40.0, 9.0, 40, 14);
     Mesh sphere = proceduralMesh(MeshShape::Sphere, 25.0, 0.0, 32, 16);
-    glm::dmat4 turn(1.0);
-    turn = glm::dmat4(glm::dmat3(1, 0, 0, 0, 0, 1, 0, -1, 0));  // a quarter turn about x
+    glm::dmat4 turn(glm::dmat3(1, 0, 0, 0, 0, 1, 0, -1, 0));  // a quarter turn about x
     torus.transform = turn;
     sphere.transform = translation({38.0, 0.0, 0.0});  // through the ring's tube
     BspForest forest;
