@@ -8,6 +8,7 @@ add_library(dovetail_scene
   sample_meshes.cpp
   transform.cpp
   camera.cpp
+  view_ray.cpp
   voxel_data.cpp
   render_settings.cpp)
 target_include_directories(dovetail_scene PUBLIC ${PROJECT_SOURCE_DIR})

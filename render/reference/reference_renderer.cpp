@@ -9,6 +9,7 @@
 
 #include "render/frame_view.h"
 #include "render/reference/triangle_bvh.h"
+#include "scene/view_ray.h"
 
 namespace dovetail {
 
@@ -95,20 +96,13 @@ private:
     }
 
     glm::dvec3 traceSample(double px, double py, std::vector<RayHit>& hits) const {
-        const double w = scene_.render.width, h = scene_.render.height;
-        double nx = 2.0 * px / w - 1.0, ny = 1.0 - 2.0 * py / h;
-        glm::dvec3 origin, direction;
+        const Ray ray = pixelRay(scene_.camera, scene_.render.width, scene_.render.height, px, py);
+        const glm::dvec3 origin = ray.origin, direction = ray.direction;
         double tNear, tFar;
         if (view_.orthographic) {
-            double halfHeight = 0.5 * scene_.camera.orthoHeight, halfWidth = halfHeight * w / h;
-            origin = frame_.eye + frame_.right * (nx * halfWidth) + frame_.up * (ny * halfHeight);
-            direction = frame_.forward;
             tNear = view_.nearDepth;
             tFar = view_.farDepth;
         } else {
-            double tanHalf = std::tan(glm::radians(scene_.camera.fovDegrees) * 0.5);
-            origin = frame_.eye;
-            direction = glm::normalize(frame_.forward + frame_.right * (nx * tanHalf * w / h) + frame_.up * (ny * tanHalf));
             double cosine = glm::dot(direction, frame_.forward);
             tNear = view_.nearDepth / cosine;
             tFar = view_.farDepth / cosine;
