@@ -23,6 +23,14 @@ dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io)
 
+# The viewer's GL-free maths: rays, frames and poses, handles, camera views.
+# It links the renderer only to check against its projection and images.
+if(TARGET dovetail_ui_math)
+  dovetail_test(ui_math_tests ui/view_ray_test.cpp ui/axis_frames_test.cpp ui/handle_geometry_test.cpp
+    ui/handle_drag_test.cpp ui/camera_views_test.cpp)
+  target_link_libraries(ui_math_tests PRIVATE dovetail_ui_math dovetail_render)
+endif()
+
 dovetail_test(cli_tests app/cli_test.cpp)
 add_dependencies(cli_tests dovetail)
 
