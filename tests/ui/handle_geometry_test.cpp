@@ -2,10 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 
 #include "ui/handle_geometry.h"
 
 namespace dovetail {
+
+// Failures name the part: "ring 2".
+void PrintTo(const HandlePart& part, std::ostream* out) {
+    const char* kinds[] = {"none", "arrow", "square", "ring"};
+    *out << kinds[static_cast<int>(part.kind)] << " " << part.axis;
+}
+
 namespace {
 
 // A camera 500 mm in front of the pivot on +z, looking down -z, y up: world x is
@@ -126,6 +134,8 @@ TEST(HandleGeometry, ArrowBeatsRingOnlyWhenTied) {
     style.ringRadiusPixels = 70.0;
     // 0.5 pixel off the axis: inside the cone (distance 0), 0.002 from the ring: a tie, the arrow wins.
     EXPECT_EQ(pickAt(view, {70.0, 0.5}, style).part, arrow(0));
+    // 2.5 pixels off: 0.5 from the cone's side, 0.045 from the ring: closer, but within the pixel of a tie.
+    EXPECT_EQ(pickAt(view, {70.0, 2.5}, style).part, arrow(0));
     // 5 pixels off: 3 from the cone's side (its radius there is 2), 0.18 from the ring: the ring is closer.
     HandleHit hit = pickAt(view, {70.0, 5.0}, style);
     EXPECT_EQ(hit.part, ring(2));
