@@ -3,6 +3,7 @@ add_library(dovetail_io
   input_error.cpp
   json_fields.cpp
   scene_file.cpp
+  scene_values.cpp
   mesh_file.cpp
   text_mesh_files.cpp
   stl_file.cpp
@@ -17,8 +18,8 @@ add_library(dovetail_io
   dicom_guard.cpp
   image_stack.cpp
   invesalius_project.cpp)
-target_link_libraries(dovetail_io PUBLIC dovetail_scene
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
+target_link_libraries(dovetail_io PUBLIC dovetail_scene nlohmann_json::nlohmann_json
+  PRIVATE TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
           gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(dovetail_io PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 target_include_directories(dovetail_io PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -10,8 +11,10 @@
 #include "io/input_error.h"
 #include "io/json_fields.h"
 #include "io/mesh_file.h"
+#include "io/scene_values.h"
 #include "io/volume_file.h"
 #include "scene/procedural.h"
+#include "scene/scene_objects.h"
 #include "scene/transform.h"
 
 namespace dovetail {
@@ -27,6 +30,13 @@ struct SceneReader {
     std::string resolve(const std::string& name) const {
         std::filesystem::path p(name);
         return p.is_absolute() ? p.string() : (baseDirectory / p).string();
+    }
+
+    // Kept with the object so that a plan written elsewhere still finds the file.
+    SourceFile sourceFile(const std::string& name) const {
+        std::filesystem::path folder = baseDirectory.empty() ? std::filesystem::current_path()
+                                                             : std::filesystem::absolute(baseDirectory);
+        return {name, folder.string()};
     }
 
     glm::dmat4 transform(const JsonFields& node) const {
@@ -108,10 +118,13 @@ struct SceneReader {
         if (node.has("thickness")) d.thickness = node.child("thickness").positiveNumber();
         if (node.has("feature_size")) d.featureSize = node.child("feature_size").positiveNumber();
         generateVolume(d, volume);
+        volume.source.kind = VolumeSource::Kind::Procedural;
+        volume.source.procedural = d;
     }
 
     Volume volume(const JsonFields& node, size_t index) const {
-        node.expectObject({"name", "file", "procedural", "transform", "transfer_function", "series", "spacing"});
+        node.expectObject({"name", "id", "file", "procedural", "transform", "transfer_function", "series", "spacing",
+                           "visible", "opacity_scale"});
         Volume volume;
         if (node.has("file") == node.has("procedural"))
             node.fail("expected exactly one of 'file' or 'procedural'");
@@ -125,6 +138,8 @@ struct SceneReader {
                 options.spacing = s;
             }
             volume = readVolumeFile(resolve(node.child("file").string()), options).volume;
+            volume.source = {VolumeSource::Kind::File, sourceFile(node.child("file").string()), options.series,
+                             options.spacing, {}};
         } else {
             if (node.has("series") || node.has("spacing"))
                 node.fail("'series' and 'spacing' belong to volumes read from a file");
@@ -134,6 +149,9 @@ struct SceneReader {
         else if (volume.name.empty()) volume.name = "volume" + std::to_string(index);
         if (node.has("transform")) volume.transform = transform(node.child("transform"));
         volume.transfer = transferFunction(node.child("transfer_function"));
+        if (node.has("id")) volume.id = static_cast<ObjectId>(node.child("id").integer(1, kMaxObjectId));
+        if (node.has("visible")) volume.visible = node.child("visible").boolean();
+        if (node.has("opacity_scale")) volume.opacityScale = readOpacityScale(node.child("opacity_scale"));
         return volume;
     }
 
@@ -160,6 +178,8 @@ struct SceneReader {
         if (node.has("segments")) d.segments = node.child("segments").integer(3, 4096);
         if (node.has("rings")) d.rings = node.child("rings").integer(2, 4096);
         generateMesh(d, mesh);
+        mesh.source.kind = MeshSource::Kind::Procedural;
+        mesh.source.procedural = d;
     }
 
     void triangles(const JsonFields& node, Mesh& mesh) const {
@@ -182,7 +202,8 @@ struct SceneReader {
     }
 
     Mesh mesh(const JsonFields& node, size_t index) const {
-        node.expectObject({"name", "file", "triangles", "procedural", "transform", "color", "lit", "units"});
+        node.expectObject({"name", "id", "file", "triangles", "procedural", "transform", "color", "lit", "units",
+                           "visible"});
         Mesh mesh;
         mesh.name = node.has("name") ? node.child("name").string() : "mesh" + std::to_string(index);
         int sources = node.has("file") + node.has("triangles") + node.has("procedural");
@@ -203,44 +224,56 @@ struct SceneReader {
             std::string name = mesh.name;
             mesh = readMeshFile(resolve(node.child("file").string()), scale);
             mesh.name = name;
+            mesh.source.kind = MeshSource::Kind::File;
+            mesh.source.file = sourceFile(fileName);
+            if (node.has("units")) mesh.source.units = node.child("units").string();
         } else if (node.has("triangles")) {
             triangles(node.child("triangles"), mesh);
+            mesh.source.kind = MeshSource::Kind::Triangles;
         } else {
             proceduralMesh(node.child("procedural"), mesh);
         }
         if (node.has("transform")) mesh.transform = transform(node.child("transform"));
-        if (node.has("color")) {
-            JsonFields color = node.child("color");
-            glm::dvec4 c = color.vec4();
-            for (int i = 0; i < 4; ++i)
-                if (c[i] < 0 || c[i] > 1) color.element(i).fail("expected a number from 0 to 1");
-            mesh.color = glm::vec4(c);
-        }
+        if (node.has("color")) mesh.color = readColor(node.child("color"));
         if (node.has("lit")) mesh.lit = node.child("lit").boolean();
+        if (node.has("visible")) mesh.visible = node.child("visible").boolean();
+        if (node.has("id")) mesh.id = static_cast<ObjectId>(node.child("id").integer(1, kMaxObjectId));
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
             glm::dvec4 world = mesh.transform * glm::dvec4(mesh.positions[i], 1.0);
             if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z))
                 node.fail("triangle " + std::to_string(i / 3) + " of mesh '" + mesh.name +
                           "' has a non-finite vertex (after its transform)");
         }
-        if (mesh.lit && mesh.normals.empty()) computeSmoothNormals(mesh);
+        // Also when unlit: a later edit may light it, and its normals must be
+        // those a plan saved lit would be read with.
+        if (mesh.normals.empty()) computeSmoothNormals(mesh);
         return mesh;
     }
 
     Camera camera(const JsonFields& node) const {
-        node.expectObject({"eye", "center", "up", "fov_deg", "ortho_height"});
+        node.expectObject({"eye", "center", "up", "projection", "fov_deg", "ortho_height"});
         Camera camera;
         camera.eye = node.child("eye").vec3();
         camera.center = node.child("center").vec3();
         camera.up = node.vec3Or("up", glm::dvec3(0, 1, 0));
         if (glm::length(camera.center - camera.eye) <= 0) node.child("center").fail("equals the eye");
         if (glm::length(camera.up) <= 0) node.child("up").fail("is a zero vector");
-        if (node.has("fov_deg") && node.has("ortho_height"))
-            node.fail("expected one of 'fov_deg' or 'ortho_height', not both");
+        // Without `projection` the one of fov_deg and ortho_height given says which;
+        // with it (plans keep both) it says.
+        bool projectionGiven = node.has("projection");
+        if (projectionGiven) {
+            JsonFields projection = node.child("projection");
+            if (projection.string() == "orthographic") camera.projection = Projection::Orthographic;
+            else if (projection.string() != "perspective")
+                projection.fail("unknown projection '" + projection.string() + "' (expected perspective or orthographic)");
+        } else if (node.has("fov_deg") && node.has("ortho_height")) {
+            node.fail("expected one of 'fov_deg' or 'ortho_height', not both (unless 'projection' is given)");
+        }
         if (node.has("ortho_height")) {
-            camera.projection = Projection::Orthographic;
+            if (!projectionGiven) camera.projection = Projection::Orthographic;
             camera.orthoHeight = node.child("ortho_height").positiveNumber();
-        } else if (node.has("fov_deg")) {
+        }
+        if (node.has("fov_deg")) {
             JsonFields fov = node.child("fov_deg");
             camera.fovDegrees = fov.number();
             if (!(camera.fovDegrees > 0 && camera.fovDegrees < 180)) fov.fail("expected degrees between 0 and 180");
@@ -248,10 +281,9 @@ struct SceneReader {
         return camera;
     }
 
-    RenderSettings render(const JsonFields& node) const {
+    RenderSettings render(const JsonFields& node, RenderSettings settings = {}) const {
         node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction",
                            "adaptive_tolerance", "slab_assignment", "fragment_budget"});
-        RenderSettings settings;
         if (node.has("slab_assignment")) {
             JsonFields field = node.child("slab_assignment");
             if (!parseSlabAssignment(field.string(), settings.slabAssignment))
@@ -300,7 +332,24 @@ struct SceneReader {
                     background.element(i).fail("expected a number from 0 to 1");
         }
         if (root.has("render")) scene.render = render(root.child("render"));
+        objectIds(root, scene);
         return scene;
+    }
+
+    // The ids the file gives, unique across volumes and meshes; the others after them.
+    void objectIds(const JsonFields& root, Scene& scene) const {
+        std::map<ObjectId, std::string> owners;
+        auto claim = [&](ObjectId id, const char* list, size_t index) {
+            if (id == kNoObjectId) return;
+            std::string owner = std::string(list) + "[" + std::to_string(index) + "]";
+            auto [existing, fresh] = owners.emplace(id, owner);
+            if (!fresh)
+                root.child(list).element(index).child("id").fail("id " + std::to_string(id) +
+                                                                 " is already used by " + existing->second);
+        };
+        for (size_t i = 0; i < scene.volumes.size(); ++i) claim(scene.volumes[i].id, "volumes", i);
+        for (size_t i = 0; i < scene.meshes.size(); ++i) claim(scene.meshes[i].id, "meshes", i);
+        assignObjectIds(scene);
     }
 };
 
@@ -316,6 +365,13 @@ Scene parseSceneText(const std::string& text, const std::string& label,
     }
     SceneReader reader{label, baseDirectory};
     return reader.scene(JsonFields(root, "", label));
+}
+
+glm::dmat4 readTransform(const JsonFields& node) { return SceneReader{}.transform(node); }
+TransferFunction readTransferFunction(const JsonFields& node) { return SceneReader{}.transferFunction(node); }
+Camera readCamera(const JsonFields& node) { return SceneReader{}.camera(node); }
+RenderSettings readRenderSettings(const JsonFields& node, const RenderSettings& base) {
+    return SceneReader{}.render(node, base);
 }
 
 Scene loadSceneFile(const std::string& path) {

@@ -9,6 +9,7 @@ add_library(dovetail_scene
   transform.cpp
   camera.cpp
   voxel_data.cpp
-  render_settings.cpp)
+  render_settings.cpp
+  scene_objects.cpp)
 target_include_directories(dovetail_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dovetail_scene PUBLIC glm::glm)

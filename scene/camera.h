@@ -13,6 +13,8 @@ struct Camera {
     double fovDegrees = 45.0;     // vertical, perspective only
     double orthoHeight = 100.0;   // mm visible vertically, orthographic only
 
+    bool operator==(const Camera&) const = default;
+
     glm::dvec3 viewDirection() const;  // unit vector from eye towards center
 };
 

@@ -38,6 +38,8 @@ struct RenderSettings {
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab
+
+    bool operator==(const RenderSettings&) const = default;
 };
 
 }  // namespace dovetail

@@ -17,6 +17,9 @@ struct Scene {
     Camera camera;
     glm::dvec3 background{0.0, 0.0, 0.0};
     RenderSettings render;
+
+    // Every field of every object, voxels and triangles included.
+    bool operator==(const Scene&) const = default;
 };
 
 }  // namespace dovetail

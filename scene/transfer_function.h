@@ -10,6 +10,8 @@ namespace dovetail {
 struct TransferPoint {
     double scalar = 0.0;
     glm::dvec4 rgba{0.0};
+
+    bool operator==(const TransferPoint&) const = default;
 };
 
 // Opacity is capped just below 1 so that extinction stays finite: a fully
@@ -23,6 +25,8 @@ constexpr int kMaxTransferPoints = 64;
 struct TransferFunction {
     std::vector<TransferPoint> points;
     double unitDistance = 1.0;
+
+    bool operator==(const TransferFunction&) const = default;
 
     glm::dvec4 evaluate(double scalar) const;
     // Extinction per mm at `scalar`: sigma = -ln(1 - a) / unitDistance.

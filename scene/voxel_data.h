@@ -46,6 +46,8 @@ public:
     void set(size_t i, T value) {
         std::memcpy(&bytes_[i * sizeof(T)], &value, sizeof(T));
     }
+    // Same type and the same bytes.
+    bool operator==(const VoxelData&) const = default;
 
 private:
     template <typename T>

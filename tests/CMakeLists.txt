@@ -10,7 +10,7 @@ function(dovetail_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp)
+dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp scene/scene_objects_test.cpp)
 
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS})
