@@ -40,6 +40,7 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 add_subdirectory(scene)
 add_subdirectory(io)
+add_subdirectory(edit)
 add_subdirectory(render)
 if(DOVETAIL_BUILD_UI)
   add_subdirectory(ui)

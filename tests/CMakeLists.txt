@@ -15,6 +15,9 @@ dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
+dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp)
+target_link_libraries(edit_tests PRIVATE dovetail_edit)
+
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 

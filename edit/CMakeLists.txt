@@ -1,0 +1,9 @@
+# The edit model: the Document, its commands and undo history. No GL, no
+# ImGui, no files; io/ only for the scene file's JSON value forms.
+add_library(dovetail_edit
+  change_report.cpp
+  command_registry.cpp
+  scene_commands.cpp
+  undo_history.cpp
+  document.cpp)
+target_link_libraries(dovetail_edit PUBLIC dovetail_scene dovetail_io nlohmann_json::nlohmann_json)
