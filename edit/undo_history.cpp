@@ -43,7 +43,6 @@ void UndoHistory::beginGesture() {
 void UndoHistory::endGesture() {
     if (!gestureOpen_) throw std::logic_error("endGesture: no gesture is open");
     gestureOpen_ = false;
-    newestInGesture_ = false;
 }
 
 }  // namespace dovetail

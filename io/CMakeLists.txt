@@ -4,6 +4,7 @@ add_library(dovetail_io
   json_fields.cpp
   scene_file.cpp
   scene_values.cpp
+  plan_file.cpp
   mesh_file.cpp
   text_mesh_files.cpp
   stl_file.cpp

@@ -12,8 +12,9 @@ endfunction()
 
 dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp scene/scene_objects_test.cpp)
 
-dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp)
-target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS})
+dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp
+  io/plan_file_test.cpp)
+target_link_libraries(io_tests PRIVATE dovetail_io dovetail_edit ${OpenCV_LIBS})
 
 dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
@@ -23,8 +24,9 @@ target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
-  render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp)
-target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io)
+  render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
+  io/plan_render_test.cpp)
+target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit)
 
 dovetail_test(cli_tests app/cli_test.cpp)
 add_dependencies(cli_tests dovetail)

@@ -27,6 +27,8 @@ struct CommandCase {
     ChangeReport expected;
 };
 
+void PrintTo(const CommandCase& commandCase, std::ostream* out) { *out << commandCase.label; }
+
 ChangeReport objectReport(ObjectId id, Change change) {
     ChangeReport report;
     report.addObject(id, change);
