@@ -51,10 +51,11 @@ std::unique_ptr<Command> CommandRegistry::fromJson(const nlohmann::json& event, 
         };
         auto type = std::find_if(types_.begin(), types_.end(),
                                  [&](const Type& t) { return t.object == object && owns(t); });
-        if (type == types_.end())
+        if (type == types_.end()) {
+            std::string objects = quotedList({objectKeys.begin(), objectKeys.end()});
             fields.child(key.c_str()).fail("unknown key (expected one of: " + quotedList(allowed) +
-                                           (object.empty() ? ", or an object: " + quotedList({objectKeys.begin(), objectKeys.end()})
-                                                           : "") + ")");
+                                           (object.empty() ? ", or an object: " + objects : "") + ")");
+        }
         if (chosen && chosen != &*type)
             fields.child(key.c_str()).fail("'" + firstKey + "' and '" + key +
                                            "' are changes of two commands: one change per event");

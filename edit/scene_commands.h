@@ -1,15 +1,15 @@
 #pragma once
 // The workstation's edits of the scene, each a SetProperty (property_command.h),
-// with their JSON forms (the session events of docs/session-format.md, less "t"):
+// with their JSON forms (a session file's events, less their "t"):
 //
-//   SetMeshPose              {"mesh": "NAME", "transform": [16 numbers, row-major]}
-//   SetMeshAppearance        {"mesh": "NAME", "color": [r, g, b, a], "lit": true}  (either key alone too)
-//   SetMeshVisibility        {"mesh": "NAME", "visible": false}
+//   SetMeshPose               {"mesh": "NAME", "transform": [16 numbers, row-major]}
+//   SetMeshAppearance         {"mesh": "NAME", "color": [r, g, b, a], "lit": true}  (either key alone too)
+//   SetMeshVisibility         {"mesh": "NAME", "visible": false}
 //   SetVolumeTransferFunction {"volume": "NAME", "transfer_function": {"points": [...], "unit_distance": 1}}
-//   SetVolumeVisibility      {"volume": "NAME", "visible": true}
-//   SetVolumeOpacityScale    {"volume": "NAME", "opacity_scale": 0.5}
-//   SetRenderSettings        {"render": {"slices": 128, ...}}  (keys left out keep their values)
-//   SetCamera                {"camera": {"eye": [..], "center": [..], "up": [..], "projection": ...,
+//   SetVolumeVisibility       {"volume": "NAME", "visible": true}
+//   SetVolumeOpacityScale     {"volume": "NAME", "opacity_scale": 0.5}
+//   SetRenderSettings         {"render": {"slices": 128, ...}}  (keys left out keep their values)
+//   SetCamera                 {"camera": {"eye": [..], "center": [..], "up": [..], "projection": ...,
 //                                        "fov_deg": 30, "ortho_height": 100}}  (not an undo step by default)
 //
 // Values are written as the scene file writes them (io/scene_values.h).

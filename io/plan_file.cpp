@@ -62,7 +62,8 @@ void nameAndId(Json& node, const std::string& name, ObjectId id) {
 // The transform as 4 rows of 4, one a line (the scene file reads either form).
 Json matrixRows(const glm::dmat4& transform) {
     Json flat = transformJson(transform), rows = Json::array();
-    for (int row = 0; row < 4; ++row) rows.push_back({flat[4 * row], flat[4 * row + 1], flat[4 * row + 2], flat[4 * row + 3]});
+    for (int row = 0; row < 4; ++row)
+        rows.push_back({flat[4 * row], flat[4 * row + 1], flat[4 * row + 2], flat[4 * row + 3]});
     return rows;
 }
 
@@ -154,7 +155,8 @@ void print(const Json& value, int indent, std::string& out) {
 std::string sourceFileNameFrom(const SourceFile& file, const std::string& planDirectory) {
     fs::path name(file.name);
     if (name.is_absolute()) return file.name;
-    fs::path planFolder = fs::weakly_canonical(fs::absolute(planDirectory));
+    fs::path planFolder =
+        fs::weakly_canonical(planDirectory.empty() ? fs::current_path() : fs::absolute(planDirectory));
     if (planFolder == fs::weakly_canonical(file.directory)) return file.name;
     fs::path full = fs::path(file.directory) / name;
     if (full.filename().empty()) full = full.parent_path();  // a folder written with a trailing slash

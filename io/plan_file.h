@@ -19,11 +19,11 @@ void savePlanFile(const Scene& scene, const std::string& path);
 // the plan in errors.
 std::string planText(const Scene& scene, const std::string& planDirectory, const std::string& label);
 
-// How a plan in `planDirectory` names `file`: as written when the plan stays
-// in the folder the name was relative to, or when the name is absolute;
-// otherwise relative to the plan's folder. Folders are compared and walked as
-// the system resolves them (symbolic links followed), but the last name is kept,
-// so a link to the data stays the link.
+// How a plan in `planDirectory` (empty: the working folder) names `file`: as
+// written when the plan stays in the folder the name was relative to, or when
+// the name is absolute; otherwise relative to the plan's folder. Folders are
+// compared and walked as the system resolves them (symbolic links followed),
+// but the last name is kept, so a link to the data stays the link.
 std::string sourceFileNameFrom(const SourceFile& file, const std::string& planDirectory);
 
 }  // namespace dovetail

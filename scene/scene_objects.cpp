@@ -65,7 +65,9 @@ const Mesh* findMesh(const Scene& scene, ObjectId id) { return findMesh(const_ca
 Volume* findVolume(Scene& scene, ObjectId id) { return findById(scene.volumes, id); }
 const Volume* findVolume(const Scene& scene, ObjectId id) { return findVolume(const_cast<Scene&>(scene), id); }
 
-std::vector<size_t> meshesNamed(const Scene& scene, const std::string& name) { return indicesNamed(scene.meshes, name); }
+std::vector<size_t> meshesNamed(const Scene& scene, const std::string& name) {
+    return indicesNamed(scene.meshes, name);
+}
 std::vector<size_t> volumesNamed(const Scene& scene, const std::string& name) {
     return indicesNamed(scene.volumes, name);
 }
