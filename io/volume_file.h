@@ -18,13 +18,24 @@
 namespace dovetail {
 
 struct VolumeReadOptions {
-    std::string series;                  // DICOM: a SeriesInstanceUID or an index into the list
+    // DICOM: a SeriesInstanceUID or an index into the list, then "/K" for its
+    // K-th orientation where the series holds several ("4/1").
+    std::string series;
     std::optional<glm::dvec3> spacing;   // image stacks: mm between pixel and slice centres
+};
+
+// Slices of one ImageOrientationPatient within a series: each orientation is
+// a volume of its own (scouts at 90 degrees, radial projections are never stacked).
+struct DicomOrientationSummary {
+    std::string label;                      // "axial", "coronal", "sagittal" (the normal's main axis) or "unknown"
+    glm::dvec3 row{1, 0, 0}, column{0, 1, 0};  // the IOP's direction cosines
+    size_t files = 0;
 };
 
 struct DicomSeriesSummary {
     std::string uid, description, modality;
     size_t files = 0;
+    std::vector<DicomOrientationSummary> orientations;  // in the order of the files' names
 };
 
 struct VolumeReadResult {
@@ -32,6 +43,9 @@ struct VolumeReadResult {
     std::string format;                        // "dicom", "nifti", ...
     std::vector<std::string> warnings;         // what was found and what was done about it
     std::vector<DicomSeriesSummary> series;    // DICOM folders: every series found
+    // DICOM series: the farthest any slice's ImagePositionPatient lies from
+    // the least-squares grid of the volume, in mm (0 for one slice).
+    double sliceGridDeviation = 0.0;
 };
 
 // The largest volume a reader accepts before allocating: 2^30 voxels.

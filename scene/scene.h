@@ -17,6 +17,9 @@ struct Scene {
     Camera camera;
     glm::dvec3 background{0.0, 0.0, 0.0};
     RenderSettings render;
+    // What the readers found while loading (a slice missing, a spacing
+    // assumed) and what was done, each naming its volume: for the user.
+    std::vector<std::string> warnings;
 };
 
 }  // namespace dovetail

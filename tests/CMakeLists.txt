@@ -12,8 +12,10 @@ endfunction()
 
 dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp)
 
-dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp)
-target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS})
+dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp
+  io/dicom_geometry_test.cpp io/synthetic_dicom.cpp io/anatomy_test.cpp)
+target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS} gdcmMSFF gdcmDSED gdcmCommon)
+target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)

@@ -168,3 +168,25 @@ TEST(Cli, EverySampleSceneRenders) {
     }
     EXPECT_GT(scenes, 0);
 }
+
+// A reader's warning for a volume read through a scene (here: a DICOM series
+// with a slice missing) reaches the user on stderr, and the image is made.
+TEST(Cli, RenderPrintsTheReadersWarnings) {
+    fs::path series = fs::path("/usr/lib/python3/dist-packages/pydicom/data/test_files/dicomdirtests/98892001/CT5N");
+    if (!fs::exists(series)) GTEST_SKIP() << series << " is not installed (./run installs python3-pydicom)";
+    fs::path folder = temporaryFolder() / "gap";
+    fs::create_directories(folder);
+    // 5 slices 2.5 mm apart (z 8.76 down to -1.24): leave out the middle one.
+    for (const char* name : {"2062", "2392", "3023", "3353"})
+        fs::copy_file(series / name, folder / name, fs::copy_options::overwrite_existing);
+    fs::path scene = writeScene(folder.parent_path(), "gap.json", R"({
+      "volumes": [{"file": "gap", "transfer_function": {"points": [[-1024, 0, 0, 0, 0], [1000, 1, 1, 1, 0.5]]}}],
+      "camera": {"eye": [0, 0, 300], "center": [0, 0, 0], "fov_deg": 30},
+      "render": {"width": 16, "height": 16, "slices": 8}
+    })");
+    Result r = run("render " + scene.string() + " -o " + (folder / "gap.png").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("dovetail render: warning: volumes[0]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("missing slices: a gap of 5 mm"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(folder / "gap.png"));
+}

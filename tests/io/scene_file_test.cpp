@@ -1,4 +1,9 @@
+#include <filesystem>
+
+#include <unistd.h>
+
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "io/input_error.h"
 #include "io/scene_file.h"
@@ -92,4 +97,24 @@ TEST(SceneFile, MissingFileNamesIt) {
     } catch (const InputError& error) {
         EXPECT_EQ(std::string(error.what()), "no/such/scene.json: cannot open the scene file");
     }
+}
+
+// What a reader found (here: an image stack without spacing, so 1 mm was
+// assumed) stays with the loaded scene, naming the volume, for render and view.
+TEST(SceneFile, ReaderWarningsStayWithTheScene) {
+    std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / ("dovetail_scene_" + std::to_string(::getpid())) / "stack";
+    std::filesystem::create_directories(folder);
+    for (int k : {1, 2}) cv::imwrite((folder / ("slice" + std::to_string(k) + ".png")).string(), cv::Mat(4, 4, CV_8U, cv::Scalar(k)));
+    Scene scene = parseSceneText("{" + kCamera + R"(, "volumes": [{"file": "stack",
+        "transfer_function": {"points": [[0, 0, 0, 0, 0], [2, 1, 1, 1, 1]]}}]})",
+                                 "scene.json", folder.parent_path().string());
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("volumes[0]"), std::string::npos) << scene.warnings[0];
+    EXPECT_NE(scene.warnings[0].find("carries no spacing: 1 mm assumed"), std::string::npos) << scene.warnings[0];
+    // With the spacing given, nothing was assumed: no warning.
+    Scene spaced = parseSceneText("{" + kCamera + R"(, "volumes": [{"file": "stack", "spacing": [1, 1, 2],
+        "transfer_function": {"points": [[0, 0, 0, 0, 0], [2, 1, 1, 1, 1]]}}]})",
+                                  "scene.json", folder.parent_path().string());
+    EXPECT_TRUE(spaced.warnings.empty());
 }

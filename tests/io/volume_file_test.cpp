@@ -162,6 +162,40 @@ TEST(Nifti, CompressedFourDimensionalTakesTheFirstVolume) {
     EXPECT_NEAR(r.volume.indexToLocal[3].x, -117.855103, 1e-4);  // RAS 117.855 becomes LPS -117.855
 }
 
+// NIfTI-2 (64-bit dims, double affine): nibabel's example, 32x20x12x2 int16,
+// sform (code 1) [[-2, 6.7e-19, 9.1e-18, 117.8551025391],
+// [-6.7e-19, 1.973711490631, -0.3555282354355, -35.72294235229],
+// [8.3e-18, 0.323207616806, 2.171081781387, -7.248798370361]] in RAS.
+TEST(Nifti, Nifti2IsReadWithItsAffine) {
+    REQUIRE_DATA(kNibabel / "example_nifti2.nii.gz");
+    VolumeReadResult r = readVolumeFile((kNibabel / "example_nifti2.nii.gz").string());
+    EXPECT_EQ(r.format, "nifti");
+    EXPECT_EQ(r.volume.dims, glm::ivec3(32, 20, 12));
+    EXPECT_EQ(r.volume.voxels.type(), ScalarType::Int16);
+    EXPECT_EQ(r.volume.voxel(1, 2, 3), 367);  // nibabel: data[1, 2, 3, 0]
+    EXPECT_EQ(r.volume.voxel(31, 19, 11), 484);
+    // LPS negates the first two rows; nibabel prints the double sform to 1e-12.
+    expectNearVector(glm::dvec3(r.volume.indexToLocal[0]), {2, 6.714715653594e-19, 8.255480888961e-18}, 1e-9);
+    expectNearVector(glm::dvec3(r.volume.indexToLocal[1]), {-6.714715653594e-19, -1.973711490631, 0.323207616806}, 1e-9);
+    expectNearVector(glm::dvec3(r.volume.indexToLocal[2]), {-9.081024511082e-18, 0.3555282354355, 2.171081781387}, 1e-9);
+    expectNearVector(glm::dvec3(r.volume.indexToLocal[3]), {-117.8551025391, 35.72294235229, -7.248798370361}, 1e-9);
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings[0].find("first volume of 2"), std::string::npos);
+}
+
+TEST(VolumeFile, MghIsNamedNotCalledACorruptNifti) {
+    REQUIRE_DATA(kNibabel / "test.mgz");
+    try {
+        readVolumeFile((kNibabel / "test.mgz").string());
+        FAIL() << "read an MGH file";
+    } catch (const InputError& error) {
+        std::string message = error.what();
+        EXPECT_NE(message.find("FreeSurfer MGH"), std::string::npos) << message;
+        EXPECT_NE(message.find("not supported"), std::string::npos) << message;
+        EXPECT_EQ(message.find("NIfTI-1 file"), std::string::npos) << message;
+    }
+}
+
 TEST(RawVolume, SidecarDescribesTypeSpacingAndByteOrder) {
     fs::path folder = scratch("raw");
     std::vector<uint8_t> bytes;
