@@ -1,7 +1,18 @@
 // InVesalius 3 projects (.inv3): a gzip tar holding main.plist (an XML property
 // list naming the matrix file, its numpy dtype and shape (z, y, x), the
-// spacing, modality and window) and the raw matrix itself.
+// spacing, the orientation it was acquired in, modality and window) and the
+// raw matrix itself.
+//
+// The matrix keeps no patient position, only the orientation code; its axes
+// follow InVesalius' DICOM import (dcm2memmap): every image's rows are
+// flipped (VTK's bottom-up order) and the slices sorted along their normal
+// (gdcm::IPPSorter), so for an axial study (code 1) the matrix rows run from
+// the patient's back to the front and the slices from the feet up; a coronal
+// study (2) is stored in the same layout; a sagittal one (3) keeps its image
+// columns front to back and its slices right to left. The volume is placed
+// in LPS accordingly, in the box [0, dims * spacing] the project always had.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -92,6 +103,40 @@ std::map<std::string, std::string> readTarEntries(const std::string& path, const
     return entries;
 }
 
+// InVesalius' orientation codes (its constants.py).
+enum InvesaliusOrientation { kAxial = 1, kCoronal = 2, kSagittal = 3 };
+
+// The LPS direction of each matrix axis (x: numpy's last).
+glm::dmat3 patientAxes(int orientation) {
+    if (orientation == kSagittal)  // slices right to left, image columns front to back, rows flipped: up
+        return glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));
+    // Axial and coronal: x to the left, y to the front, z up.
+    return glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+}
+
+// The numbers of a key's whole value, nested arrays included (InVesalius 3.1
+// writes an "affine" as 4 arrays of 4).
+std::vector<double> plistAllNumbers(const std::string& text, const std::string& name) {
+    size_t key = text.find("<key>" + name + "</key>");
+    if (key == std::string::npos) return {};
+    size_t start = key + name.size() + 11, end = std::min(text.find("<key>", start), text.find("</dict>", start));
+    return plistNumbers(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+}
+
+// Index to LPS for the matrix in its box [0, dims * spacing]: an axis that
+// runs against its patient direction starts from the far end of the box.
+glm::dmat4 indexToPatient(const glm::dmat3& axes, const glm::dvec3& dims, const glm::dvec3& spacing) {
+    glm::dmat4 affine(1.0);
+    glm::dvec3 origin(0.0);
+    for (int a = 0; a < 3; ++a) {
+        affine[a] = glm::dvec4(axes[a] * spacing[a], 0.0);
+        double sign = axes[a][a];  // each axis runs along one patient axis, a
+        origin[a] = sign > 0 ? 0.5 * spacing[a] : (dims[a] - 0.5) * spacing[a];
+    }
+    affine[3] = glm::dvec4(origin, 1.0);
+    return affine;
+}
+
 }  // namespace
 
 VolumeReadResult readInvesaliusProject(const std::string& path) {
@@ -129,7 +174,26 @@ VolumeReadResult readInvesaliusProject(const std::string& path) {
         result.warnings.push_back("no valid spacing in main.plist: 1 mm assumed");
         s = glm::dvec3(1.0);
     }
-    volume.indexToLocal = indexToLocalFromSpacing(s);
+    std::string orientationText = plistValue(plist, "orientation");
+    int orientation = orientationText.empty() ? 0 : std::atoi(orientationText.c_str());
+    if (orientation < kAxial || orientation > kSagittal) {
+        result.warnings.push_back("main.plist: orientation " +
+                                  (orientationText.empty() ? std::string("missing") : "'" + orientationText + "' unknown") +
+                                  ": read as axial (InVesalius' default); check the face is anterior");
+        orientation = kAxial;
+    } else if (orientation != kAxial) {
+        result.warnings.push_back(std::string("a ") + (orientation == kCoronal ? "coronal" : "sagittal") +
+                                  " InVesalius project: placed by InVesalius' import layout, which only axial "
+                                  "projects have confirmed here; check left and right on the anatomy");
+    }
+    volume.indexToLocal = indexToPatient(patientAxes(orientation), dims, s);
+    std::vector<double> affine = plistAllNumbers(plist, "affine");
+    for (size_t i = 0; i < affine.size(); ++i)
+        if (affine.size() != 16 || std::abs(affine[i] - (i % 5 == 0 ? 1.0 : 0.0)) > 1e-9) {
+            result.warnings.push_back("main.plist: an affine other than the identity (from an imported NIfTI?) is "
+                                      "not applied");
+            break;
+        }
     volume.modality = plistValue(plist, "modality");
     volume.name = plistValue(plist, "name");
     std::string level = plistValue(plist, "window_level"), width = plistValue(plist, "window_width");

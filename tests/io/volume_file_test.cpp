@@ -264,6 +264,15 @@ TEST(Invesalius, ProjectMatrixShapeAndSpacing) {
     EXPECT_EQ(r.volume.modality, "CT");
     EXPECT_DOUBLE_EQ(r.volume.windowWidth, 400.0);
     expectNearVector(spacingOf(r.volume), {0.5, 0.5, 1.5}, 1e-12);
+    // The project keeps no position: its box stays [0, dims * spacing] (scenes place it there).
+    auto corners = r.volume.worldCorners();
+    glm::dvec3 low(1e300), high(-1e300);
+    for (const glm::dvec3& c : corners) {
+        low = glm::min(low, c);
+        high = glm::max(high, c);
+    }
+    expectNearVector(low, {0, 0, 0}, 1e-12);
+    expectNearVector(high, {2.0, 1.0, 4.5}, 1e-12);
 }
 
 TEST(Invesalius, CraniumExampleLoads) {
