@@ -14,9 +14,10 @@
 namespace dovetail {
 
 const char* const kInfoUsage =
-    "dovetail info PATH [--series UID|INDEX] [--spacing SX,SY,SZ]\n"
+    "dovetail info PATH [--series UID|INDEX[/K]] [--spacing SX,SY,SZ]\n"
     "  prints JSON: dims, scalar type, spacing, origin, direction, scalar range,\n"
-    "  modality, the DICOM series found, warnings; for a mesh file its triangles and bounds.\n";
+    "  modality, the DICOM series found (with their orientations: /K chooses one),\n"
+    "  warnings; for a mesh file its triangles and bounds.\n";
 
 namespace {
 
@@ -53,9 +54,22 @@ nlohmann::json volumeJson(const VolumeReadResult& result) {
     if (v.windowWidth > 0) j["window"] = {{"center", v.windowCenter}, {"width", v.windowWidth}};
     if (!v.name.empty()) j["name"] = v.name;
     nlohmann::json series = nlohmann::json::array();
-    for (const DicomSeriesSummary& s : result.series)
-        series.push_back({{"uid", s.uid}, {"description", s.description}, {"modality", s.modality}, {"files", s.files}});
-    if (!result.series.empty()) j["series"] = series;
+    for (const DicomSeriesSummary& s : result.series) {
+        // Each orientation is a volume of its own, chosen with --series INDEX/K.
+        nlohmann::json orientations = nlohmann::json::array();
+        for (const DicomOrientationSummary& o : s.orientations)
+            orientations.push_back({{"orientation", o.label},
+                                    {"row", {o.row.x, o.row.y, o.row.z}},
+                                    {"column", {o.column.x, o.column.y, o.column.z}},
+                                    {"files", o.files}});
+        series.push_back({{"uid", s.uid}, {"description", s.description}, {"modality", s.modality}, {"files", s.files},
+                          {"orientations", orientations}});
+    }
+    if (!result.series.empty()) {
+        j["series"] = series;
+        // How far the farthest slice's ImagePositionPatient lies from the fitted slice grid.
+        j["slice_grid_deviation_mm"] = result.sliceGridDeviation;
+    }
     j["warnings"] = result.warnings;
     return j;
 }

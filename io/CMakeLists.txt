@@ -14,6 +14,8 @@ add_library(dovetail_io
   raw_volume.cpp
   nifti_volume.cpp
   dicom_volume.cpp
+  dicom_orientation.cpp
+  slice_grid.cpp
   dicom_guard.cpp
   image_stack.cpp
   invesalius_project.cpp)

@@ -68,8 +68,14 @@ void sendResult(int fd, const VolumeReadResult& result) {
     j["window"] = {v.windowCenter, v.windowWidth};
     j["warnings"] = result.warnings;
     nlohmann::json series = nlohmann::json::array();
-    for (const DicomSeriesSummary& s : result.series) series.push_back({s.uid, s.description, s.modality, s.files});
+    for (const DicomSeriesSummary& s : result.series) {
+        nlohmann::json orientations = nlohmann::json::array();
+        for (const DicomOrientationSummary& o : s.orientations)
+            orientations.push_back({o.label, {o.row.x, o.row.y, o.row.z}, {o.column.x, o.column.y, o.column.z}, o.files});
+        series.push_back({s.uid, s.description, s.modality, s.files, orientations});
+    }
     j["series"] = series;
+    j["slice_grid_deviation"] = result.sliceGridDeviation;
     j["bytes"] = v.voxels.byteCount();
     std::string header = j.dump();
     uint64_t size = header.size();
@@ -149,7 +155,14 @@ bool readInChild(const std::string& path, const VolumeReadOptions& options, cons
         v.windowCenter = j["window"][0];
         v.windowWidth = j["window"][1];
         result.warnings = j["warnings"].get<std::vector<std::string>>();
-        for (const auto& s : j["series"]) result.series.push_back({s[0], s[1], s[2], s[3].get<size_t>()});
+        for (const auto& s : j["series"]) {
+            DicomSeriesSummary summary{s[0], s[1], s[2], s[3].get<size_t>(), {}};
+            for (const auto& o : s[4])
+                summary.orientations.push_back({o[0], {o[1][0], o[1][1], o[1][2]}, {o[2][0], o[2][1], o[2][2]},
+                                                o[3].get<size_t>()});
+            result.series.push_back(summary);
+        }
+        result.sliceGridDeviation = j["slice_grid_deviation"].get<double>();
     }
     ::close(pipeEnds[0]);
     int status = 0;

@@ -1,9 +1,11 @@
 // DICOM through GDCM: a folder (searched recursively) or one file. Slices are
-// grouped by SeriesInstanceUID, sorted by ImagePositionPatient projected on
-// the slice normal (not by file name or InstanceNumber); the slice step comes
-// from the positions and the axes from ImageOrientationPatient. Mismatched
-// slice sizes, gaps, uneven spacing and gantry tilt are reported with what was
-// done about each.
+// grouped by SeriesInstanceUID, then by ImageOrientationPatient (slices of
+// different orientations are never stacked), sorted by ImagePositionPatient
+// projected on the slice normal (not by file name or InstanceNumber); the
+// slice step is a least-squares fit of the positions and the axes come from
+// ImageOrientationPatient. Mismatched slice sizes, gaps, uneven spacing and
+// gantry tilt are reported with what was done about each; Siemens mosaics
+// are refused.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -25,7 +27,9 @@
 #include <gdcmTransferSyntax.h>
 
 #include "io/input_error.h"
+#include "io/dicom_orientation.h"
 #include "io/rescale.h"
+#include "io/slice_grid.h"
 #include "io/volume_file.h"
 
 namespace dovetail {
@@ -34,11 +38,12 @@ namespace fs = std::filesystem;
 namespace {
 
 struct SliceHeader {
-    std::string path, seriesUid, description, modality;
+    std::string path, seriesUid, description, modality, imageType;
     bool hasPosition = false, hasOrientation = false;
     glm::dvec3 position{0.0}, row{1, 0, 0}, column{0, 1, 0};
     glm::dvec2 pixelSpacing{1.0};  // between rows (y), between columns (x)
     int rows = 0, columns = 0, frames = 1, instance = 0;
+    int imagesInMosaic = 0;  // Siemens' NumberOfImagesInMosaic (0019,100A), 0 when absent
     double windowCenter = 0, windowWidth = 0, sliceThickness = 0;
     double along = 0.0;  // position projected on the slice normal
 };
@@ -68,6 +73,19 @@ bool hasPreamble(const std::string& path) {
     return in.read(bytes, 132) && std::memcmp(bytes + 128, "DICM", 4) == 0;
 }
 
+// Siemens' private NumberOfImagesInMosaic (0019,100A, US), under its private
+// creator "SIEMENS MR HEADER" (0019,0010); 0 when absent.
+int siemensImagesInMosaic(const gdcm::DataSet& data) {
+    const gdcm::Tag creator(0x0019, 0x0010), count(0x0019, 0x100a);
+    if (!data.FindDataElement(creator) || !data.FindDataElement(count)) return 0;
+    const gdcm::ByteValue* name = data.GetDataElement(creator).GetByteValue();
+    const gdcm::ByteValue* value = data.GetDataElement(count).GetByteValue();
+    if (!name || !value || value->GetLength() != 2) return 0;
+    if (std::string(name->GetPointer(), name->GetLength()).find("SIEMENS MR HEADER") == std::string::npos) return 0;
+    const auto* bytes = reinterpret_cast<const unsigned char*>(value->GetPointer());
+    return bytes[0] | (bytes[1] << 8);  // Siemens mosaics are little endian
+}
+
 bool readHeader(const std::string& path, SliceHeader& header) {
     if (!hasPreamble(path)) return false;
     gdcm::Reader reader;
@@ -82,8 +100,11 @@ bool readHeader(const std::string& path, SliceHeader& header) {
         return data.FindDataElement(tag) ? trimmed(filter.ToString(tag)) : std::string();
     };
     header.path = path;
+    // An image without SeriesInstanceUID (anonymised away) is a series of its
+    // own kind, ""; objects without Rows and Columns (a DICOMDIR) are no image.
     header.seriesUid = get(0x0020, 0x000e);
-    if (header.seriesUid.empty()) return false;  // a DICOMDIR or another non-image object
+    header.imageType = get(0x0008, 0x0008);
+    header.imagesInMosaic = siemensImagesInMosaic(data);
     header.description = get(0x0008, 0x103e);
     header.modality = get(0x0008, 0x0060);
     header.rows = std::atoi(get(0x0028, 0x0010).c_str());
@@ -269,35 +290,102 @@ VolumeReadResult readDicomVolumeInProcess(const std::string& path, const VolumeR
         if (!bySeries.count(header.seriesUid)) seriesOrder.push_back(header.seriesUid);
         bySeries[header.seriesUid].push_back(header);
     }
-    if (bySeries.empty()) throw InputError(path, "", "no DICOM image (a file with SeriesInstanceUID and pixels) found");
+    if (bySeries.empty()) throw InputError(path, "", "no DICOM image (a file with Rows, Columns and pixels) found");
 
     VolumeReadResult result;
     result.format = "dicom";
+    // Each series' orientations, in the order of the files' names.
+    std::map<std::string, std::vector<std::vector<SliceHeader>>> byOrientation;
     for (const std::string& uid : seriesOrder) {
+        auto& groups = byOrientation[uid];
+        for (const SliceHeader& slice : bySeries[uid]) {
+            auto same = [&](const std::vector<SliceHeader>& group) {
+                const SliceHeader& g = group.front();
+                return g.hasOrientation == slice.hasOrientation &&
+                       sameOrientation(g.row, g.column, slice.row, slice.column);
+            };
+            auto group = std::find_if(groups.begin(), groups.end(), same);
+            if (group == groups.end()) groups.push_back({slice});
+            else group->push_back(slice);
+        }
         const auto& slices = bySeries[uid];
-        result.series.push_back({uid, slices.front().description, slices.front().modality, slices.size()});
+        DicomSeriesSummary summary{uid, slices.front().description, slices.front().modality, slices.size(), {}};
+        for (const auto& group : groups)
+            summary.orientations.push_back({group.front().hasOrientation
+                                                ? orientationLabel(group.front().row, group.front().column)
+                                                : "unknown",
+                                            group.front().row, group.front().column, group.size()});
+        result.series.push_back(summary);
     }
-    std::string chosen;
-    if (!options.series.empty()) {
-        if (bySeries.count(options.series)) chosen = options.series;
+    // "series": a UID or an index, then "/K" for the K-th orientation.
+    std::string seriesText = options.series, orientationText;
+    if (size_t slash = seriesText.rfind('/'); slash != std::string::npos) {
+        orientationText = seriesText.substr(slash + 1);
+        seriesText = seriesText.substr(0, slash);
+    }
+    long chosenIndex = -1;
+    if (!seriesText.empty()) {
+        auto byUid = std::find(seriesOrder.begin(), seriesOrder.end(), seriesText);
+        if (byUid != seriesOrder.end()) chosenIndex = byUid - seriesOrder.begin();
         else {
             char* end = nullptr;
-            long index = std::strtol(options.series.c_str(), &end, 10);
-            if (*end == '\0' && index >= 0 && index < static_cast<long>(seriesOrder.size())) chosen = seriesOrder[index];
+            long index = std::strtol(seriesText.c_str(), &end, 10);
+            if (*end == '\0' && index >= 0 && index < static_cast<long>(seriesOrder.size())) chosenIndex = index;
         }
-        if (chosen.empty()) throw InputError(path, "series", "no series '" + options.series + "' here");
+        if (chosenIndex < 0) throw InputError(path, "series", "no series '" + options.series + "' here");
     } else if (seriesOrder.size() == 1) {
-        chosen = seriesOrder.front();
+        chosenIndex = 0;
     } else {
         std::string list;
-        for (size_t i = 0; i < result.series.size(); ++i)
-            list += "\n  [" + std::to_string(i) + "] " + result.series[i].uid + " (" + result.series[i].modality + ", " +
-                    result.series[i].description + ", " + std::to_string(result.series[i].files) + " files)";
+        for (size_t i = 0; i < result.series.size(); ++i) {
+            const DicomSeriesSummary& s = result.series[i];
+            list += "\n  [" + std::to_string(i) + "] " + s.uid + " (" + s.modality + ", " + s.description + ", " +
+                    std::to_string(s.files) + " files" +
+                    (s.orientations.size() > 1 ? ", " + std::to_string(s.orientations.size()) + " orientations" : "") +
+                    ")";
+        }
         throw InputError(path, "series", "the folder holds " + std::to_string(seriesOrder.size()) +
                                              " series; choose one by UID or index with \"series\":" + list);
     }
-    std::vector<SliceHeader> slices = bySeries[chosen];
+    const auto& groups = byOrientation[seriesOrder[chosenIndex]];
+    const DicomSeriesSummary& chosenSeries = result.series[chosenIndex];
+    size_t chosenOrientation = 0;
+    if (!orientationText.empty()) {
+        char* end = nullptr;
+        long k = std::strtol(orientationText.c_str(), &end, 10);
+        if (*end != '\0' || k < 0 || k >= static_cast<long>(groups.size()))
+            throw InputError(path, "series", "no orientation '" + orientationText + "' in series " +
+                                                 std::to_string(chosenIndex) + " (it holds " +
+                                                 std::to_string(groups.size()) + ", from 0)");
+        chosenOrientation = static_cast<size_t>(k);
+    } else if (groups.size() > 1) {
+        std::string list;
+        for (size_t k = 0; k < groups.size(); ++k)
+            list += "\n  \"" + std::to_string(chosenIndex) + "/" + std::to_string(k) + "\" (" +
+                    describeOrientation(chosenSeries.orientations[k]) + ")";
+        throw InputError(path, "series", "series " + std::to_string(chosenIndex) + " (" + chosenSeries.description +
+                                             ") holds slices in " + std::to_string(groups.size()) +
+                                             " orientations, which are never stacked into one volume; choose one "
+                                             "with \"series\":" + list);
+    }
+    std::vector<SliceHeader> slices = groups[chosenOrientation];
     Volume& volume = result.volume;
+
+    // A Siemens mosaic tiles a whole volume into one image: refused, not read as one slice.
+    for (const SliceHeader& s : slices) {
+        if (s.imagesInMosaic > 0)
+            throw InputError(s.path, "NumberOfImagesInMosaic (0019,100A)",
+                             "a Siemens mosaic: " + std::to_string(s.imagesInMosaic) + " images tiled in one " +
+                                 std::to_string(s.columns) + "x" + std::to_string(s.rows) +
+                                 " frame; Dovetail does not split mosaics (convert the series to NIfTI first, "
+                                 "e.g. with dcm2niix)");
+        if (("\\" + s.imageType + "\\").find("\\MOSAIC\\") != std::string::npos)
+            throw InputError(s.path, "ImageType",
+                             "a Siemens mosaic (ImageType " + s.imageType + "): several images tiled in one " +
+                                 std::to_string(s.columns) + "x" + std::to_string(s.rows) +
+                                 " frame; Dovetail does not split mosaics (convert the series to NIfTI first, "
+                                 "e.g. with dcm2niix)");
+    }
 
     // Slices of another size than the most common one are left out.
     std::map<std::pair<int, int>, int> sizes;
@@ -333,8 +421,11 @@ VolumeReadResult readDicomVolumeInProcess(const std::string& path, const VolumeR
             result.warnings.push_back(std::to_string(count - slices.size()) + " slices repeat a position and were left out");
     }
 
-    // The slice step from the positions.
+    // The slice step: a least-squares fit of the positions against the slice
+    // indices, each slice's index counted from the median gap so that missing
+    // slices do not bend the fit.
     glm::dvec3 step = normal * (first.sliceThickness > 0 ? first.sliceThickness : 1.0);
+    glm::dvec3 origin = first.hasPosition ? slices.front().position : glm::dvec3(0.0);
     if (slices.size() > 1 && positioned) {
         std::vector<double> gaps;
         for (size_t i = 1; i < slices.size(); ++i) gaps.push_back(slices[i].along - slices[i - 1].along);
@@ -342,18 +433,27 @@ VolumeReadResult readDicomVolumeInProcess(const std::string& path, const VolumeR
         std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
         double median = sorted[sorted.size() / 2];
         double low = *std::min_element(gaps.begin(), gaps.end()), high = *std::max_element(gaps.begin(), gaps.end());
-        for (size_t i = 0; i < gaps.size(); ++i)
+        std::vector<glm::dvec3> positions{slices.front().position};
+        std::vector<double> indices{0.0};
+        for (size_t i = 0; i < gaps.size(); ++i) {
             if (gaps[i] > 1.5 * median)
                 result.warnings.push_back("missing slices: a gap of " + describe(gaps[i]) + " mm after slice " +
                                           std::to_string(i) + " (about " + std::to_string(std::lround(gaps[i] / median) - 1) +
                                           " missing); the volume assumes even spacing, so slices beyond it sit too near");
+            positions.push_back(slices[i + 1].position);
+            indices.push_back(indices.back() + std::max(1.0, std::round(gaps[i] / median)));
+        }
+        SliceGrid grid = fitSliceGrid(positions, indices);
+        step = grid.step;
+        origin = grid.origin;
+        result.sliceGridDeviation = grid.deviation;
         if (high - low > 0.01 * median + 1e-3 && high <= 1.5 * median)
             result.warnings.push_back("non-uniform slice spacing (" + describe(low) + " to " + describe(high) +
-                                      " mm): the median " + describe(median) + " mm is used");
-        // Step direction from the first to the last position: a tilted gantry shears it.
-        glm::dvec3 span = slices.back().position - slices.front().position;
-        step = glm::normalize(span) * (median / std::abs(glm::dot(glm::normalize(span), normal)));
-        double tilt = glm::degrees(std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(span), normal)))));
+                                      " mm): the least-squares step of " + describe(glm::length(step)) +
+                                      " mm is used; the farthest slice lies " + describe(grid.deviation) +
+                                      " mm off its grid");
+        // A step off the normal: a tilted gantry shears the grid.
+        double tilt = glm::degrees(std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(step), normal)))));
         if (tilt > 0.1)
             result.warnings.push_back("gantry tilt of " + describe(tilt) +
                                       " degrees: the affine follows the slice positions (sheared), so the volume is not resampled");
@@ -383,12 +483,14 @@ VolumeReadResult readDicomVolumeInProcess(const std::string& path, const VolumeR
     } else {
         decodePixels(first, type, perSlice * depth, volume.voxels, 0, slope, intercept);
     }
-    // Index (column i, row j, slice k) to patient coordinates: IPP is the centre of voxel 0.
+    // Index (column i, row j, slice k) to patient coordinates: the first slice's
+    // place on the fitted grid (its IPP, for one slice) is the centre of voxel 0.
+    // PixelSpacing is the spacing between rows, then between columns.
     glm::dmat4 affine(1.0);
     affine[0] = glm::dvec4(first.row * first.pixelSpacing[1], 0.0);
     affine[1] = glm::dvec4(first.column * first.pixelSpacing[0], 0.0);
     affine[2] = glm::dvec4(step, 0.0);
-    affine[3] = glm::dvec4(first.hasPosition ? slices.front().position : glm::dvec3(0.0), 1.0);
+    affine[3] = glm::dvec4(origin, 1.0);
     volume.indexToLocal = affine;
     applyRescale(volume, slope, intercept);
     volume.modality = first.modality;
