@@ -156,6 +156,7 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
                 throw UsageError("-o " + output + ": expected a .png or .pfm file");
         }
         scene = loadSceneFile(line.positionals[0]);
+        for (const std::string& warning : scene.warnings) std::cerr << "dovetail render: warning: " << warning << "\n";
         applyOverrides(line, scene.render);
         line.integer("--bench", 1, 100000);
         line.integer("--threads", 1, 256);

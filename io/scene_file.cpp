@@ -110,7 +110,8 @@ struct SceneReader {
         generateVolume(d, volume);
     }
 
-    Volume volume(const JsonFields& node, size_t index) const {
+    // `warnings` gains what the volume's reader found, each line naming the volume.
+    Volume volume(const JsonFields& node, size_t index, std::vector<std::string>& warnings) const {
         node.expectObject({"name", "file", "procedural", "transform", "transfer_function", "series", "spacing"});
         Volume volume;
         if (node.has("file") == node.has("procedural"))
@@ -124,7 +125,11 @@ struct SceneReader {
                     if (!(s[a] > 0)) node.child("spacing").element(a).fail("expected a number greater than 0");
                 options.spacing = s;
             }
-            volume = readVolumeFile(resolve(node.child("file").string()), options).volume;
+            std::string file = node.child("file").string();
+            VolumeReadResult read = readVolumeFile(resolve(file), options);
+            for (const std::string& warning : read.warnings)
+                warnings.push_back(node.path() + " (" + file + "): " + warning);
+            volume = std::move(read.volume);
         } else {
             if (node.has("series") || node.has("spacing"))
                 node.fail("'series' and 'spacing' belong to volumes read from a file");
@@ -285,7 +290,7 @@ struct SceneReader {
         Scene scene;
         if (root.has("volumes")) {
             JsonFields list = root.child("volumes");
-            for (size_t i = 0; i < list.arraySize(); ++i) scene.volumes.push_back(volume(list.element(i), i));
+            for (size_t i = 0; i < list.arraySize(); ++i) scene.volumes.push_back(volume(list.element(i), i, scene.warnings));
         }
         if (root.has("meshes")) {
             JsonFields list = root.child("meshes");
