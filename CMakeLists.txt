@@ -28,9 +28,10 @@ find_package(TinyGLTF REQUIRED)
 find_package(GDCM REQUIRED)
 # Debian's NIFTIConfig.cmake points at /usr/lib/libznz.so, which it does not
 # ship: find the libraries directly.
-find_library(NIFTIIO_LIBRARY niftiio REQUIRED)
+# The NIfTI-2 library reads NIfTI-1 files too.
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
 find_library(ZNZ_LIBRARY znz REQUIRED)
-find_path(NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)

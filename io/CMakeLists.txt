@@ -20,7 +20,7 @@ add_library(dovetail_io
   image_stack.cpp
   invesalius_project.cpp)
 target_link_libraries(dovetail_io PUBLIC dovetail_scene
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
           gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(dovetail_io PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 target_include_directories(dovetail_io PRIVATE ${OpenCV_INCLUDE_DIRS})

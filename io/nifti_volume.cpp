@@ -1,11 +1,12 @@
-// NIfTI-1 through niftilib: .nii and .nii.gz, the world affine from the sform,
-// else the qform, else the voxel sizes; turned from NIfTI's RAS to the LPS
-// patient coordinates DICOM uses, so both kinds of study line up.
+// NIfTI-1 and NIfTI-2 through niftilib's NIfTI-2 library (which reads both):
+// .nii and .nii.gz, the world affine from the sform, else the qform, else the
+// voxel sizes; turned from NIfTI's RAS to the LPS patient coordinates DICOM
+// uses, so both kinds of study line up.
 #include <cstring>
 #include <filesystem>
 #include <memory>
 
-#include <nifti1_io.h>
+#include <nifti2_io.h>
 
 #include "io/input_error.h"
 #include "io/rescale.h"
@@ -38,7 +39,7 @@ VolumeReadResult readNiftiVolume(const std::string& path) {
     nifti_set_debug_level(0);  // errors are reported here, not printed by the library
     // The header first: nothing is allocated for the voxels until it is checked.
     std::unique_ptr<nifti_image, ImageDeleter> image(nifti_image_read(path.c_str(), 0));
-    if (!image) throw InputError(path, "header", "not a readable NIfTI-1 file (truncated or corrupt header)");
+    if (!image) throw InputError(path, "header", "not a readable NIfTI file (truncated or corrupt header)");
     VolumeReadResult result;
     result.format = "nifti";
     Volume& volume = result.volume;
@@ -69,7 +70,7 @@ VolumeReadResult readNiftiVolume(const std::string& path) {
             if (!std::isfinite(volume.voxels.at(i)))
                 throw InputError(path, "voxel " + std::to_string(i), "not a finite number");
 
-    mat44 m;
+    nifti_dmat44 m;
     if (image->sform_code > 0) m = image->sto_xyz;
     else if (image->qform_code > 0) m = image->qto_xyz;
     else {

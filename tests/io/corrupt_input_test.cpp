@@ -98,11 +98,20 @@ TEST(CorruptInput, DicomFiles) {
     for (const char* name : {"CT_small.dcm", "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm",
                              "MR_small_jp2klossless.dcm", "MR_small_bigendian.dcm", "JPEG-lossy.dcm"})
         fuzzFile(kPydicom / name, ".dcm", readVolume, 8);
+    fuzzFile(kNibabel / "0.dcm", ".dcm", readVolume, 8);  // a Siemens mosaic, with its private tags
 }
 
 TEST(CorruptInput, NiftiFiles) {
     fuzzFile(kNibabel / "anatomical.nii", ".nii", readVolume);
     fuzzFile(kNibabel / "standard.nii.gz", ".nii.gz", readVolume);
+    // NIfTI-2, uncompressed so that the flips land in its header.
+    fs::path nifti2 = workFolder() / "example_nifti2.nii";
+    std::string command = "gzip -dc " + (kNibabel / "example_nifti2.nii.gz").string() + " > " + nifti2.string();
+    if (fs::exists(kNibabel / "example_nifti2.nii.gz")) {
+        ASSERT_EQ(std::system(command.c_str()), 0);
+    }
+    fuzzFile(nifti2, ".nii", readVolume);
+    fuzzFile(kNibabel / "test.mgz", ".mgz", readVolume);  // FreeSurfer's MGZ: refused, however damaged
 }
 
 TEST(CorruptInput, RawSidecars) {
