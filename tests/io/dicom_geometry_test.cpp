@@ -198,3 +198,21 @@ TEST(DicomMosaic, SiemensMosaicIsRefusedNotReadAsOneSlice) {
     EXPECT_NE(typed.find("mosaic"), std::string::npos) << typed;
     EXPECT_NE(typed.find("ImageType"), std::string::npos) << typed;
 }
+
+// A series with a slice missing (CT5N: 5 slices 2.5 mm apart, the middle one
+// left out): the gap is reported and the fit still finds the 2.5 mm step,
+// the missing slice's index skipped, with the slices on their grid.
+TEST(DicomSpacing, MissingSliceKeepsTheStep) {
+    fs::path source = kPydicom / "dicomdirtests/98892001/CT5N";
+    REQUIRE_DATA(source);
+    fs::path folder = scratch("gap");
+    for (const char* name : {"2062", "2392", "3023", "3353"}) fs::copy_file(source / name, folder / name);
+    VolumeReadResult r = readVolumeFile(folder.string());
+    EXPECT_EQ(r.volume.dims.z, 4);
+    // IPP z: -1.2375, 1.2625, (3.7625 missing), 6.2625, 8.7625; IOP axial.
+    expectAffine(r.volume, {0.488281, 0, 0}, {0, 0.488281, 0}, {0, 0, 2.5}, {-72.199997, -143.0, -1.2375}, 1e-9);
+    EXPECT_NEAR(r.sliceGridDeviation, 0.0, 1e-9);
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings[0].find("missing slices: a gap of 5 mm after slice 1 (about 1 missing)"), std::string::npos)
+        << r.warnings[0];
+}

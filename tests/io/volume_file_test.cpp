@@ -181,6 +181,13 @@ TEST(Nifti, Nifti2IsReadWithItsAffine) {
     expectNearVector(glm::dvec3(r.volume.indexToLocal[3]), {-117.8551025391, 35.72294235229, -7.248798370361}, 1e-9);
     ASSERT_FALSE(r.warnings.empty());
     EXPECT_NE(r.warnings[0].find("first volume of 2"), std::string::npos);
+    // Uncompressed, it is told by its own magic ("n+2" after the header size).
+    fs::path plain = scratch("nifti2") / "example_nifti2.nii";
+    std::string command = "gzip -dc " + (kNibabel / "example_nifti2.nii.gz").string() + " > " + plain.string();
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    VolumeReadResult uncompressed = readVolumeFile(plain.string());
+    EXPECT_EQ(uncompressed.volume.dims, r.volume.dims);
+    EXPECT_EQ(uncompressed.volume.indexToLocal, r.volume.indexToLocal);
 }
 
 TEST(VolumeFile, MghIsNamedNotCalledACorruptNifti) {
