@@ -143,7 +143,7 @@ TEST(DicomOrientations, RadialProjectionsAreNeverStacked) {
 
 // 20 slices of an oblique series, 7 mm apart along the normal, their
 // positions written to 0.1 mm as some scanners do: the gaps read 6.93 to
-// 7.06 mm and their median 6.97, which drifts 0.53 mm over the series.
+// 7.06 mm and their median 6.97, which puts the last slice 0.50 mm off.
 TEST(DicomSpacing, RoundedPositionsAreFittedByLeastSquares) {
     fs::path folder = scratch("rounded");
     const double step = 7.0, pi = std::acos(-1.0);
