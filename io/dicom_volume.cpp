@@ -26,8 +26,8 @@
 #include <gdcmTrace.h>
 #include <gdcmTransferSyntax.h>
 
-#include "io/input_error.h"
 #include "io/dicom_orientation.h"
+#include "io/input_error.h"
 #include "io/rescale.h"
 #include "io/slice_grid.h"
 #include "io/volume_file.h"
