@@ -16,11 +16,13 @@ add_library(dovetail_io
   raw_volume.cpp
   nifti_volume.cpp
   dicom_volume.cpp
+  dicom_orientation.cpp
+  slice_grid.cpp
   dicom_guard.cpp
   image_stack.cpp
   invesalius_project.cpp)
 target_link_libraries(dovetail_io PUBLIC dovetail_scene nlohmann_json::nlohmann_json
-  PRIVATE TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
+  PRIVATE TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
           gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(dovetail_io PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 target_include_directories(dovetail_io PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -122,7 +122,8 @@ struct SceneReader {
         volume.source.procedural = d;
     }
 
-    Volume volume(const JsonFields& node, size_t index) const {
+    // `warnings` gains what the volume's reader found, each line naming the volume.
+    Volume volume(const JsonFields& node, size_t index, std::vector<std::string>& warnings) const {
         node.expectObject({"name", "id", "file", "procedural", "transform", "transfer_function", "series", "spacing",
                            "visible", "opacity_scale"});
         Volume volume;
@@ -137,7 +138,11 @@ struct SceneReader {
                     if (!(s[a] > 0)) node.child("spacing").element(a).fail("expected a number greater than 0");
                 options.spacing = s;
             }
-            volume = readVolumeFile(resolve(node.child("file").string()), options).volume;
+            std::string file = node.child("file").string();
+            VolumeReadResult read = readVolumeFile(resolve(file), options);
+            for (const std::string& warning : read.warnings)
+                warnings.push_back(node.path() + " (" + file + "): " + warning);
+            volume = std::move(read.volume);
             volume.source = {VolumeSource::Kind::File, sourceFile(node.child("file").string()), options.series,
                              options.spacing, {}};
         } else {
@@ -317,7 +322,7 @@ struct SceneReader {
         Scene scene;
         if (root.has("volumes")) {
             JsonFields list = root.child("volumes");
-            for (size_t i = 0; i < list.arraySize(); ++i) scene.volumes.push_back(volume(list.element(i), i));
+            for (size_t i = 0; i < list.arraySize(); ++i) scene.volumes.push_back(volume(list.element(i), i, scene.warnings));
         }
         if (root.has("meshes")) {
             JsonFields list = root.child("meshes");
