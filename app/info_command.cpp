@@ -20,12 +20,6 @@ const char* const kInfoUsage =
 
 namespace {
 
-bool isMeshFile(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e == ".stl" || e == ".obj" || e == ".ply" || e == ".off" || e == ".gltf" || e == ".glb";
-}
-
 nlohmann::json volumeJson(const VolumeReadResult& result) {
     const Volume& v = result.volume;
     nlohmann::json j;
@@ -68,7 +62,7 @@ int runInfoCommand(const std::vector<std::string>& arguments) {
         if (line.positionals.size() != 1) throw UsageError("expected one path");
         const std::string& path = line.positionals[0];
         nlohmann::json j;
-        if (isMeshFile(path)) {
+        if (isMeshFileName(path)) {
             Mesh mesh = readMeshFile(path, 1.0);
             glm::dvec3 low(1e300), high(-1e300);
             for (const glm::dvec3& p : mesh.positions) {

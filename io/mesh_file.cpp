@@ -11,10 +11,25 @@ namespace dovetail {
 
 Mesh readPolygonFile(const std::string& path, const std::string& extension);  // text_mesh_files.cpp
 
-Mesh readMeshFile(const std::string& path, double unitScale) {
-    if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "no such mesh file");
+std::string lowerCaseExtension(const std::string& path) {
     std::string extension = std::filesystem::path(path).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return extension;
+}
+
+bool isMeshFileName(const std::string& path) {
+    std::string e = lowerCaseExtension(path);
+    return e == ".stl" || e == ".obj" || e == ".ply" || e == ".off" || e == ".gltf" || e == ".glb";
+}
+
+double defaultUnitScale(const std::string& path) {
+    std::string extension = lowerCaseExtension(path);
+    return extension == ".gltf" || extension == ".glb" ? 1000.0 : 1.0;
+}
+
+Mesh readMeshFile(const std::string& path, double unitScale) {
+    if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "no such mesh file");
+    std::string extension = lowerCaseExtension(path);
     if (extension == ".gltf" || extension == ".glb") return readGltfFile(path, unitScale);
     if (extension == ".stl") return readStlFile(path, unitScale);
     if (extension != ".obj" && extension != ".ply" && extension != ".off")

@@ -190,8 +190,7 @@ struct SceneReader {
         if (node.has("units") && !node.has("file")) node.child("units").fail("only meshes read from a file have units");
         if (node.has("file")) {
             std::string fileName = node.child("file").string();
-            std::string extension = std::filesystem::path(fileName).extension().string();
-            double scale = extension == ".gltf" || extension == ".glb" ? 1000.0 : 1.0;  // glTF is in metres
+            double scale = defaultUnitScale(fileName);
             if (node.has("units")) {
                 JsonFields units = node.child("units");
                 std::string u = units.string();
@@ -201,7 +200,7 @@ struct SceneReader {
                 else units.fail("unknown unit '" + u + "' (expected mm, cm or m)");
             }
             std::string name = mesh.name;
-            mesh = readMeshFile(resolve(node.child("file").string()), scale);
+            mesh = readMeshFile(resolve(fileName), scale);
             mesh.name = name;
         } else if (node.has("triangles")) {
             triangles(node.child("triangles"), mesh);

@@ -109,3 +109,16 @@ TEST(MeshFile, BadFilesNameWhatIsWrong) {
     std::ofstream(folder() / "x.dae") << "<collada/>";
     EXPECT_THROW(readMeshFile((folder() / "x.dae").string(), 1.0), InputError);
 }
+
+// PLATE.STL, S.OBJ: the reader and the default unit go by the extension in any case.
+TEST(MeshFile, ExtensionInCapitalsChangesNeitherReaderNorUnit) {
+    std::ofstream(folder() / "S.OBJ") << kObj;
+    writeStlFile(scalpel(), (folder() / "KNIFE.STL").string());
+    EXPECT_EQ(readMeshFile((folder() / "S.OBJ").string(), 1.0).positions[4], glm::dvec3(1, 1, 0));
+    EXPECT_EQ(readMeshFile((folder() / "KNIFE.STL").string(), 1.0).triangleCount(), scalpel().triangleCount());
+    EXPECT_EQ(defaultUnitScale("implant.GLTF"), 1000.0);
+    EXPECT_EQ(defaultUnitScale("implant.Glb"), 1000.0);
+    EXPECT_EQ(defaultUnitScale("implant.STL"), 1.0);
+    EXPECT_TRUE(isMeshFileName("IMPLANT.PLY"));
+    EXPECT_FALSE(isMeshFileName("head.nii"));
+}

@@ -1,4 +1,8 @@
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "io/input_error.h"
 #include "io/scene_file.h"
@@ -91,5 +95,25 @@ TEST(SceneFile, MissingFileNamesIt) {
         FAIL();
     } catch (const InputError& error) {
         EXPECT_EQ(std::string(error.what()), "no/such/scene.json: cannot open the scene file");
+    }
+}
+
+// The unit and the reader go by the extension in any case: TRI.GLTF is in
+// metres like tri.gltf (the glTF specification), so both give the same mm.
+TEST(SceneFile, ExtensionInCapitalsKeepsTheUnit) {
+    std::filesystem::path folder = std::filesystem::temp_directory_path() / ("dovetail_scene_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    // One triangle (0,0,0) (1,0,0) (0,1,0), in metres.
+    const char* gltf = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "max": [1, 1, 0], "min": [0, 0, 0]}],
+        "bufferViews": [{"buffer": 0, "byteLength": 36}],
+        "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+    for (const char* name : {"tri.gltf", "TRI.GLTF", "Tri.Gltf"}) {
+        std::ofstream(folder / name) << gltf;
+        Scene scene = parseSceneText("{" + kCamera + R"(, "meshes": [{"file": ")" + std::string(name) + R"("}]})",
+                                     "scene.json", folder.string());
+        ASSERT_EQ(scene.meshes.size(), 1u);
+        EXPECT_EQ(scene.meshes[0].positions[1], glm::dvec3(1000, 0, 0)) << name;  // 1 m
     }
 }
