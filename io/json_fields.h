@@ -9,6 +9,11 @@
 
 namespace dovetail {
 
+// Parses JSON text; an error (a literal NaN or Infinity, a number beyond
+// double range, bad syntax) throws InputError naming `file`, the JSON path the
+// parser had reached, the line and the column.
+nlohmann::json parseJsonText(const std::string& text, const std::string& file);
+
 class JsonFields {
 public:
     JsonFields(const nlohmann::json& value, std::string path, const std::string& file)

@@ -307,12 +307,7 @@ struct SceneReader {
 
 Scene parseSceneText(const std::string& text, const std::string& label,
                      const std::string& baseDirectory) {
-    nlohmann::json root;
-    try {
-        root = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& error) {
-        throw InputError(label, "", std::string("not valid JSON: ") + error.what());
-    }
+    nlohmann::json root = parseJsonText(text, label);
     SceneReader reader{label, baseDirectory};
     return reader.scene(JsonFields(root, "", label));
 }

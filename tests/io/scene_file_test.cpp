@@ -89,6 +89,24 @@ TEST(SceneFile, NotJsonIsAnErrorNotACrash) {
     EXPECT_NE(errorOf("").find("not valid JSON"), std::string::npos);
 }
 
+// JSON has no NaN or infinity; a scene that writes them (or a literal beyond
+// double range) is refused naming the field, the line and the column.
+TEST(SceneFile, NonFiniteLiteralsNameTheirField) {
+    // The column is that of the last character the parser read: the bad one.
+    const std::string camera = "{\n\"camera\": {\"eye\": [0, 0, 10], \"center\": [0, 0, 0], ";
+    EXPECT_EQ(errorOf(camera + "\"fov_deg\": NaN}}"),
+              "scene.json: not valid JSON at camera.fov_deg (line 2, column 63): syntax error while parsing value - "
+              "invalid literal; last read: '\"fov_deg\": N'");
+    EXPECT_EQ(errorOf(camera + "\"up\": [0, -Infinity, 0]}}"),
+              "scene.json: not valid JSON at camera.up[1] (line 2, column 63): syntax error while parsing value - "
+              "invalid number; expected digit after '-'; last read: '-I'");
+    EXPECT_EQ(errorOf(camera + "\"up\": [0, 1e999, 0]}}"),
+              "scene.json: not valid JSON at camera.up[1] (line 2, column 66): number overflow parsing '1e999'");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "meshes": [{"triangles": [[0, 0, 0], [1, 0, 0], [0, 1, -1e400]]}]})"),
+              "scene.json: not valid JSON at meshes[0].triangles[2][2] (line 1, column 114): number overflow "
+              "parsing '-1e400'");
+}
+
 TEST(SceneFile, MissingFileNamesIt) {
     try {
         loadSceneFile("no/such/scene.json");
