@@ -1,6 +1,8 @@
 #include "io/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +21,37 @@ namespace {
 
 // A volume's voxels are held in RAM once as float: cap what a scene may ask for.
 constexpr double kMaxVoxels = 1024.0 * 1024.0 * 512.0;
+
+// Every world position (the camera, volume corners, mesh vertices) lies within
+// this many mm of the origin: beyond it a double no longer resolves a
+// micrometre (1e12 * 2^-52 = 2.2e-4 mm), and nothing the GPU gets in float
+// comes near overflowing.
+constexpr double kMaxWorldCoordinate = 1e12;
+
+// Perspective fields of view, degrees. To see a scene of depth E whole the eye
+// stands E / (2 tan(fov/2)) away, where float eye depths (2^-24 relative) blur
+// by 2^-24 E / (2 tan(fov/2)); with 16384 slices a slab is E / 2^14 deep, and
+// the blur stays within 1/16 of a slab only for 2 tan(fov/2) >= 2^-6: fov >= 0.9.
+// Beyond 170 the central 90 degrees fill less than a tenth of the image
+// (tan 45 / tan 85 = 0.087), and at 180 the projection is undefined.
+constexpr double kMinFovDegrees = 1.0;
+constexpr double kMaxFovDegrees = 170.0;
+
+// An orthographic view at least this share of the scene's reach from the view
+// axis: float eye coordinates carry 2^-24 of that reach, within one pixel of a
+// view 16384 pixels high only for height >= 16384 * 2^-24 * reach = reach / 1024.
+constexpr double kMinOrthoHeightPerReach = 1.0 / 1024.0;
+
+// up at least this far from the view direction (the sine of the angle): the
+// image's roll moves by (error in up) / sine, so up written to six digits
+// (1e-6) turns the image by at most 1e-3 rad.
+constexpr double kMinUpSine = 1e-3;
+
+std::string formatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.3g", value);
+    return text;
+}
 
 struct SceneReader {
     std::string label;
@@ -226,23 +259,62 @@ struct SceneReader {
         return mesh;
     }
 
-    Camera camera(const JsonFields& node) const {
+    glm::dvec3 position(const JsonFields& node) const {
+        glm::dvec3 p = node.vec3();
+        for (int i = 0; i < 3; ++i)
+            if (std::abs(p[i]) > kMaxWorldCoordinate)
+                node.element(i).fail("expected a coordinate within " + formatNumber(kMaxWorldCoordinate) +
+                                     " mm of the origin");
+        return p;
+    }
+
+    // The farthest any volume corner or mesh vertex lies from the view axis.
+    static double reachFromViewAxis(const Scene& scene, const Camera& camera) {
+        glm::dvec3 forward = camera.viewDirection();
+        double reach = 0.0;
+        auto include = [&](const glm::dvec3& p) {
+            glm::dvec3 offset = p - camera.eye;
+            reach = std::max(reach, glm::length(offset - glm::dot(offset, forward) * forward));
+        };
+        for (const Volume& volume : scene.volumes)
+            for (const glm::dvec3& corner : volume.worldCorners()) include(corner);
+        for (const Mesh& mesh : scene.meshes)
+            for (const glm::dvec3& p : mesh.positions) include(glm::dvec3(mesh.transform * glm::dvec4(p, 1.0)));
+        return reach;
+    }
+
+    // After the volumes and meshes: an orthographic view is checked against them.
+    Camera camera(const JsonFields& node, const Scene& scene) const {
         node.expectObject({"eye", "center", "up", "fov_deg", "ortho_height"});
         Camera camera;
-        camera.eye = node.child("eye").vec3();
-        camera.center = node.child("center").vec3();
-        camera.up = node.vec3Or("up", glm::dvec3(0, 1, 0));
+        camera.eye = position(node.child("eye"));
+        camera.center = position(node.child("center"));
+        if (node.has("up")) camera.up = node.child("up").vec3();
         if (glm::length(camera.center - camera.eye) <= 0) node.child("center").fail("equals the eye");
         if (glm::length(camera.up) <= 0) node.child("up").fail("is a zero vector");
+        if (glm::length(glm::cross(camera.viewDirection(), glm::normalize(camera.up))) < kMinUpSine)
+            JsonFields(node.value(), node.path() + ".up", label)
+                .fail("parallel to the view direction (expected an angle of at least " + formatNumber(kMinUpSine) +
+                      " rad)");
         if (node.has("fov_deg") && node.has("ortho_height"))
             node.fail("expected one of 'fov_deg' or 'ortho_height', not both");
         if (node.has("ortho_height")) {
+            JsonFields height = node.child("ortho_height");
             camera.projection = Projection::Orthographic;
-            camera.orthoHeight = node.child("ortho_height").positiveNumber();
+            camera.orthoHeight = height.positiveNumber();
+            double least = kMinOrthoHeightPerReach * reachFromViewAxis(scene, camera);
+            if (camera.orthoHeight < least)
+                height.fail("expected at least " + formatNumber(least) + " mm (1/1024 of the " +
+                            formatNumber(least / kMinOrthoHeightPerReach) +
+                            " mm the scene reaches from the view axis: float eye coordinates place no finer view)");
+            if (camera.orthoHeight > kMaxWorldCoordinate)
+                height.fail("expected at most " + formatNumber(kMaxWorldCoordinate) + " mm");
         } else if (node.has("fov_deg")) {
             JsonFields fov = node.child("fov_deg");
             camera.fovDegrees = fov.number();
-            if (!(camera.fovDegrees > 0 && camera.fovDegrees < 180)) fov.fail("expected degrees between 0 and 180");
+            if (!(camera.fovDegrees >= kMinFovDegrees && camera.fovDegrees <= kMaxFovDegrees))
+                fov.fail("expected degrees from " + formatNumber(kMinFovDegrees) + " to " +
+                         formatNumber(kMaxFovDegrees));
         }
         return camera;
     }
@@ -290,7 +362,7 @@ struct SceneReader {
             JsonFields list = root.child("meshes");
             for (size_t i = 0; i < list.arraySize(); ++i) scene.meshes.push_back(mesh(list.element(i), i));
         }
-        scene.camera = camera(root.child("camera"));
+        scene.camera = camera(root.child("camera"), scene);
         if (root.has("background")) {
             JsonFields background = root.child("background");
             scene.background = background.vec3();

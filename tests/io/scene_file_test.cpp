@@ -107,6 +107,38 @@ TEST(SceneFile, NonFiniteLiteralsNameTheirField) {
               "parsing '-1e400'");
 }
 
+// Cameras that would render garbage with exit 0 are refused, naming the field.
+TEST(SceneFile, AbsurdCamerasAreRefused) {
+    auto withCamera = [](const std::string& camera) {
+        // A 16 mm plate 8 mm off the view axis at its far corner: the scene's reach across the view.
+        return errorOf(R"({"meshes": [{"triangles": [[-8, -8, 0], [8, -8, 0], [8, 8, 0]]}], "camera": )" + camera + "}");
+    };
+    const std::string eye = R"("eye": [0, 0, 50], "center": [0, 0, 0])";
+    EXPECT_EQ(withCamera("{" + eye + R"(, "fov_deg": 30})"), "");
+    EXPECT_EQ(withCamera("{" + eye + R"(, "fov_deg": 1})"), "");
+    EXPECT_EQ(withCamera("{" + eye + R"(, "fov_deg": 170})"), "");
+    EXPECT_EQ(withCamera("{" + eye + R"(, "fov_deg": 0.5})"), "scene.json: camera.fov_deg: expected degrees from 1 to 170");
+    EXPECT_EQ(withCamera("{" + eye + R"(, "fov_deg": 175})"), "scene.json: camera.fov_deg: expected degrees from 1 to 170");
+    // The plate reaches 8 sqrt(2) = 11.3 mm from the view axis: the view must be at least 11.3 / 1024 mm high.
+    EXPECT_EQ(withCamera("{" + eye + R"(, "ortho_height": 0.0111})"), "");
+    EXPECT_NE(withCamera("{" + eye + R"(, "ortho_height": 0.0110})")
+                  .find("scene.json: camera.ortho_height: expected at least 0.011 mm"),
+              std::string::npos);
+    EXPECT_NE(withCamera("{" + eye + R"(, "ortho_height": 1e-300})").find("camera.ortho_height: expected at least"),
+              std::string::npos);
+    EXPECT_EQ(withCamera("{" + eye + R"(, "ortho_height": 2e12})"),
+              "scene.json: camera.ortho_height: expected at most 1e+12 mm");
+    // up along the view direction leaves the image's roll undefined; 0.01 rad off it is fine, 1e-4 is not.
+    EXPECT_EQ(withCamera("{" + eye + R"(, "up": [0, 0, 1]})"),
+              "scene.json: camera.up: parallel to the view direction (expected an angle of at least 0.001 rad)");
+    EXPECT_EQ(withCamera("{" + eye + R"(, "up": [1e-4, 0, -1]})"),
+              "scene.json: camera.up: parallel to the view direction (expected an angle of at least 0.001 rad)");
+    EXPECT_EQ(withCamera("{" + eye + R"(, "up": [0.01, 0, -1]})"), "");
+    EXPECT_EQ(withCamera(R"({"eye": [0, 0, 2e12], "center": [0, 0, 0]})"),
+              "scene.json: camera.eye[2]: expected a coordinate within 1e+12 mm of the origin");
+    EXPECT_EQ(withCamera(R"({"eye": [0, 0, 5], "center": [0, 0, 5]})"), "scene.json: camera.center: equals the eye");
+}
+
 TEST(SceneFile, MissingFileNamesIt) {
     try {
         loadSceneFile("no/such/scene.json");
