@@ -1,5 +1,8 @@
 #include "app/command_line.h"
 
+#include <charconv>
+#include <cmath>
+
 namespace dovetail {
 
 CommandLine CommandLine::parse(const std::vector<std::string>& words, const std::set<std::string>& valued,
@@ -34,17 +37,24 @@ std::optional<std::string> CommandLine::value(const std::string& name) const {
 std::optional<int> CommandLine::integer(const std::string& name, int low, int high) const {
     std::optional<std::string> text = value(name);
     if (!text) return std::nullopt;
-    size_t used = 0;
-    long v = 0;
-    try {
-        v = std::stol(*text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text->size() || v < low || v > high)
+    long long v = 0;
+    const char* end = text->data() + text->size();
+    auto [stop, error] = std::from_chars(text->data(), end, v);
+    if (text->empty() || error != std::errc() || stop != end || v < low || v > high)
         throw UsageError(name + ": expected an integer from " + std::to_string(low) + " to " +
                          std::to_string(high) + ", got '" + *text + "'");
     return static_cast<int>(v);
+}
+
+std::optional<double> CommandLine::number(const std::string& name) const {
+    std::optional<std::string> text = value(name);
+    if (!text) return std::nullopt;
+    double v = 0;
+    const char* end = text->data() + text->size();
+    auto [stop, error] = std::from_chars(text->data(), end, v);
+    if (text->empty() || error != std::errc() || stop != end || !std::isfinite(v))
+        throw UsageError(name + ": expected a number, got '" + *text + "'");
+    return v;
 }
 
 }  // namespace dovetail

@@ -24,8 +24,11 @@ struct CommandLine {
                              const std::set<std::string>& switches);
     bool has(const std::string& name) const { return values.count(name) || flags.count(name); }
     std::optional<std::string> value(const std::string& name) const;
-    // An integer option within [low, high], or nothing when absent.
+    // An integer option within [low, high], or nothing when absent. The whole
+    // word must be the number: no sign but '-', no spaces, nothing after it.
     std::optional<int> integer(const std::string& name, int low, int high) const;
+    // A finite number option, as strictly, or nothing when absent.
+    std::optional<double> number(const std::string& name) const;
 };
 
 }  // namespace dovetail

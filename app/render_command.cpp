@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "app/command_line.h"
 #include "app/stats_output.h"
@@ -46,9 +47,9 @@ double median(std::vector<double> values) {
 }
 
 void applyOverrides(const CommandLine& line, RenderSettings& settings) {
-    if (auto w = line.integer("--width", 1, 16384)) settings.width = *w;
-    if (auto h = line.integer("--height", 1, 16384)) settings.height = *h;
-    if (auto s = line.integer("--slices", 1, 16384)) settings.slices = *s;
+    if (auto w = line.integer("--width", 1, kMaxImageSide)) settings.width = *w;
+    if (auto h = line.integer("--height", 1, kMaxImageSide)) settings.height = *h;
+    if (auto s = line.integer("--slices", 1, kMaxSlices)) settings.slices = *s;
     if (auto m = line.integer("--msaa", 1, 16)) {
         if (*m & (*m - 1)) throw UsageError("--msaa: expected 1, 2, 4, 8 or 16");
         settings.msaa = *m;
@@ -64,6 +65,22 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
     if (auto order = line.value("--order"))
         if (!parseIntraSlabOrder(*order, settings.intraSlabOrder))
             throw UsageError("--order: unknown order '" + *order + "' (valid: none, bsp, adaptive, per-pixel)");
+    // The scene file's own settings were checked as it was read.
+    std::string conflict = settingsConflict(settings);
+    if (!conflict.empty()) throw UsageError("with the command line's settings: " + conflict);
+}
+
+// The exact reference walks a ray's stretch through the volumes in steps of
+// `fraction` of the slice spacing, and that stretch spans at most every slice:
+// slices / fraction steps, counted in an int.
+void checkStepCount(double fraction, int slices, const std::string& text) {
+    double steps = slices / fraction;
+    if (steps > std::numeric_limits<int>::max() - 1.0) {
+        char message[160];
+        std::snprintf(message, sizeof(message), "%d slices / %.3g is %.3g steps along a ray, more than %d", slices,
+                      fraction, steps, std::numeric_limits<int>::max());
+        throw UsageError("--step-fraction " + text + ": " + message);
+    }
 }
 
 void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
@@ -165,11 +182,11 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
                     throw UsageError(std::string(option) + ": unknown reference '" + *mode + "' (valid: exact, slab)");
         if (line.value("--reference") && line.value("--error-vs"))
             throw UsageError("--reference and --error-vs exclude each other");
-        if (auto fraction = line.value("--step-fraction")) {
-            char* end = nullptr;
-            reference.stepFraction = std::strtod(fraction->c_str(), &end);
-            if (*end != '\0' || !(reference.stepFraction > 0 && reference.stepFraction <= 1))
-                throw UsageError("--step-fraction: expected a number in (0, 1], got '" + *fraction + "'");
+        if (auto fraction = line.number("--step-fraction")) {
+            if (!(*fraction > 0 && *fraction <= 1))
+                throw UsageError("--step-fraction: expected a number in (0, 1], got '" + *line.value("--step-fraction") + "'");
+            reference.stepFraction = *fraction;
+            checkStepCount(*fraction, scene.render.slices, *line.value("--step-fraction"));
         }
         reference.threads = line.integer("--threads", 1, 256).value_or(0);
     } catch (const UsageError& error) {

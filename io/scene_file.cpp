@@ -333,9 +333,9 @@ struct SceneReader {
             settings.adaptiveTolerance = node.child("adaptive_tolerance").number();
             if (settings.adaptiveTolerance < 0) node.child("adaptive_tolerance").fail("expected a number of at least 0");
         }
-        if (node.has("width")) settings.width = node.child("width").integer(1, 16384);
-        if (node.has("height")) settings.height = node.child("height").integer(1, 16384);
-        if (node.has("slices")) settings.slices = node.child("slices").integer(1, 16384);
+        if (node.has("width")) settings.width = node.child("width").integer(1, kMaxImageSide);
+        if (node.has("height")) settings.height = node.child("height").integer(1, kMaxImageSide);
+        if (node.has("slices")) settings.slices = node.child("slices").integer(1, kMaxSlices);
         if (node.has("msaa")) {
             JsonFields msaa = node.child("msaa");
             settings.msaa = msaa.integer(1, 16);
@@ -348,6 +348,8 @@ struct SceneReader {
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))
                 order.fail("unknown order '" + order.string() + "' (expected none, bsp, adaptive or per-pixel)");
         }
+        std::string conflict = settingsConflict(settings);
+        if (!conflict.empty()) node.fail(conflict);
         return settings;
     }
 

@@ -1,5 +1,7 @@
 #include "scene/render_settings.h"
 
+#include <algorithm>
+
 namespace dovetail {
 
 const char* intraSlabOrderName(IntraSlabOrder order) {
@@ -30,6 +32,18 @@ bool parseSlabAssignment(const std::string& name, SlabAssignment& assignment) {
             return true;
         }
     return false;
+}
+
+std::string settingsConflict(const RenderSettings& settings) {
+    if (settings.intraSlabOrder == IntraSlabOrder::PerPixel && settings.msaa > 1)
+        return "intra_slab_order per-pixel needs msaa 1 (its lists are per pixel), not " + std::to_string(settings.msaa);
+    double samples = double(settings.width) * settings.height * std::max(1, settings.msaa);
+    if (samples > kMaxSamplesInAll)
+        return std::to_string(settings.width) + " x " + std::to_string(settings.height) + " pixels x " +
+               std::to_string(settings.msaa) + " samples is more than " +
+               std::to_string(static_cast<long long>(kMaxSamplesInAll)) +
+               " samples in all (the float target takes 20 bytes a sample)";
+    return "";
 }
 
 bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order) {

@@ -26,6 +26,17 @@ const char* intraSlabOrderName(IntraSlabOrder order);
 // Returns false for an unknown name.
 bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order);
 
+// What every source of settings (scene file, command line) is held to.
+constexpr int kMaxImageSide = 16384;  // pixels per side
+constexpr int kMaxSlices = 16384;
+// width * height * msaa: the float target takes 20 bytes a sample (RGBA32F
+// colour and 32-bit depth), 5 GiB at this many.
+constexpr double kMaxSamplesInAll = 16384.0 * 16384.0;
+
+struct RenderSettings;
+// Why settings each valid alone cannot be rendered together; empty when they can.
+std::string settingsConflict(const RenderSettings& settings);
+
 struct RenderSettings {
     int width = 512;
     int height = 512;

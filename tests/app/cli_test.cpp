@@ -116,6 +116,48 @@ TEST(Cli, NonFiniteVertexNamesMeshAndTriangle) {
     EXPECT_FALSE(fs::exists(folder / "n.png"));
 }
 
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+// Values that rendered garbage with exit 0 (or failed after loading): each is
+// refused with exit 2, the file and field (or option) named, no image left.
+TEST(Cli, AbsurdValuesAreRefusedAndLeaveNoImage) {
+    fs::path folder = temporaryFolder();
+    struct Case {
+        std::string scene, arguments, message;
+    };
+    const std::string fov = "\"fov_deg\": 30";
+    const Case cases[] = {
+        {replaced(kGoodScene, fov, "\"fov_deg\": 0.001"), "", "absurd.json: camera.fov_deg: expected degrees from 1 to 170"},
+        {replaced(kGoodScene, fov, "\"fov_deg\": 179.9"), "", "absurd.json: camera.fov_deg: expected degrees from 1 to 170"},
+        {replaced(kGoodScene, fov, "\"ortho_height\": 1e-9"), "", "absurd.json: camera.ortho_height: expected at least"},
+        {replaced(kGoodScene, fov, "\"up\": [0, 0, 1]"), "", "absurd.json: camera.up: parallel to the view direction"},
+        {replaced(kGoodScene, fov, "\"fov_deg\": NaN"), "", "absurd.json: not valid JSON at camera.fov_deg"},
+        {replaced(kGoodScene, "\"slices\": 16", "\"slices\": 16, \"msaa\": 4, \"intra_slab_order\": \"per-pixel\""), "",
+         "absurd.json: render: intra_slab_order per-pixel needs msaa 1"},
+        {kGoodScene, "--order per-pixel --msaa 2", "intra_slab_order per-pixel needs msaa 1 (its lists are per pixel), not 2"},
+        {kGoodScene, "--width 16384 --height 16384 --msaa 4", "more than 268435456 samples in all"},
+        {kGoodScene, "--slices 0", "--slices: expected an integer from 1 to 16384, got '0'"},
+        {kGoodScene, "--reference exact --step-fraction 1e-12",
+         "--step-fraction 1e-12: 16 slices / 1e-12 is 1.6e+13 steps along a ray, more than 2147483647"},
+        {kGoodScene, "--error-vs exact --slices 16384 --step-fraction 1e-6",
+         "--step-fraction 1e-6: 16384 slices / 1e-06 is 1.64e+10 steps along a ray, more than 2147483647"},
+        {kGoodScene, "--reference exact --step-fraction nan", "--step-fraction: expected a number, got 'nan'"},
+    };
+    for (const Case& c : cases) {
+        fs::path scene = writeScene(folder, "absurd.json", c.scene);
+        fs::path out = folder / "absurd.png";
+        fs::remove(out);
+        Result r = run("render " + scene.string() + " -o " + out.string() + " " + c.arguments);
+        EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(out)) << c.arguments;
+    }
+}
+
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;

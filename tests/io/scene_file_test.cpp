@@ -139,6 +139,18 @@ TEST(SceneFile, AbsurdCamerasAreRefused) {
     EXPECT_EQ(withCamera(R"({"eye": [0, 0, 5], "center": [0, 0, 5]})"), "scene.json: camera.center: equals the eye");
 }
 
+// Settings each valid alone but not together are refused before anything is read or drawn.
+TEST(SceneFile, RenderSettingsThatExcludeEachOther) {
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"msaa": 4, "intra_slab_order": "per-pixel"}})"),
+              "scene.json: render: intra_slab_order per-pixel needs msaa 1 (its lists are per pixel), not 4");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"msaa": 1, "intra_slab_order": "per-pixel"}})"), "");
+    // 2^28 samples in all (5 GiB of float target) is the most.
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"width": 8192, "height": 8192, "msaa": 4}})"), "");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"width": 16384, "height": 16384, "msaa": 2}})"),
+              "scene.json: render: 16384 x 16384 pixels x 2 samples is more than 268435456 samples in all "
+              "(the float target takes 20 bytes a sample)");
+}
+
 TEST(SceneFile, MissingFileNamesIt) {
     try {
         loadSceneFile("no/such/scene.json");
