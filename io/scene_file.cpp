@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -47,10 +48,29 @@ constexpr double kMinOrthoHeightPerReach = 1.0 / 1024.0;
 // (1e-6) turns the image by at most 1e-3 rad.
 constexpr double kMinUpSine = 1e-3;
 
+// The GPU evaluates transfer functions and samples voxels in float.
+constexpr double kFloatMax = std::numeric_limits<float>::max();
+// Layers from a nanometre to a kilometre thick: the extinction
+// -ln(1e-7) / unit_distance then stays within [1.6e-5, 1.6e7] per mm, and its
+// products with any path within the world bound and sums over volumes stay
+// far inside float range.
+constexpr double kMinUnitDistance = 1e-6, kMaxUnitDistance = 1e6;
+
 std::string formatNumber(double value) {
     char text[32];
     std::snprintf(text, sizeof(text), "%.3g", value);
     return text;
+}
+
+bool withinWorld(const glm::dvec3& p) {
+    return std::abs(p.x) <= kMaxWorldCoordinate && std::abs(p.y) <= kMaxWorldCoordinate &&
+           std::abs(p.z) <= kMaxWorldCoordinate;
+}
+
+double floatNumber(const JsonFields& node) {
+    double value = node.number();
+    if (std::abs(value) > kFloatMax) node.fail("expected a number within float range (" + formatNumber(kFloatMax) + ")");
+    return value;
 }
 
 struct SceneReader {
@@ -92,7 +112,13 @@ struct SceneReader {
     TransferFunction transferFunction(const JsonFields& node) const {
         node.expectObject({"points", "unit_distance"});
         TransferFunction function;
-        if (node.has("unit_distance")) function.unitDistance = node.child("unit_distance").positiveNumber();
+        if (node.has("unit_distance")) {
+            JsonFields distance = node.child("unit_distance");
+            function.unitDistance = distance.number();
+            if (!(function.unitDistance >= kMinUnitDistance && function.unitDistance <= kMaxUnitDistance))
+                distance.fail("expected a number from " + formatNumber(kMinUnitDistance) + " to " +
+                              formatNumber(kMaxUnitDistance) + " (mm)");
+        }
         JsonFields points = node.child("points");
         size_t count = points.arraySize();
         if (count == 0) points.fail("expected at least one point");
@@ -103,7 +129,7 @@ struct SceneReader {
             if (!p.value().is_array() || p.value().size() != 5)
                 p.fail("expected 5 numbers [scalar, r, g, b, a]");
             TransferPoint point;
-            point.scalar = p.element(0).number();
+            point.scalar = floatNumber(p.element(0));
             for (int c = 0; c < 4; ++c) {
                 double v = p.element(c + 1).number();
                 if (v < 0 || v > 1) p.element(c + 1).fail("expected a number from 0 to 1");
@@ -111,6 +137,10 @@ struct SceneReader {
             }
             if (!function.points.empty() && point.scalar <= function.points.back().scalar)
                 p.element(0).fail("scalars must increase from point to point");
+            if (!function.points.empty() && point.scalar - function.points.back().scalar < 1.0 / kFloatMax)
+                p.element(0).fail(formatNumber(point.scalar - function.points.back().scalar) +
+                                  " from the scalar before it (expected at least " + formatNumber(1.0 / kFloatMax) +
+                                  ": the GPU takes 1 / the gap in float)");
             function.points.push_back(point);
         }
         return function;
@@ -135,7 +165,7 @@ struct SceneReader {
         d.spacing = node.vec3Or("spacing", glm::dvec3(1.0));
         for (int i = 0; i < 3; ++i)
             if (!(d.spacing[i] > 0)) node.child("spacing").element(i).fail("expected a number greater than 0");
-        d.value = node.numberOr("value", 1.0);
+        if (node.has("value")) d.value = floatNumber(node.child("value"));
         if (node.has("seed")) d.seed = static_cast<uint64_t>(node.child("seed").integer(0, 2147483647));
         if (node.has("radius")) d.radius = node.child("radius").positiveNumber();
         if (node.has("thickness")) d.thickness = node.child("thickness").positiveNumber();
@@ -166,6 +196,17 @@ struct SceneReader {
         if (node.has("name")) volume.name = node.child("name").string();
         else if (volume.name.empty()) volume.name = "volume" + std::to_string(index);
         if (node.has("transform")) volume.transform = transform(node.child("transform"));
+        for (const glm::dvec3& corner : volume.worldCorners())
+            if (!withinWorld(corner))
+                node.fail("a corner lies more than " + formatNumber(kMaxWorldCoordinate) +
+                          " mm from the origin (after its transform)");
+        if (volume.voxels.type() == ScalarType::Float32 || volume.voxels.type() == ScalarType::Float64) {
+            glm::dvec2 range = volume.scalarRange();
+            if (!(std::isfinite(range.x) && std::isfinite(range.y) && range.y - range.x <= kFloatMax))
+                node.child(node.has("file") ? "file" : "procedural")
+                    .fail("voxel values beyond float range (" + formatNumber(range.x) + " to " +
+                          formatNumber(range.y) + ")");
+        }
         volume.transfer = transferFunction(node.child("transfer_function"));
         return volume;
     }
@@ -249,12 +290,21 @@ struct SceneReader {
             mesh.color = glm::vec4(c);
         }
         if (node.has("lit")) mesh.lit = node.child("lit").boolean();
+        std::vector<glm::dvec3> world(mesh.positions.size());
+        auto triangle = [&](size_t vertex) {
+            return "triangle " + std::to_string(vertex / 3) + " of mesh '" + mesh.name + "'";
+        };
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
-            glm::dvec4 world = mesh.transform * glm::dvec4(mesh.positions[i], 1.0);
-            if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z))
-                node.fail("triangle " + std::to_string(i / 3) + " of mesh '" + mesh.name +
-                          "' has a non-finite vertex (after its transform)");
+            world[i] = glm::dvec3(mesh.transform * glm::dvec4(mesh.positions[i], 1.0));
+            if (!std::isfinite(world[i].x) || !std::isfinite(world[i].y) || !std::isfinite(world[i].z))
+                node.fail(triangle(i) + " has a non-finite vertex (after its transform)");
         }
+        // The GPU gets the vertices in the mesh's frame and the transform, both in float.
+        for (size_t i = 0; i < mesh.positions.size(); ++i)
+            for (auto [p, frame] : {std::pair{world[i], "after its transform"}, {mesh.positions[i], "in its own frame"}})
+                if (!withinWorld(p))
+                    node.fail(triangle(i) + " has a vertex more than " + formatNumber(kMaxWorldCoordinate) +
+                              " mm from the origin (" + frame + ")");
         if (mesh.lit && mesh.normals.empty()) computeSmoothNormals(mesh);
         return mesh;
     }

@@ -151,6 +151,38 @@ TEST(SceneFile, RenderSettingsThatExcludeEachOther) {
               "(the float target takes 20 bytes a sample)");
 }
 
+// Numbers finite in double but not in the float the GPU computes with (or far
+// beyond any scene) rendered NaN or garbage with exit 0.
+TEST(SceneFile, NumbersBeyondFloatOrWorldRangeAreRefused) {
+    auto withVolume = [](const std::string& procedural, const std::string& points, const std::string& extra) {
+        return errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "sphere", "dims": [4, 4, 4])" +
+                       procedural + R"(}, "transfer_function": {"points": )" + points + "}" + extra + "}]}");
+    };
+    const std::string ramp = "[[0, 0, 0, 0, 0], [1, 1, 1, 1, 0.5]]";
+    EXPECT_EQ(withVolume("", ramp, ""), "");
+    EXPECT_EQ(withVolume("", "[[0, 0, 0, 0, 0], [1e-30, 1, 1, 1, 0.5]]", ""), "");
+    EXPECT_EQ(withVolume("", "[[0, 0, 0, 0, 0], [1e-50, 1, 1, 1, 0.5]]", ""),
+              "scene.json: volumes[0].transfer_function.points[1][0]: 1e-50 from the scalar before it "
+              "(expected at least 2.94e-39: the GPU takes 1 / the gap in float)");
+    EXPECT_EQ(withVolume("", "[[0, 0, 0, 0, 0], [1e39, 1, 1, 1, 0.5]]", ""),
+              "scene.json: volumes[0].transfer_function.points[1][0]: expected a number within float range (3.4e+38)");
+    EXPECT_EQ(withVolume(R"(, "value": 1e300)", ramp, ""),
+              "scene.json: volumes[0].procedural.value: expected a number within float range (3.4e+38)");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "box", "dims": [4, 4, 4]},
+                      "transfer_function": {"points": [[0, 0, 0, 0, 0.5]], "unit_distance": 1e-50}}]})"),
+              "scene.json: volumes[0].transfer_function.unit_distance: expected a number from 1e-06 to 1e+06 (mm)");
+    EXPECT_EQ(withVolume("", ramp, R"(, "transform": {"translate": [0, 2e12, 0]})"),
+              "scene.json: volumes[0]: a corner lies more than 1e+12 mm from the origin (after its transform)");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "meshes": [{"triangles": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+                      "transform": {"translate": [1e200, 0, 0]}}]})"),
+              "scene.json: meshes[0]: triangle 0 of mesh 'mesh0' has a vertex more than 1e+12 mm from the origin "
+              "(after its transform)");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "meshes": [{"triangles": [[0, 0, 0], [1, 0, 0], [0, 1e300, 0]],
+                      "transform": {"scale": [1, 1e-300, 1]}}]})"),
+              "scene.json: meshes[0]: triangle 0 of mesh 'mesh0' has a vertex more than 1e+12 mm from the origin "
+              "(in its own frame)");
+}
+
 TEST(SceneFile, MissingFileNamesIt) {
     try {
         loadSceneFile("no/such/scene.json");
