@@ -6,7 +6,8 @@ add_executable(dovetail
   compare_command.cpp
   info_command.cpp
   make_samples_command.cpp
-  stats_output.cpp)
+  stats_output.cpp
+  context_limits.cpp)
 target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json::nlohmann_json)
 if(DOVETAIL_BUILD_UI)
   target_link_libraries(dovetail PRIVATE dovetail_ui)

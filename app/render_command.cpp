@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "app/command_line.h"
+#include "app/context_limits.h"
 #include "app/stats_output.h"
 #include "io/image_file.h"
 #include "io/input_error.h"
@@ -208,6 +209,11 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     }
     if (line.has("--verbose"))
         std::cerr << "backend " << context->backendName() << ", GL_RENDERER " << context->rendererName() << "\n";
+    std::string refused = contextRefuses(scene.render, queryContextLimits());
+    if (!refused.empty()) {
+        std::cerr << "dovetail render: " << refused << "\n";
+        return 2;
+    }
 
     try {
         SlabRenderer renderer;

@@ -23,7 +23,8 @@ dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io)
 
-dovetail_test(cli_tests app/cli_test.cpp)
+dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp ${PROJECT_SOURCE_DIR}/app/context_limits.cpp)
+target_link_libraries(cli_tests PRIVATE dovetail_render)
 add_dependencies(cli_tests dovetail)
 
 # The window under a virtual X server, as a user would open it.

@@ -164,6 +164,24 @@ TEST(Cli, AbsurdValuesAreRefusedAndLeaveNoImage) {
     }
 }
 
+// More samples than the context gives (llvmpipe gives 4 or 8, never 16) is
+// refused with the reason once the context exists, before the scene is uploaded.
+TEST(Cli, MsaaBeyondTheContextIsRefusedBeforeRendering) {
+    fs::path folder = temporaryFolder();
+    fs::path scene = writeScene(folder, "good.json", kGoodScene);
+    fs::path out = folder / "msaa.png";
+    Result r = run("render " + scene.string() + " -o " + out.string() + " --msaa 16 --verbose");
+    if (r.output.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not llvmpipe: " << r.output;
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("dovetail render: msaa 16: the GL context (llvmpipe"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("samples per pixel"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    // What it does give renders.
+    r = run("render " + scene.string() + " -o " + out.string() + " --msaa 4");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+}
+
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;
