@@ -3,6 +3,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "io/file_names.h"
+#include "io/whole_file.h"
+
 namespace dovetail {
 
 CommandLine CommandLine::parse(const std::vector<std::string>& words, const std::set<std::string>& valued,
@@ -44,6 +47,24 @@ std::optional<int> CommandLine::integer(const std::string& name, int low, int hi
         throw UsageError(name + ": expected an integer from " + std::to_string(low) + " to " +
                          std::to_string(high) + ", got '" + *text + "'");
     return static_cast<int>(v);
+}
+
+std::optional<std::string> CommandLine::outputPath(const std::string& name,
+                                                  std::initializer_list<const char*> extensions) const {
+    std::optional<std::string> path = value(name);
+    if (!path) return std::nullopt;
+    std::string shown = (name == "--output" ? "-o" : name) + " " + *path + ": ";
+    std::string extension = lowerCaseExtension(*path);
+    std::string expected;
+    bool known = false;
+    for (const char* e : extensions) {
+        known = known || extension == e;
+        expected += std::string(expected.empty() ? "" : " or ") + e;
+    }
+    if (!known) throw UsageError(shown + "expected a " + expected + " file");
+    std::string reason = unwritablePathReason(*path);
+    if (!reason.empty()) throw UsageError(shown + reason);
+    return path;
 }
 
 std::optional<double> CommandLine::number(const std::string& name) const {

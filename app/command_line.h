@@ -1,5 +1,6 @@
 #pragma once
 // A small long-option parser: `--name value` and `--flag`, positionals in order.
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <set>
@@ -29,6 +30,10 @@ struct CommandLine {
     std::optional<int> integer(const std::string& name, int low, int high) const;
     // A finite number option, as strictly, or nothing when absent.
     std::optional<double> number(const std::string& name) const;
+    // An output file option, or nothing when absent: its extension (in any
+    // case) one of `extensions`, its folder there and writable, checked now,
+    // before the work that produces it.
+    std::optional<std::string> outputPath(const std::string& name, std::initializer_list<const char*> extensions) const;
 };
 
 }  // namespace dovetail

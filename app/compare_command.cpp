@@ -19,6 +19,7 @@ int runCompareCommand(const std::vector<std::string>& arguments) {
     try {
         CommandLine line = CommandLine::parse(arguments, {"--heatmap"}, {"--json"});
         if (line.positionals.size() != 2) throw UsageError("expected two images");
+        std::optional<std::string> heatmap = line.outputPath("--heatmap", {".png", ".pfm"});
         Image a = readImage(line.positionals[0]), b = readImage(line.positionals[1]);
         if (a.width != b.width || a.height != b.height)
             throw InputError(line.positionals[1], "size",
@@ -27,7 +28,7 @@ int runCompareCommand(const std::vector<std::string>& arguments) {
         ErrorMetrics error = compareImages(a, b);
         std::printf("%s\n", error.line().c_str());
         if (line.has("--json")) std::printf("%s\n", error.json().c_str());
-        if (auto heatmap = line.value("--heatmap")) writeImage(errorHeatmap(a, b), *heatmap);
+        if (heatmap) writeImage(errorHeatmap(a, b), *heatmap);
     } catch (const UsageError& error) {
         std::cerr << "dovetail compare: " << error.what() << "\n\n" << kCompareUsage;
         return 2;

@@ -167,12 +167,9 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         if (line.positionals.size() != 1) throw UsageError("expected one scene file");
         if (!line.value("--output") && !line.value("--bench"))
             throw UsageError("expected -o OUT.png or OUT.pfm (or --bench N)");
-        output = line.value("--output").value_or("");
-        if (!output.empty()) {
-            std::string extension = std::filesystem::path(output).extension().string();
-            if (extension != ".png" && extension != ".pfm")
-                throw UsageError("-o " + output + ": expected a .png or .pfm file");
-        }
+        // Every output is checked before the scene is even read.
+        output = line.outputPath("--output", {".png", ".pfm"}).value_or("");
+        line.outputPath("--stats", {".json"});
         scene = loadSceneFile(line.positionals[0]);
         applyOverrides(line, scene.render);
         line.integer("--bench", 1, 100000);

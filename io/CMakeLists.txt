@@ -9,6 +9,7 @@ add_library(dovetail_io
   gltf_file.cpp
   image_file.cpp
   whole_file.cpp
+  file_names.cpp
   volume_file.cpp
   rescale.cpp
   raw_volume.cpp

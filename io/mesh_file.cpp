@@ -1,8 +1,8 @@
 #include "io/mesh_file.h"
 
-#include <cctype>
 #include <filesystem>
 
+#include "io/file_names.h"
 #include "io/gltf_file.h"
 #include "io/input_error.h"
 #include "io/stl_file.h"
@@ -10,12 +10,6 @@
 namespace dovetail {
 
 Mesh readPolygonFile(const std::string& path, const std::string& extension);  // text_mesh_files.cpp
-
-std::string lowerCaseExtension(const std::string& path) {
-    std::string extension = std::filesystem::path(path).extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return extension;
-}
 
 bool isMeshFileName(const std::string& path) {
     std::string e = lowerCaseExtension(path);

@@ -182,6 +182,67 @@ TEST(Cli, MsaaBeyondTheContextIsRefusedBeforeRendering) {
     EXPECT_TRUE(fs::exists(out));
 }
 
+// Every output path is checked before the work: a bad --stats path left the
+// image behind after the whole render.
+TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
+    fs::path folder = temporaryFolder();
+    fs::path scene = writeScene(folder, "good.json", kGoodScene);
+    std::ofstream(folder / "plain.txt") << "not a folder";
+    const std::string image = (folder / "first.png").string(), stats = (folder / "first.json").string();
+    struct Case {
+        std::string arguments, message;
+    };
+    const std::string missing = (folder / "missing").string();
+    const Case cases[] = {
+        {"-o " + image + " --stats " + missing + "/s.json",
+         "--stats " + missing + "/s.json: the folder " + missing + " does not exist"},
+        {"-o " + image + " --stats " + (folder / "plain.txt/s.json").string(),
+         "--stats " + (folder / "plain.txt/s.json").string() + ": " + (folder / "plain.txt").string() + " is not a folder"},
+        {"-o " + image + " --stats " + (folder / "s.txt").string(),
+         "--stats " + (folder / "s.txt").string() + ": expected a .json file"},
+        {"-o " + missing + "/out.png --stats " + stats, "-o " + missing + "/out.png: the folder " + missing + " does not exist"},
+        {"-o " + folder.string() + "/ --stats " + stats, "-o " + folder.string() + "/: expected a .png or .pfm file"},
+        {"-o " + (folder / "out.jpg").string(), "-o " + (folder / "out.jpg").string() + ": expected a .png or .pfm file"},
+    };
+    for (const Case& c : cases) {
+        fs::remove(image);
+        fs::remove(stats);
+        Result r = run("render " + scene.string() + " " + c.arguments);
+        EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(image)) << c.arguments;
+        EXPECT_FALSE(fs::exists(stats)) << c.arguments;
+    }
+    // A folder nobody may write in (only where permissions bind: not for root).
+    fs::path locked = folder / "locked";
+    fs::create_directories(locked);
+    fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+    if (::access(locked.c_str(), W_OK) != 0) {
+        Result r = run("render " + scene.string() + " -o " + image + " --stats " + (locked / "s.json").string());
+        EXPECT_EQ(r.code, 2) << r.output;
+        EXPECT_NE(r.output.find("cannot write in " + locked.string()), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(image));
+    }
+    fs::permissions(locked, fs::perms::owner_all);
+    // Linux's /proc takes no new file, from root either: the probe, not the permission bits, tells.
+    if (fs::is_directory("/proc/self")) {
+        Result r = run("render " + scene.string() + " -o /proc/dovetail.png --stats " + stats);
+        EXPECT_EQ(r.code, 2) << r.output;
+        EXPECT_NE(r.output.find("-o /proc/dovetail.png: cannot write in /proc"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(stats));
+    }
+    // A capital extension is the same format.
+    Result r = run("render " + scene.string() + " -o " + (folder / "UPPER.PNG").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(folder / "UPPER.PNG"));
+    // compare's heatmap likewise.
+    r = run("compare " + (folder / "UPPER.PNG").string() + " " + (folder / "UPPER.PNG").string() + " --heatmap " +
+            missing + "/h.png");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("--heatmap " + missing + "/h.png: the folder " + missing + " does not exist"),
+              std::string::npos) << r.output;
+}
+
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;
