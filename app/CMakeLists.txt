@@ -10,6 +10,7 @@ add_executable(dovetail
   context_limits.cpp)
 target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json::nlohmann_json)
 if(DOVETAIL_BUILD_UI)
+  target_sources(dovetail PRIVATE view_command.cpp)
   target_link_libraries(dovetail PRIVATE dovetail_ui)
   target_compile_definitions(dovetail PRIVATE DOVETAIL_HAS_UI)
 endif()

@@ -8,7 +8,7 @@
 #include "app/make_samples_command.h"
 #include "app/render_command.h"
 #ifdef DOVETAIL_HAS_UI
-#include "ui/viewer.h"
+#include "app/view_command.h"
 #endif
 
 namespace {
@@ -54,7 +54,13 @@ int main(int argc, char** argv) {
         return dovetail::runCompareCommand(rest);
     }
 #ifdef DOVETAIL_HAS_UI
-    if (command == "view") return dovetail::runViewer(rest);
+    if (command == "view") {
+        if (wantsHelp) {
+            std::cout << dovetail::kViewUsage;
+            return 0;
+        }
+        return dovetail::runViewCommand(rest);
+    }
 #endif
     std::cerr << "dovetail: unknown command '" << command << "'\n\n" << kUsage;
     return 2;

@@ -35,6 +35,12 @@ if(XVFB_RUN)
             -DSCENE=${PROJECT_SOURCE_DIR}/sample_data/scenes/quad_in_gel.json
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png
             -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/viewer_screenshot_test.cmake)
+  find_program(XDOTOOL xdotool)
+  if(XDOTOOL)
+    add_test(NAME Viewer.DrawsOnChangeOnly
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${CMAKE_CURRENT_SOURCE_DIR}/ui/viewer_idle_test.sh
+              $<TARGET_FILE:dovetail> ${PROJECT_SOURCE_DIR}/sample_data/scenes/quad_in_gel.json)
+  endif()
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.

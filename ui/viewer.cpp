@@ -44,23 +44,14 @@ Image grabWindow(int width, int height) {
 
 }  // namespace
 
-int runViewer(const std::vector<std::string>& arguments) {
-    std::string scenePath, screenshot;
-    int frames = 0;
-    for (size_t i = 0; i < arguments.size(); ++i) {
-        if (arguments[i] == "--screenshot" && i + 1 < arguments.size()) screenshot = arguments[++i];
-        else if (arguments[i] == "--frames" && i + 1 < arguments.size()) frames = std::atoi(arguments[++i].c_str());
-        else if (scenePath.empty() && arguments[i][0] != '-') scenePath = arguments[i];
-        else {
-            std::cerr << "dovetail view: unexpected argument '" << arguments[i] << "'\n"
-                      << "usage: dovetail view SCENE.json [--screenshot OUT.png --frames N]\n";
-            return 2;
-        }
-    }
+// Input reaches the panel over a few frames (hover, then click, then the
+// popup): the window is drawn this many times after each event.
+constexpr int kFramesAfterAnEvent = 3;
+
+int runViewer(const ViewerOptions& options) {
     Scene scene;
     try {
-        if (scenePath.empty()) throw InputError("", "", "expected a scene file");
-        scene = loadSceneFile(scenePath);
+        scene = loadSceneFile(options.scenePath);
     } catch (const InputError& error) {
         std::cerr << "dovetail view: " << error.what() << "\n";
         return 2;
@@ -69,8 +60,15 @@ int runViewer(const std::vector<std::string>& arguments) {
         // The panel's column, then the image at the scene's size (or the window's rest).
         const int panelWidth = ScenePanel::kPanelWidth;
         GlfwWindowContext context(panelWidth + scene.render.width, std::max(scene.render.height, 480),
-                                  "Dovetail - " + scenePath, true);
+                                  "Dovetail - " + options.scenePath, true);
         loadFunctionsFor(context);
+        if (options.contextRefuses) {
+            std::string refused = options.contextRefuses(scene.render);
+            if (!refused.empty()) {
+                std::cerr << "dovetail view: " << refused << "\n";
+                return 2;
+            }
+        }
         GLFWwindow* window = context.window();
         MouseState mouse;
         glfwSetWindowUserPointer(window, &mouse);
@@ -86,13 +84,32 @@ int runViewer(const std::vector<std::string>& arguments) {
         renderer.setScene(scene);
         ScenePanel panel(scene);
         int frame = 0;
+        // Draw on change only: the slab image when the camera, the scene, its
+        // settings or the window size changed; the window (panel over the last
+        // image) for a few frames after any event; else sleep until one comes.
+        bool sceneChanged = true;
+        int framesToDraw = kFramesAfterAnEvent;
+        bool saidWaiting = false;
         while (!glfwWindowShouldClose(window)) {
-            glfwPollEvents();
+            if (framesToDraw == 0 && options.frames == 0) {
+                if (options.verbose && !saidWaiting) std::cerr << "dovetail view: waiting for input" << std::endl;
+                saidWaiting = true;
+                glfwWaitEvents();
+                framesToDraw = kFramesAfterAnEvent;
+            } else {
+                glfwPollEvents();
+            }
             int width = 0, height = 0;
             glfwGetFramebufferSize(window, &width, &height);
-            if (width <= panelWidth || height <= 0) continue;
-            scene.render.width = width - panelWidth;
-            scene.render.height = height;
+            if (width <= panelWidth || height <= 0) {
+                framesToDraw = 0;  // minimised or too narrow: wait for a resize
+                continue;
+            }
+            if (scene.render.width != width - panelWidth || scene.render.height != height) {
+                scene.render.width = width - panelWidth;
+                scene.render.height = height;
+                sceneChanged = true;
+            }
 
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
@@ -102,16 +119,38 @@ int runViewer(const std::vector<std::string>& arguments) {
                 double x, y;
                 glfwGetCursorPos(window, &x, &y);
                 bool down = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-                if (down && mouse.dragging) orbitCamera(scene.camera, x - mouse.x, y - mouse.y);
+                if (down && mouse.dragging && (x != mouse.x || y != mouse.y)) {
+                    orbitCamera(scene.camera, x - mouse.x, y - mouse.y);
+                    sceneChanged = true;
+                }
                 mouse.dragging = down;
                 mouse.x = x;
                 mouse.y = y;
-                if (mouse.wheel != 0) zoomCamera(scene.camera, mouse.wheel);
+                if (mouse.wheel != 0) {
+                    zoomCamera(scene.camera, mouse.wheel);
+                    sceneChanged = true;
+                }
             }
             mouse.wheel = 0;
-            panel.draw(scene, renderer.stats());
+            const RenderSettings before = scene.render;
+            if (panel.draw(scene, renderer.stats())) sceneChanged = true;
+            if (sceneChanged && options.contextRefuses) {
+                std::string refused = options.contextRefuses(scene.render);
+                if (!refused.empty()) {
+                    std::cerr << "dovetail view: " << refused << "; settings kept as they were\n";
+                    scene.render = before;
+                }
+            }
 
-            renderer.render(scene);
+            if (sceneChanged) {
+                renderer.render(scene);
+                if (options.verbose)
+                    std::cerr << "dovetail view: rendered " << scene.render.width << "x" << scene.render.height
+                              << std::endl;
+                sceneChanged = false;
+                saidWaiting = false;
+                framesToDraw = std::max(framesToDraw, kFramesAfterAnEvent);
+            }
             gl::BindFramebuffer(GL_READ_FRAMEBUFFER, renderer.resolvedFramebuffer());
             gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
             gl::ClearColor(0.06f, 0.06f, 0.07f, 1.0f);
@@ -122,11 +161,12 @@ int runViewer(const std::vector<std::string>& arguments) {
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             ++frame;
-            if (frames > 0 && frame >= frames) {
-                if (!screenshot.empty()) writeImage(grabWindow(width, height), screenshot);
+            if (options.frames > 0 && frame >= options.frames) {
+                if (!options.screenshot.empty()) writeImage(grabWindow(width, height), options.screenshot);
                 break;
             }
             context.swapBuffers();
+            if (framesToDraw > 0) --framesToDraw;
         }
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();

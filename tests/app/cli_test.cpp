@@ -243,6 +243,42 @@ TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
               std::string::npos) << r.output;
 }
 
+// view's options are parsed strictly and its screenshot path checked before a
+// window opens (atoi read "abc" as 0 frames: a viewer that never stops).
+TEST(Cli, ViewRefusesBadOptionsBeforeOpeningAWindow) {
+    fs::path folder = temporaryFolder();
+    fs::path scene = writeScene(folder, "good.json", kGoodScene);
+    const std::string shot = (folder / "shot.png").string();
+    struct Case {
+        std::string arguments, message;
+    };
+    const Case cases[] = {
+        {"--frames abc --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got 'abc'"},
+        {"--frames -1 --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got '-1'"},
+        {"--frames 1e3 --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got '1e3'"},
+        {"--frames ' 5' --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got ' 5'"},
+        {"--frames 3 --screenshot " + (folder / "missing/shot.png").string(),
+         "--screenshot " + (folder / "missing/shot.png").string() + ": the folder " + (folder / "missing").string() +
+             " does not exist"},
+        {"--frames 3 --screenshot " + (folder / "shot.bmp").string(),
+         "--screenshot " + (folder / "shot.bmp").string() + ": expected a .png or .pfm file"},
+        {"--screenshot " + shot, "--screenshot needs --frames N"},
+        {"--frame 3", "unknown option --frame"},
+    };
+    for (const Case& c : cases) {
+        Result r = run("view " + scene.string() + " " + c.arguments);
+        EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find("dovetail view: " + c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(shot)) << c.arguments;
+    }
+    // The render command's integers likewise: no sign but '-', no spaces, nothing after.
+    for (const char* width : {"+64", "' 64'", "64px", "0x40", "6.4e1"}) {
+        Result r = run("render " + scene.string() + " -o " + (folder / "w.png").string() + " --width " + width);
+        EXPECT_EQ(r.code, 2) << width << "\n" << r.output;
+        EXPECT_NE(r.output.find("--width: expected an integer from 1 to 16384"), std::string::npos) << r.output;
+    }
+}
+
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;
