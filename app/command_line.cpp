@@ -1,5 +1,6 @@
 #include "app/command_line.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -67,15 +68,41 @@ std::optional<std::string> CommandLine::outputPath(const std::string& name,
     return path;
 }
 
+namespace {
+
+// The whole of [begin, end) as one finite number.
+bool parseNumber(const char* begin, const char* end, double& v) {
+    auto [stop, error] = std::from_chars(begin, end, v);
+    return begin != end && error == std::errc() && stop == end && std::isfinite(v);
+}
+
+}  // namespace
+
 std::optional<double> CommandLine::number(const std::string& name) const {
     std::optional<std::string> text = value(name);
     if (!text) return std::nullopt;
     double v = 0;
-    const char* end = text->data() + text->size();
-    auto [stop, error] = std::from_chars(text->data(), end, v);
-    if (text->empty() || error != std::errc() || stop != end || !std::isfinite(v))
+    if (!parseNumber(text->data(), text->data() + text->size(), v))
         throw UsageError(name + ": expected a number, got '" + *text + "'");
     return v;
+}
+
+std::optional<std::vector<double>> CommandLine::numbers(const std::string& name, size_t count) const {
+    std::optional<std::string> text = value(name);
+    if (!text) return std::nullopt;
+    std::vector<double> list;
+    const char* begin = text->data();
+    const char* end = begin + text->size();
+    while (true) {
+        const char* comma = std::find(begin, end, ',');
+        double v = 0;
+        if (!parseNumber(begin, comma, v)) return std::vector<double>();  // the caller names what it expected
+        list.push_back(v);
+        if (comma == end) break;
+        begin = comma + 1;
+    }
+    if (list.size() != count) return std::vector<double>();
+    return list;
 }
 
 }  // namespace dovetail

@@ -30,6 +30,9 @@ struct CommandLine {
     std::optional<int> integer(const std::string& name, int low, int high) const;
     // A finite number option, as strictly, or nothing when absent.
     std::optional<double> number(const std::string& name) const;
+    // `count` finite numbers separated by commas ("1,2,3"), as strictly; an
+    // empty list when the word is not that (the caller says what it expected).
+    std::optional<std::vector<double>> numbers(const std::string& name, size_t count) const;
     // An output file option, or nothing when absent: its extension (in any
     // case) one of `extensions`, its folder there and writable, checked now,
     // before the work that produces it.

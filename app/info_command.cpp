@@ -74,11 +74,10 @@ int runInfoCommand(const std::vector<std::string>& arguments) {
         } else {
             VolumeReadOptions options;
             options.series = line.value("--series").value_or("");
-            if (auto spacing = line.value("--spacing")) {
-                glm::dvec3 s;
-                if (std::sscanf(spacing->c_str(), "%lf,%lf,%lf", &s.x, &s.y, &s.z) != 3 || !(s.x > 0 && s.y > 0 && s.z > 0))
+            if (auto spacing = line.numbers("--spacing", 3)) {
+                if (spacing->size() != 3 || !((*spacing)[0] > 0 && (*spacing)[1] > 0 && (*spacing)[2] > 0))
                     throw UsageError("--spacing: expected three positive numbers, SX,SY,SZ");
-                options.spacing = s;
+                options.spacing = glm::dvec3((*spacing)[0], (*spacing)[1], (*spacing)[2]);
             }
             j = volumeJson(readVolumeFile(path, options));
         }

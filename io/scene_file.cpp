@@ -173,6 +173,15 @@ struct SceneReader {
         generateVolume(d, volume);
     }
 
+    // A SeriesInstanceUID, or an index into the series `dovetail info` lists
+    // (an integer, or its digits as a string): the reader takes both as text.
+    static std::string series(const JsonFields& node) {
+        const nlohmann::json& value = node.value();
+        if (value.is_string()) return value.get<std::string>();
+        if (value.is_number_unsigned()) return std::to_string(value.get<uint64_t>());
+        node.fail("expected a SeriesInstanceUID (a string) or an index (an integer from 0)");
+    }
+
     Volume volume(const JsonFields& node, size_t index) const {
         node.expectObject({"name", "file", "procedural", "transform", "transfer_function", "series", "spacing"});
         Volume volume;
@@ -180,7 +189,7 @@ struct SceneReader {
             node.fail("expected exactly one of 'file' or 'procedural'");
         if (node.has("file")) {
             VolumeReadOptions options;
-            if (node.has("series")) options.series = node.child("series").string();
+            if (node.has("series")) options.series = series(node.child("series"));
             if (node.has("spacing")) {
                 glm::dvec3 s = node.child("spacing").vec3();
                 for (int a = 0; a < 3; ++a)

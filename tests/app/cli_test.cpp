@@ -279,6 +279,21 @@ TEST(Cli, ViewRefusesBadOptionsBeforeOpeningAWindow) {
     }
 }
 
+// info's --spacing: three numbers and nothing else (sscanf took "1,2,3abc").
+TEST(Cli, InfoSpacingIsParsedStrictly) {
+    fs::path folder = temporaryFolder();
+    std::ofstream(folder / "v.raw", std::ios::binary) << std::string(8, '\1');
+    std::ofstream(folder / "v.json") << R"({"raw": "v.raw", "dims": [2, 2, 2], "type": "uint8"})";
+    const std::string volume = (folder / "v.json").string();
+    EXPECT_EQ(run("info " + volume + " --spacing 1,2,3").code, 0);
+    for (const char* spacing : {"1,2,3abc", "1,2", "1,2,3,4", "1,,2,3", "1,-2,3", "1,nan,3", "' 1,2,3'"}) {
+        Result r = run("info " + volume + " --spacing " + spacing);
+        EXPECT_EQ(r.code, 2) << spacing << "\n" << r.output;
+        EXPECT_NE(r.output.find("--spacing: expected three positive numbers, SX,SY,SZ"), std::string::npos)
+            << spacing << "\n" << r.output;
+    }
+}
+
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;

@@ -183,6 +183,21 @@ TEST(SceneFile, NumbersBeyondFloatOrWorldRangeAreRefused) {
               "(in its own frame)");
 }
 
+// A series is chosen by UID (a string) or by index: the number, or its digits.
+TEST(SceneFile, SeriesIsAUidOrAnIndex) {
+    auto withSeries = [](const std::string& series) {
+        return errorOf("{" + kCamera + R"(, "volumes": [{"file": "no/such/folder", "series": )" + series +
+                       R"(, "transfer_function": {"points": [[0, 0, 0, 0, 0]]}}]})");
+    };
+    // Each reaches the reader, which finds no folder.
+    for (const char* series : {"1", "\"1\"", "\"1.2.840.10008.1\""})
+        EXPECT_EQ(withSeries(series).find("volumes[0].series"), std::string::npos) << series << ": " << withSeries(series);
+    EXPECT_EQ(withSeries("-1"), "scene.json: volumes[0].series: expected a SeriesInstanceUID (a string) or an index "
+                                "(an integer from 0)");
+    EXPECT_EQ(withSeries("1.5"), "scene.json: volumes[0].series: expected a SeriesInstanceUID (a string) or an index "
+                                 "(an integer from 0)");
+}
+
 TEST(SceneFile, MissingFileNamesIt) {
     try {
         loadSceneFile("no/such/scene.json");
