@@ -169,7 +169,12 @@ struct SceneReader {
         if (node.has("seed")) d.seed = static_cast<uint64_t>(node.child("seed").integer(0, 2147483647));
         if (node.has("radius")) d.radius = node.child("radius").positiveNumber();
         if (node.has("thickness")) d.thickness = node.child("thickness").positiveNumber();
-        if (node.has("feature_size")) d.featureSize = node.child("feature_size").positiveNumber();
+        if (node.has("feature_size")) {
+            // Lattice cells are indexed by int: 4096 voxels / 0.001 = 4.1e6 cells stays far inside it.
+            JsonFields size = node.child("feature_size");
+            d.featureSize = size.number();
+            if (!(d.featureSize >= 1e-3)) size.fail("expected at least 0.001 (voxels)");
+        }
         generateVolume(d, volume);
     }
 

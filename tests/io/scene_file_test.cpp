@@ -166,6 +166,13 @@ TEST(SceneFile, NumbersBeyondFloatOrWorldRangeAreRefused) {
               "(expected at least 2.94e-39: the GPU takes 1 / the gap in float)");
     EXPECT_EQ(withVolume("", "[[0, 0, 0, 0, 0], [1e39, 1, 1, 1, 0.5]]", ""),
               "scene.json: volumes[0].transfer_function.points[1][0]: expected a number within float range (3.4e+38)");
+    // The noise lattice is indexed by int: 4096 voxels / 1e-9 would overflow it.
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "noise", "dims": [4, 4, 4], "feature_size": 0.001},
+                      "transfer_function": {"points": [[0, 0, 0, 0, 0.5]]}}]})"),
+              "");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "noise", "dims": [4, 4, 4], "feature_size": 1e-9},
+                      "transfer_function": {"points": [[0, 0, 0, 0, 0.5]]}}]})"),
+              "scene.json: volumes[0].procedural.feature_size: expected at least 0.001 (voxels)");
     EXPECT_EQ(withVolume(R"(, "value": 1e300)", ramp, ""),
               "scene.json: volumes[0].procedural.value: expected a number within float range (3.4e+38)");
     EXPECT_EQ(errorOf("{" + kCamera + R"(, "volumes": [{"procedural": {"kind": "box", "dims": [4, 4, 4]},
