@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -67,7 +68,14 @@ int runMakeSamplesCommand(const std::vector<std::string>& arguments) {
         CommandLine line = CommandLine::parse(arguments, {"--mri"}, {});
         if (line.positionals.size() > 1) throw UsageError("expected at most one folder");
         std::filesystem::path folder = line.positionals.empty() ? "sample_data/generated" : line.positionals[0];
-        std::filesystem::create_directories(folder);
+        // The inputs are read and the folder made ready before anything is written.
+        std::optional<Volume> mri;
+        if (auto path = line.value("--mri")) mri = readVolumeFile(*path).volume;
+        std::error_code error;
+        std::filesystem::create_directories(folder, error);
+        if (error) throw UsageError(folder.string() + ": cannot create the folder (" + error.message() + ")");
+        std::string reason = unwritablePathReason((folder / "cranial_plate.stl").string());
+        if (!reason.empty()) throw UsageError(folder.string() + ": " + reason);
         struct Written {
             const char* name;
             Mesh mesh;
@@ -77,9 +85,10 @@ int runMakeSamplesCommand(const std::vector<std::string>& arguments) {
             writeStlFile(w.mesh, (folder / w.name).string());
             std::cout << (folder / w.name).string() << ": " << w.mesh.triangleCount() << " triangles\n";
         }
-        if (auto mri = line.value("--mri")) {
-            writeVessels(readVolumeFile(*mri).volume, folder);
-            std::cout << (folder / "vessels.json").string() << ": vessels on the grid of " << *mri << "\n";
+        if (mri) {
+            writeVessels(*mri, folder);
+            std::cout << (folder / "vessels.json").string() << ": vessels on the grid of " << *line.value("--mri")
+                      << "\n";
         }
     } catch (const UsageError& error) {
         std::cerr << "dovetail make-samples: " << error.what()

@@ -294,6 +294,22 @@ TEST(Cli, InfoSpacingIsParsedStrictly) {
     }
 }
 
+// make-samples checks its folder and reads its MRI before writing anything.
+TEST(Cli, MakeSamplesChecksItsInputsFirst) {
+    fs::path folder = temporaryFolder();
+    std::ofstream(folder / "plain.txt") << "not a folder";
+    Result r = run("make-samples " + (folder / "plain.txt/samples").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("dovetail make-samples: " + (folder / "plain.txt/samples").string() +
+                            ": cannot create the folder"),
+              std::string::npos)
+        << r.output;
+    fs::path samples = folder / "samples";
+    r = run("make-samples " + samples.string() + " --mri " + (folder / "no_such.nii.gz").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_FALSE(fs::exists(samples / "cranial_plate.stl")) << r.output;
+}
+
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;
