@@ -25,7 +25,7 @@ const char* const kRenderUsage =
     "dovetail render SCENE.json -o OUT.png|OUT.pfm [options]\n"
     "  --width W --height H   image size (overrides render.width/height)\n"
     "  --slices N             slice count (overrides render.slices)\n"
-    "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16\n"
+    "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16, as many as the GL context gives\n"
     "  --order none|bsp|adaptive|per-pixel  intra-slab order (overrides render.intra_slab_order)\n"
     "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
     "  --slab-assignment buckets|naive|active-list|cpu-clip  how triangles reach slabs (the paper's alternatives)\n"
