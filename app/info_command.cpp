@@ -21,12 +21,6 @@ const char* const kInfoUsage =
 
 namespace {
 
-bool isMeshFile(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e == ".stl" || e == ".obj" || e == ".ply" || e == ".off" || e == ".gltf" || e == ".glb";
-}
-
 nlohmann::json volumeJson(const VolumeReadResult& result) {
     const Volume& v = result.volume;
     nlohmann::json j;
@@ -82,7 +76,7 @@ int runInfoCommand(const std::vector<std::string>& arguments) {
         if (line.positionals.size() != 1) throw UsageError("expected one path");
         const std::string& path = line.positionals[0];
         nlohmann::json j;
-        if (isMeshFile(path)) {
+        if (isMeshFileName(path)) {
             Mesh mesh = readMeshFile(path, 1.0);
             glm::dvec3 low(1e300), high(-1e300);
             for (const glm::dvec3& p : mesh.positions) {
@@ -94,11 +88,10 @@ int runInfoCommand(const std::vector<std::string>& arguments) {
         } else {
             VolumeReadOptions options;
             options.series = line.value("--series").value_or("");
-            if (auto spacing = line.value("--spacing")) {
-                glm::dvec3 s;
-                if (std::sscanf(spacing->c_str(), "%lf,%lf,%lf", &s.x, &s.y, &s.z) != 3 || !(s.x > 0 && s.y > 0 && s.z > 0))
+            if (auto spacing = line.numbers("--spacing", 3)) {
+                if (spacing->size() != 3 || !((*spacing)[0] > 0 && (*spacing)[1] > 0 && (*spacing)[2] > 0))
                     throw UsageError("--spacing: expected three positive numbers, SX,SY,SZ");
-                options.spacing = s;
+                options.spacing = glm::dvec3((*spacing)[0], (*spacing)[1], (*spacing)[2]);
             }
             j = volumeJson(readVolumeFile(path, options));
         }

@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "app/command_line.h"
+#include "app/context_limits.h"
 #include "app/stats_output.h"
 #include "io/image_file.h"
 #include "io/input_error.h"
@@ -23,7 +25,7 @@ const char* const kRenderUsage =
     "dovetail render SCENE.json -o OUT.png|OUT.pfm [options]\n"
     "  --width W --height H   image size (overrides render.width/height)\n"
     "  --slices N             slice count (overrides render.slices)\n"
-    "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16\n"
+    "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16, as many as the GL context gives\n"
     "  --order none|bsp|adaptive|per-pixel  intra-slab order (overrides render.intra_slab_order)\n"
     "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
     "  --slab-assignment buckets|naive|active-list|cpu-clip  how triangles reach slabs (the paper's alternatives)\n"
@@ -46,9 +48,9 @@ double median(std::vector<double> values) {
 }
 
 void applyOverrides(const CommandLine& line, RenderSettings& settings) {
-    if (auto w = line.integer("--width", 1, 16384)) settings.width = *w;
-    if (auto h = line.integer("--height", 1, 16384)) settings.height = *h;
-    if (auto s = line.integer("--slices", 1, 16384)) settings.slices = *s;
+    if (auto w = line.integer("--width", 1, kMaxImageSide)) settings.width = *w;
+    if (auto h = line.integer("--height", 1, kMaxImageSide)) settings.height = *h;
+    if (auto s = line.integer("--slices", 1, kMaxSlices)) settings.slices = *s;
     if (auto m = line.integer("--msaa", 1, 16)) {
         if (*m & (*m - 1)) throw UsageError("--msaa: expected 1, 2, 4, 8 or 16");
         settings.msaa = *m;
@@ -64,6 +66,22 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
     if (auto order = line.value("--order"))
         if (!parseIntraSlabOrder(*order, settings.intraSlabOrder))
             throw UsageError("--order: unknown order '" + *order + "' (valid: none, bsp, adaptive, per-pixel)");
+    // The scene file's own settings were checked as it was read.
+    std::string conflict = settingsConflict(settings);
+    if (!conflict.empty()) throw UsageError("with the command line's settings: " + conflict);
+}
+
+// The exact reference walks a ray's stretch through the volumes in steps of
+// `fraction` of the slice spacing, and that stretch spans at most every slice:
+// slices / fraction steps, counted in an int.
+void checkStepCount(double fraction, int slices, const std::string& text) {
+    double steps = slices / fraction;
+    if (steps > std::numeric_limits<int>::max() - 1.0) {
+        char message[160];
+        std::snprintf(message, sizeof(message), "%d slices / %.3g is %.3g steps along a ray, more than %d", slices,
+                      fraction, steps, std::numeric_limits<int>::max());
+        throw UsageError("--step-fraction " + text + ": " + message);
+    }
 }
 
 void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
@@ -149,12 +167,9 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         if (line.positionals.size() != 1) throw UsageError("expected one scene file");
         if (!line.value("--output") && !line.value("--bench"))
             throw UsageError("expected -o OUT.png or OUT.pfm (or --bench N)");
-        output = line.value("--output").value_or("");
-        if (!output.empty()) {
-            std::string extension = std::filesystem::path(output).extension().string();
-            if (extension != ".png" && extension != ".pfm")
-                throw UsageError("-o " + output + ": expected a .png or .pfm file");
-        }
+        // Every output is checked before the scene is even read.
+        output = line.outputPath("--output", {".png", ".pfm"}).value_or("");
+        line.outputPath("--stats", {".json"});
         scene = loadSceneFile(line.positionals[0]);
         for (const std::string& warning : scene.warnings) std::cerr << "dovetail render: warning: " << warning << "\n";
         applyOverrides(line, scene.render);
@@ -166,11 +181,11 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
                     throw UsageError(std::string(option) + ": unknown reference '" + *mode + "' (valid: exact, slab)");
         if (line.value("--reference") && line.value("--error-vs"))
             throw UsageError("--reference and --error-vs exclude each other");
-        if (auto fraction = line.value("--step-fraction")) {
-            char* end = nullptr;
-            reference.stepFraction = std::strtod(fraction->c_str(), &end);
-            if (*end != '\0' || !(reference.stepFraction > 0 && reference.stepFraction <= 1))
-                throw UsageError("--step-fraction: expected a number in (0, 1], got '" + *fraction + "'");
+        if (auto fraction = line.number("--step-fraction")) {
+            if (!(*fraction > 0 && *fraction <= 1))
+                throw UsageError("--step-fraction: expected a number in (0, 1], got '" + *line.value("--step-fraction") + "'");
+            reference.stepFraction = *fraction;
+            checkStepCount(*fraction, scene.render.slices, *line.value("--step-fraction"));
         }
         reference.threads = line.integer("--threads", 1, 256).value_or(0);
     } catch (const UsageError& error) {
@@ -192,6 +207,11 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     }
     if (line.has("--verbose"))
         std::cerr << "backend " << context->backendName() << ", GL_RENDERER " << context->rendererName() << "\n";
+    std::string refused = contextRefuses(scene.render, queryContextLimits());
+    if (!refused.empty()) {
+        std::cerr << "dovetail render: " << refused << "\n";
+        return 2;
+    }
 
     try {
         SlabRenderer renderer;

@@ -1,7 +1,10 @@
 #include "io/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -22,6 +25,56 @@ namespace {
 
 // A volume's voxels are held in RAM once as float: cap what a scene may ask for.
 constexpr double kMaxVoxels = 1024.0 * 1024.0 * 512.0;
+
+// Every world position (the camera, volume corners, mesh vertices) lies within
+// this many mm of the origin: beyond it a double no longer resolves a
+// micrometre (1e12 * 2^-52 = 2.2e-4 mm), and nothing the GPU gets in float
+// comes near overflowing.
+constexpr double kMaxWorldCoordinate = 1e12;
+
+// Perspective fields of view, degrees. To see a scene of depth E whole the eye
+// stands E / (2 tan(fov/2)) away, where float eye depths (2^-24 relative) blur
+// by 2^-24 E / (2 tan(fov/2)); with 16384 slices a slab is E / 2^14 deep, and
+// the blur stays within 1/16 of a slab only for 2 tan(fov/2) >= 2^-6: fov >= 0.9.
+// Beyond 170 the central 90 degrees fill less than a tenth of the image
+// (tan 45 / tan 85 = 0.087), and at 180 the projection is undefined.
+constexpr double kMinFovDegrees = 1.0;
+constexpr double kMaxFovDegrees = 170.0;
+
+// An orthographic view at least this share of the scene's reach from the view
+// axis: float eye coordinates carry 2^-24 of that reach, within one pixel of a
+// view 16384 pixels high only for height >= 16384 * 2^-24 * reach = reach / 1024.
+constexpr double kMinOrthoHeightPerReach = 1.0 / 1024.0;
+
+// up at least this far from the view direction (the sine of the angle): the
+// image's roll moves by (error in up) / sine, so up written to six digits
+// (1e-6) turns the image by at most 1e-3 rad.
+constexpr double kMinUpSine = 1e-3;
+
+// The GPU evaluates transfer functions and samples voxels in float.
+constexpr double kFloatMax = std::numeric_limits<float>::max();
+// Layers from a nanometre to a kilometre thick: the extinction
+// -ln(1e-7) / unit_distance then stays within [1.6e-5, 1.6e7] per mm, and its
+// products with any path within the world bound and sums over volumes stay
+// far inside float range.
+constexpr double kMinUnitDistance = 1e-6, kMaxUnitDistance = 1e6;
+
+std::string formatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.3g", value);
+    return text;
+}
+
+bool withinWorld(const glm::dvec3& p) {
+    return std::abs(p.x) <= kMaxWorldCoordinate && std::abs(p.y) <= kMaxWorldCoordinate &&
+           std::abs(p.z) <= kMaxWorldCoordinate;
+}
+
+double floatNumber(const JsonFields& node) {
+    double value = node.number();
+    if (std::abs(value) > kFloatMax) node.fail("expected a number within float range (" + formatNumber(kFloatMax) + ")");
+    return value;
+}
 
 struct SceneReader {
     std::string label;
@@ -69,7 +122,13 @@ struct SceneReader {
     TransferFunction transferFunction(const JsonFields& node) const {
         node.expectObject({"points", "unit_distance"});
         TransferFunction function;
-        if (node.has("unit_distance")) function.unitDistance = node.child("unit_distance").positiveNumber();
+        if (node.has("unit_distance")) {
+            JsonFields distance = node.child("unit_distance");
+            function.unitDistance = distance.number();
+            if (!(function.unitDistance >= kMinUnitDistance && function.unitDistance <= kMaxUnitDistance))
+                distance.fail("expected a number from " + formatNumber(kMinUnitDistance) + " to " +
+                              formatNumber(kMaxUnitDistance) + " (mm)");
+        }
         JsonFields points = node.child("points");
         size_t count = points.arraySize();
         if (count == 0) points.fail("expected at least one point");
@@ -80,7 +139,7 @@ struct SceneReader {
             if (!p.value().is_array() || p.value().size() != 5)
                 p.fail("expected 5 numbers [scalar, r, g, b, a]");
             TransferPoint point;
-            point.scalar = p.element(0).number();
+            point.scalar = floatNumber(p.element(0));
             for (int c = 0; c < 4; ++c) {
                 double v = p.element(c + 1).number();
                 if (v < 0 || v > 1) p.element(c + 1).fail("expected a number from 0 to 1");
@@ -88,6 +147,10 @@ struct SceneReader {
             }
             if (!function.points.empty() && point.scalar <= function.points.back().scalar)
                 p.element(0).fail("scalars must increase from point to point");
+            if (!function.points.empty() && point.scalar - function.points.back().scalar < 1.0 / kFloatMax)
+                p.element(0).fail(formatNumber(point.scalar - function.points.back().scalar) +
+                                  " from the scalar before it (expected at least " + formatNumber(1.0 / kFloatMax) +
+                                  ": the GPU takes 1 / the gap in float)");
             function.points.push_back(point);
         }
         return function;
@@ -112,14 +175,28 @@ struct SceneReader {
         d.spacing = node.vec3Or("spacing", glm::dvec3(1.0));
         for (int i = 0; i < 3; ++i)
             if (!(d.spacing[i] > 0)) node.child("spacing").element(i).fail("expected a number greater than 0");
-        d.value = node.numberOr("value", 1.0);
+        if (node.has("value")) d.value = floatNumber(node.child("value"));
         if (node.has("seed")) d.seed = static_cast<uint64_t>(node.child("seed").integer(0, 2147483647));
         if (node.has("radius")) d.radius = node.child("radius").positiveNumber();
         if (node.has("thickness")) d.thickness = node.child("thickness").positiveNumber();
-        if (node.has("feature_size")) d.featureSize = node.child("feature_size").positiveNumber();
+        if (node.has("feature_size")) {
+            // Lattice cells are indexed by int: 4096 voxels / 0.001 = 4.1e6 cells stays far inside it.
+            JsonFields size = node.child("feature_size");
+            d.featureSize = size.number();
+            if (!(d.featureSize >= 1e-3)) size.fail("expected at least 0.001 (voxels)");
+        }
         generateVolume(d, volume);
         volume.source.kind = VolumeSource::Kind::Procedural;
         volume.source.procedural = d;
+    }
+
+    // A SeriesInstanceUID, or an index into the series `dovetail info` lists
+    // (an integer, or its digits as a string): the reader takes both as text.
+    static std::string series(const JsonFields& node) {
+        const nlohmann::json& value = node.value();
+        if (value.is_string()) return value.get<std::string>();
+        if (value.is_number_unsigned()) return std::to_string(value.get<uint64_t>());
+        node.fail("expected a SeriesInstanceUID (a string) or an index (an integer from 0)");
     }
 
     // `warnings` gains what the volume's reader found, each line naming the volume.
@@ -131,7 +208,7 @@ struct SceneReader {
             node.fail("expected exactly one of 'file' or 'procedural'");
         if (node.has("file")) {
             VolumeReadOptions options;
-            if (node.has("series")) options.series = node.child("series").string();
+            if (node.has("series")) options.series = series(node.child("series"));
             if (node.has("spacing")) {
                 glm::dvec3 s = node.child("spacing").vec3();
                 for (int a = 0; a < 3; ++a)
@@ -153,6 +230,17 @@ struct SceneReader {
         if (node.has("name")) volume.name = node.child("name").string();
         else if (volume.name.empty()) volume.name = "volume" + std::to_string(index);
         if (node.has("transform")) volume.transform = transform(node.child("transform"));
+        for (const glm::dvec3& corner : volume.worldCorners())
+            if (!withinWorld(corner))
+                node.fail("a corner lies more than " + formatNumber(kMaxWorldCoordinate) +
+                          " mm from the origin (after its transform)");
+        if (volume.voxels.type() == ScalarType::Float32 || volume.voxels.type() == ScalarType::Float64) {
+            glm::dvec2 range = volume.scalarRange();
+            if (!(std::isfinite(range.x) && std::isfinite(range.y) && range.y - range.x <= kFloatMax))
+                node.child(node.has("file") ? "file" : "procedural")
+                    .fail("voxel values beyond float range (" + formatNumber(range.x) + " to " +
+                          formatNumber(range.y) + ")");
+        }
         volume.transfer = transferFunction(node.child("transfer_function"));
         if (node.has("id")) volume.id = static_cast<ObjectId>(node.child("id").integer(1, kMaxObjectId));
         if (node.has("visible")) volume.visible = node.child("visible").boolean();
@@ -216,8 +304,7 @@ struct SceneReader {
         if (node.has("units") && !node.has("file")) node.child("units").fail("only meshes read from a file have units");
         if (node.has("file")) {
             std::string fileName = node.child("file").string();
-            std::string extension = std::filesystem::path(fileName).extension().string();
-            double scale = extension == ".gltf" || extension == ".glb" ? 1000.0 : 1.0;  // glTF is in metres
+            double scale = defaultUnitScale(fileName);
             if (node.has("units")) {
                 JsonFields units = node.child("units");
                 std::string u = units.string();
@@ -227,7 +314,7 @@ struct SceneReader {
                 else units.fail("unknown unit '" + u + "' (expected mm, cm or m)");
             }
             std::string name = mesh.name;
-            mesh = readMeshFile(resolve(node.child("file").string()), scale);
+            mesh = readMeshFile(resolve(fileName), scale);
             mesh.name = name;
             mesh.source.kind = MeshSource::Kind::File;
             mesh.source.file = sourceFile(fileName);
@@ -243,26 +330,64 @@ struct SceneReader {
         if (node.has("lit")) mesh.lit = node.child("lit").boolean();
         if (node.has("visible")) mesh.visible = node.child("visible").boolean();
         if (node.has("id")) mesh.id = static_cast<ObjectId>(node.child("id").integer(1, kMaxObjectId));
+        std::vector<glm::dvec3> world(mesh.positions.size());
+        auto triangle = [&](size_t vertex) {
+            return "triangle " + std::to_string(vertex / 3) + " of mesh '" + mesh.name + "'";
+        };
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
-            glm::dvec4 world = mesh.transform * glm::dvec4(mesh.positions[i], 1.0);
-            if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z))
-                node.fail("triangle " + std::to_string(i / 3) + " of mesh '" + mesh.name +
-                          "' has a non-finite vertex (after its transform)");
+            world[i] = glm::dvec3(mesh.transform * glm::dvec4(mesh.positions[i], 1.0));
+            if (!std::isfinite(world[i].x) || !std::isfinite(world[i].y) || !std::isfinite(world[i].z))
+                node.fail(triangle(i) + " has a non-finite vertex (after its transform)");
         }
+        // The GPU gets the vertices in the mesh's frame and the transform, both in float.
+        for (size_t i = 0; i < mesh.positions.size(); ++i)
+            for (auto [p, frame] : {std::pair{world[i], "after its transform"}, {mesh.positions[i], "in its own frame"}})
+                if (!withinWorld(p))
+                    node.fail(triangle(i) + " has a vertex more than " + formatNumber(kMaxWorldCoordinate) +
+                              " mm from the origin (" + frame + ")");
         // Also when unlit: a later edit may light it, and its normals must be
         // those a plan saved lit would be read with.
         if (mesh.normals.empty()) computeSmoothNormals(mesh);
         return mesh;
     }
 
-    Camera camera(const JsonFields& node) const {
+    glm::dvec3 position(const JsonFields& node) const {
+        glm::dvec3 p = node.vec3();
+        for (int i = 0; i < 3; ++i)
+            if (std::abs(p[i]) > kMaxWorldCoordinate)
+                node.element(i).fail("expected a coordinate within " + formatNumber(kMaxWorldCoordinate) +
+                                     " mm of the origin");
+        return p;
+    }
+
+    // The farthest any volume corner or mesh vertex lies from the view axis.
+    static double reachFromViewAxis(const Scene& scene, const Camera& camera) {
+        glm::dvec3 forward = camera.viewDirection();
+        double reach = 0.0;
+        auto include = [&](const glm::dvec3& p) {
+            glm::dvec3 offset = p - camera.eye;
+            reach = std::max(reach, glm::length(offset - glm::dot(offset, forward) * forward));
+        };
+        for (const Volume& volume : scene.volumes)
+            for (const glm::dvec3& corner : volume.worldCorners()) include(corner);
+        for (const Mesh& mesh : scene.meshes)
+            for (const glm::dvec3& p : mesh.positions) include(glm::dvec3(mesh.transform * glm::dvec4(p, 1.0)));
+        return reach;
+    }
+
+    // After the volumes and meshes: an orthographic view is checked against them.
+    Camera camera(const JsonFields& node, const Scene& scene) const {
         node.expectObject({"eye", "center", "up", "projection", "fov_deg", "ortho_height"});
         Camera camera;
-        camera.eye = node.child("eye").vec3();
-        camera.center = node.child("center").vec3();
-        camera.up = node.vec3Or("up", glm::dvec3(0, 1, 0));
+        camera.eye = position(node.child("eye"));
+        camera.center = position(node.child("center"));
+        if (node.has("up")) camera.up = node.child("up").vec3();
         if (glm::length(camera.center - camera.eye) <= 0) node.child("center").fail("equals the eye");
         if (glm::length(camera.up) <= 0) node.child("up").fail("is a zero vector");
+        if (glm::length(glm::cross(camera.viewDirection(), glm::normalize(camera.up))) < kMinUpSine)
+            JsonFields(node.value(), node.path() + ".up", label)
+                .fail("parallel to the view direction (expected an angle of at least " + formatNumber(kMinUpSine) +
+                      " rad)");
         // Without `projection` the one of fov_deg and ortho_height given says which;
         // with it (plans keep both) it says.
         bool projectionGiven = node.has("projection");
@@ -275,13 +400,23 @@ struct SceneReader {
             node.fail("expected one of 'fov_deg' or 'ortho_height', not both (unless 'projection' is given)");
         }
         if (node.has("ortho_height")) {
+            JsonFields height = node.child("ortho_height");
             if (!projectionGiven) camera.projection = Projection::Orthographic;
-            camera.orthoHeight = node.child("ortho_height").positiveNumber();
+            camera.orthoHeight = height.positiveNumber();
+            double least = kMinOrthoHeightPerReach * reachFromViewAxis(scene, camera);
+            if (camera.projection == Projection::Orthographic && camera.orthoHeight < least)
+                height.fail("expected at least " + formatNumber(least) + " mm (1/1024 of the " +
+                            formatNumber(least / kMinOrthoHeightPerReach) +
+                            " mm the scene reaches from the view axis: float eye coordinates place no finer view)");
+            if (camera.orthoHeight > kMaxWorldCoordinate)
+                height.fail("expected at most " + formatNumber(kMaxWorldCoordinate) + " mm");
         }
         if (node.has("fov_deg")) {
             JsonFields fov = node.child("fov_deg");
             camera.fovDegrees = fov.number();
-            if (!(camera.fovDegrees > 0 && camera.fovDegrees < 180)) fov.fail("expected degrees between 0 and 180");
+            if (!(camera.fovDegrees >= kMinFovDegrees && camera.fovDegrees <= kMaxFovDegrees))
+                fov.fail("expected degrees from " + formatNumber(kMinFovDegrees) + " to " +
+                         formatNumber(kMaxFovDegrees));
         }
         return camera;
     }
@@ -299,9 +434,9 @@ struct SceneReader {
             settings.adaptiveTolerance = node.child("adaptive_tolerance").number();
             if (settings.adaptiveTolerance < 0) node.child("adaptive_tolerance").fail("expected a number of at least 0");
         }
-        if (node.has("width")) settings.width = node.child("width").integer(1, 16384);
-        if (node.has("height")) settings.height = node.child("height").integer(1, 16384);
-        if (node.has("slices")) settings.slices = node.child("slices").integer(1, 16384);
+        if (node.has("width")) settings.width = node.child("width").integer(1, kMaxImageSide);
+        if (node.has("height")) settings.height = node.child("height").integer(1, kMaxImageSide);
+        if (node.has("slices")) settings.slices = node.child("slices").integer(1, kMaxSlices);
         if (node.has("msaa")) {
             JsonFields msaa = node.child("msaa");
             settings.msaa = msaa.integer(1, 16);
@@ -314,6 +449,8 @@ struct SceneReader {
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))
                 order.fail("unknown order '" + order.string() + "' (expected none, bsp, adaptive or per-pixel)");
         }
+        std::string conflict = settingsConflict(settings);
+        if (!conflict.empty()) node.fail(conflict);
         return settings;
     }
 
@@ -328,7 +465,7 @@ struct SceneReader {
             JsonFields list = root.child("meshes");
             for (size_t i = 0; i < list.arraySize(); ++i) scene.meshes.push_back(mesh(list.element(i), i));
         }
-        scene.camera = camera(root.child("camera"));
+        scene.camera = camera(root.child("camera"), scene);
         if (root.has("background")) {
             JsonFields background = root.child("background");
             scene.background = background.vec3();
@@ -362,12 +499,7 @@ struct SceneReader {
 
 Scene parseSceneText(const std::string& text, const std::string& label,
                      const std::string& baseDirectory) {
-    nlohmann::json root;
-    try {
-        root = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& error) {
-        throw InputError(label, "", std::string("not valid JSON: ") + error.what());
-    }
+    nlohmann::json root = parseJsonText(text, label);
     SceneReader reader{label, baseDirectory};
     return reader.scene(JsonFields(root, "", label));
 }

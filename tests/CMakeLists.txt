@@ -37,7 +37,8 @@ if(TARGET dovetail_ui_math)
   target_link_libraries(ui_math_tests PRIVATE dovetail_ui_math dovetail_render)
 endif()
 
-dovetail_test(cli_tests app/cli_test.cpp)
+dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp ${PROJECT_SOURCE_DIR}/app/context_limits.cpp)
+target_link_libraries(cli_tests PRIVATE dovetail_render)
 add_dependencies(cli_tests dovetail)
 
 # The window under a virtual X server, as a user would open it.
@@ -48,6 +49,12 @@ if(XVFB_RUN)
             -DSCENE=${PROJECT_SOURCE_DIR}/sample_data/scenes/quad_in_gel.json
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png
             -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/viewer_screenshot_test.cmake)
+  find_program(XDOTOOL xdotool)
+  if(XDOTOOL)
+    add_test(NAME Viewer.DrawsOnChangeOnly
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${CMAKE_CURRENT_SOURCE_DIR}/ui/viewer_idle_test.sh
+              $<TARGET_FILE:dovetail> ${PROJECT_SOURCE_DIR}/sample_data/scenes/quad_in_gel.json)
+  endif()
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.

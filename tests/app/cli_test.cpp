@@ -116,6 +116,200 @@ TEST(Cli, NonFiniteVertexNamesMeshAndTriangle) {
     EXPECT_FALSE(fs::exists(folder / "n.png"));
 }
 
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+// Values that rendered garbage with exit 0 (or failed after loading): each is
+// refused with exit 2, the file and field (or option) named, no image left.
+TEST(Cli, AbsurdValuesAreRefusedAndLeaveNoImage) {
+    fs::path folder = temporaryFolder();
+    struct Case {
+        std::string scene, arguments, message;
+    };
+    const std::string fov = "\"fov_deg\": 30";
+    const Case cases[] = {
+        {replaced(kGoodScene, fov, "\"fov_deg\": 0.001"), "", "absurd.json: camera.fov_deg: expected degrees from 1 to 170"},
+        {replaced(kGoodScene, fov, "\"fov_deg\": 179.9"), "", "absurd.json: camera.fov_deg: expected degrees from 1 to 170"},
+        {replaced(kGoodScene, fov, "\"ortho_height\": 1e-9"), "", "absurd.json: camera.ortho_height: expected at least"},
+        {replaced(kGoodScene, fov, "\"up\": [0, 0, 1]"), "", "absurd.json: camera.up: parallel to the view direction"},
+        {replaced(kGoodScene, fov, "\"fov_deg\": NaN"), "", "absurd.json: not valid JSON at camera.fov_deg"},
+        {replaced(kGoodScene, "\"slices\": 16", "\"slices\": 16, \"msaa\": 4, \"intra_slab_order\": \"per-pixel\""), "",
+         "absurd.json: render: intra_slab_order per-pixel needs msaa 1"},
+        {replaced(kGoodScene, "[1, 1, 0.5, 0.2, 0.2]", "[1e-50, 1, 0.5, 0.2, 0.2]"), "",
+         "absurd.json: volumes[0].transfer_function.points[1][0]: 1e-50 from the scalar before it"},
+        {replaced(kGoodScene, "0.2]]}", "0.2]], \"unit_distance\": 1e-50}"), "",
+         "absurd.json: volumes[0].transfer_function.unit_distance: expected a number from 1e-06 to 1e+06 (mm)"},
+        {replaced(kGoodScene, "\"value\": 1", "\"value\": 1e300"), "",
+         "absurd.json: volumes[0].procedural.value: expected a number within float range"},
+        {kGoodScene, "--order per-pixel --msaa 2", "intra_slab_order per-pixel needs msaa 1 (its lists are per pixel), not 2"},
+        {kGoodScene, "--width 16384 --height 16384 --msaa 4", "more than 268435456 samples in all"},
+        {kGoodScene, "--slices 0", "--slices: expected an integer from 1 to 16384, got '0'"},
+        {kGoodScene, "--reference exact --step-fraction 1e-12",
+         "--step-fraction 1e-12: 16 slices / 1e-12 is 1.6e+13 steps along a ray, more than 2147483647"},
+        {kGoodScene, "--error-vs exact --slices 16384 --step-fraction 1e-6",
+         "--step-fraction 1e-6: 16384 slices / 1e-06 is 1.64e+10 steps along a ray, more than 2147483647"},
+        {kGoodScene, "--reference exact --step-fraction nan", "--step-fraction: expected a number, got 'nan'"},
+    };
+    for (const Case& c : cases) {
+        fs::path scene = writeScene(folder, "absurd.json", c.scene);
+        fs::path out = folder / "absurd.png";
+        fs::remove(out);
+        Result r = run("render " + scene.string() + " -o " + out.string() + " " + c.arguments);
+        EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(out)) << c.arguments;
+    }
+}
+
+// More samples than the context gives (llvmpipe gives 4 or 8, never 16) is
+// refused with the reason once the context exists, before the scene is uploaded.
+TEST(Cli, MsaaBeyondTheContextIsRefusedBeforeRendering) {
+    fs::path folder = temporaryFolder();
+    fs::path scene = writeScene(folder, "good.json", kGoodScene);
+    fs::path out = folder / "msaa.png";
+    Result r = run("render " + scene.string() + " -o " + out.string() + " --msaa 16 --verbose");
+    if (r.output.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not llvmpipe: " << r.output;
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("dovetail render: msaa 16: the GL context (llvmpipe"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("samples per pixel"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    // What it does give renders.
+    r = run("render " + scene.string() + " -o " + out.string() + " --msaa 4");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+}
+
+// Every output path is checked before the work: a bad --stats path left the
+// image behind after the whole render.
+TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
+    fs::path folder = temporaryFolder();
+    fs::path scene = writeScene(folder, "good.json", kGoodScene);
+    std::ofstream(folder / "plain.txt") << "not a folder";
+    const std::string image = (folder / "first.png").string(), stats = (folder / "first.json").string();
+    struct Case {
+        std::string arguments, message;
+    };
+    const std::string missing = (folder / "missing").string();
+    const Case cases[] = {
+        {"-o " + image + " --stats " + missing + "/s.json",
+         "--stats " + missing + "/s.json: the folder " + missing + " does not exist"},
+        {"-o " + image + " --stats " + (folder / "plain.txt/s.json").string(),
+         "--stats " + (folder / "plain.txt/s.json").string() + ": " + (folder / "plain.txt").string() + " is not a folder"},
+        {"-o " + image + " --stats " + (folder / "s.txt").string(),
+         "--stats " + (folder / "s.txt").string() + ": expected a .json file"},
+        {"-o " + missing + "/out.png --stats " + stats, "-o " + missing + "/out.png: the folder " + missing + " does not exist"},
+        {"-o " + folder.string() + "/ --stats " + stats, "-o " + folder.string() + "/: expected a .png or .pfm file"},
+        {"-o " + (folder / "out.jpg").string(), "-o " + (folder / "out.jpg").string() + ": expected a .png or .pfm file"},
+    };
+    for (const Case& c : cases) {
+        fs::remove(image);
+        fs::remove(stats);
+        Result r = run("render " + scene.string() + " " + c.arguments);
+        EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(image)) << c.arguments;
+        EXPECT_FALSE(fs::exists(stats)) << c.arguments;
+    }
+    // A folder nobody may write in (only where permissions bind: not for root).
+    fs::path locked = folder / "locked";
+    fs::create_directories(locked);
+    fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+    if (::access(locked.c_str(), W_OK) != 0) {
+        Result r = run("render " + scene.string() + " -o " + image + " --stats " + (locked / "s.json").string());
+        EXPECT_EQ(r.code, 2) << r.output;
+        EXPECT_NE(r.output.find("cannot write in " + locked.string()), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(image));
+    }
+    fs::permissions(locked, fs::perms::owner_all);
+    // Linux's /proc takes no new file, from root either: the probe, not the permission bits, tells.
+    if (fs::is_directory("/proc/self")) {
+        Result r = run("render " + scene.string() + " -o /proc/dovetail.png --stats " + stats);
+        EXPECT_EQ(r.code, 2) << r.output;
+        EXPECT_NE(r.output.find("-o /proc/dovetail.png: cannot write in /proc"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(stats));
+    }
+    // A capital extension is the same format.
+    Result r = run("render " + scene.string() + " -o " + (folder / "UPPER.PNG").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(folder / "UPPER.PNG"));
+    // compare's heatmap likewise.
+    r = run("compare " + (folder / "UPPER.PNG").string() + " " + (folder / "UPPER.PNG").string() + " --heatmap " +
+            missing + "/h.png");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("--heatmap " + missing + "/h.png: the folder " + missing + " does not exist"),
+              std::string::npos) << r.output;
+}
+
+// view's options are parsed strictly and its screenshot path checked before a
+// window opens (atoi read "abc" as 0 frames: a viewer that never stops).
+TEST(Cli, ViewRefusesBadOptionsBeforeOpeningAWindow) {
+    fs::path folder = temporaryFolder();
+    fs::path scene = writeScene(folder, "good.json", kGoodScene);
+    const std::string shot = (folder / "shot.png").string();
+    struct Case {
+        std::string arguments, message;
+    };
+    const Case cases[] = {
+        {"--frames abc --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got 'abc'"},
+        {"--frames -1 --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got '-1'"},
+        {"--frames 1e3 --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got '1e3'"},
+        {"--frames ' 5' --screenshot " + shot, "--frames: expected an integer from 1 to 1000000, got ' 5'"},
+        {"--frames 3 --screenshot " + (folder / "missing/shot.png").string(),
+         "--screenshot " + (folder / "missing/shot.png").string() + ": the folder " + (folder / "missing").string() +
+             " does not exist"},
+        {"--frames 3 --screenshot " + (folder / "shot.bmp").string(),
+         "--screenshot " + (folder / "shot.bmp").string() + ": expected a .png or .pfm file"},
+        {"--screenshot " + shot, "--screenshot needs --frames N"},
+        {"--frame 3", "unknown option --frame"},
+    };
+    for (const Case& c : cases) {
+        Result r = run("view " + scene.string() + " " + c.arguments);
+        EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find("dovetail view: " + c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(shot)) << c.arguments;
+    }
+    // The render command's integers likewise: no sign but '-', no spaces, nothing after.
+    for (const char* width : {"+64", "' 64'", "64px", "0x40", "6.4e1"}) {
+        Result r = run("render " + scene.string() + " -o " + (folder / "w.png").string() + " --width " + width);
+        EXPECT_EQ(r.code, 2) << width << "\n" << r.output;
+        EXPECT_NE(r.output.find("--width: expected an integer from 1 to 16384"), std::string::npos) << r.output;
+    }
+}
+
+// info's --spacing: three numbers and nothing else (sscanf took "1,2,3abc").
+TEST(Cli, InfoSpacingIsParsedStrictly) {
+    fs::path folder = temporaryFolder();
+    std::ofstream(folder / "v.raw", std::ios::binary) << std::string(8, '\1');
+    std::ofstream(folder / "v.json") << R"({"raw": "v.raw", "dims": [2, 2, 2], "type": "uint8"})";
+    const std::string volume = (folder / "v.json").string();
+    EXPECT_EQ(run("info " + volume + " --spacing 1,2,3").code, 0);
+    for (const char* spacing : {"1,2,3abc", "1,2", "1,2,3,4", "1,,2,3", "1,-2,3", "1,nan,3", "' 1,2,3'"}) {
+        Result r = run("info " + volume + " --spacing " + spacing);
+        EXPECT_EQ(r.code, 2) << spacing << "\n" << r.output;
+        EXPECT_NE(r.output.find("--spacing: expected three positive numbers, SX,SY,SZ"), std::string::npos)
+            << spacing << "\n" << r.output;
+    }
+}
+
+// make-samples checks its folder and reads its MRI before writing anything.
+TEST(Cli, MakeSamplesChecksItsInputsFirst) {
+    fs::path folder = temporaryFolder();
+    std::ofstream(folder / "plain.txt") << "not a folder";
+    Result r = run("make-samples " + (folder / "plain.txt/samples").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("dovetail make-samples: " + (folder / "plain.txt/samples").string() +
+                            ": cannot create the folder"),
+              std::string::npos)
+        << r.output;
+    fs::path samples = folder / "samples";
+    r = run("make-samples " + samples.string() + " --mri " + (folder / "no_such.nii.gz").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_FALSE(fs::exists(samples / "cranial_plate.stl")) << r.output;
+}
+
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;
