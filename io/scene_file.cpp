@@ -506,7 +506,8 @@ Scene parseSceneText(const std::string& text, const std::string& label,
 
 glm::dmat4 readTransform(const JsonFields& node) { return SceneReader{}.transform(node); }
 TransferFunction readTransferFunction(const JsonFields& node) { return SceneReader{}.transferFunction(node); }
-Camera readCamera(const JsonFields& node) { return SceneReader{}.camera(node); }
+// Without a scene to measure against, the orthographic reach check is left to the caller.
+Camera readCamera(const JsonFields& node) { return SceneReader{}.camera(node, Scene{}); }
 RenderSettings readRenderSettings(const JsonFields& node, const RenderSettings& base) {
     return SceneReader{}.render(node, base);
 }
