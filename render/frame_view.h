@@ -10,6 +10,8 @@ namespace dovetail {
 
 struct FrameView {
     glm::dmat4 eyeFromWorld{1.0};  // GL convention: the camera looks down -z
+    // Reversed depth: window depth 1 at the near plane, 0 at the far one, for
+    // glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) and GL_GREATER.
     glm::dmat4 projection{1.0};
     double nearDepth = 0.1;
     double farDepth = 1000.0;
@@ -22,6 +24,9 @@ struct FrameView {
         return -(eyeFromWorld * glm::dvec4(world, 1.0)).z;
     }
 };
+
+glm::dmat4 reversedPerspective(double fovY, double aspect, double nearDepth, double farDepth);
+glm::dmat4 reversedOrthographic(double halfWidth, double halfHeight, double nearDepth, double farDepth);
 
 // Near and far planes are fitted around every volume and mesh of the scene.
 FrameView makeFrameView(const Scene& scene, int width, int height);

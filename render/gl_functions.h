@@ -16,6 +16,7 @@
     X(PFNGLCLEARPROC, Clear)                                                \
     X(PFNGLBLENDFUNCPROC, BlendFunc)                                        \
     X(PFNGLDEPTHFUNCPROC, DepthFunc)                                        \
+    X(PFNGLCLIPCONTROLPROC, ClipControl)                                    \
     X(PFNGLDEPTHMASKPROC, DepthMask)                                        \
     X(PFNGLCOLORMASKPROC, ColorMask)                                        \
     X(PFNGLFINISHPROC, Finish)                                              \

@@ -510,10 +510,12 @@ void SlabRenderer::draw(const Scene& scene) {
     gl::DepthMask(GL_TRUE);
     gl::ClearColor(static_cast<float>(scene.background.r), static_cast<float>(scene.background.g),
                    static_cast<float>(scene.background.b), 1.0f);
-    gl::ClearDepth(1.0);
+    // Reversed float depth (frame_view.h): 1 at the near plane, 0 at the far one.
+    gl::ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl::ClearDepth(0.0);
     gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl::Enable(GL_DEPTH_TEST);
-    gl::DepthFunc(GL_LESS);
+    gl::DepthFunc(GL_GREATER);
     gl::Enable(GL_CLIP_DISTANCE0);
     gl::Enable(GL_CLIP_DISTANCE1);
     glm::mat4 projection(view_.projection);
@@ -595,6 +597,7 @@ void SlabRenderer::draw(const Scene& scene) {
         stats_.fragmentOverflow = header[1];
     }
     target_.resolve();
+    gl::ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default, for whoever draws next (the viewer's panel)
 }
 
 void SlabRenderer::drawBucket(int bucket) {

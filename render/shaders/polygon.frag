@@ -55,8 +55,9 @@ layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
 // unclipped triangle, so each sample lands in exactly one slab.
 float sampleDepth() {
     vec2 ndc = 2.0 * gl_FragCoord.xy / viewportSize - 1.0;
-    vec4 nearPoint = inverseProjection * vec4(ndc, -1.0, 1.0);
-    vec4 farPoint = inverseProjection * vec4(ndc, 1.0, 1.0);
+    // Reversed depth: the near plane at 1, the far one at 0.
+    vec4 nearPoint = inverseProjection * vec4(ndc, 1.0, 1.0);
+    vec4 farPoint = inverseProjection * vec4(ndc, 0.0, 1.0);
     vec3 a = nearPoint.xyz / nearPoint.w, b = farPoint.xyz / farPoint.w;
     float along = dot(trianglePlane.xyz, b - a);
     if (abs(along) < 1e-20) return eyeDepth;  // the ray lies in the plane
