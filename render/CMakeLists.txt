@@ -18,6 +18,7 @@ add_library(dovetail_render
   context/egl_context.cpp
   context/glfw_context.cpp
   frame_view.cpp
+  mesh_origin.cpp
   slab_layout.cpp
   slab_buckets.cpp
   bsp_tree.cpp

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "render/frame_view.h"
+#include "render/mesh_origin.h"
 
 namespace dovetail {
 namespace {
@@ -78,6 +79,7 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
                 tree.low = glm::min(tree.low, p);
                 tree.high = glm::max(tree.high, p);
             }
+            tree.origin = meshOrigin(mesh);
             tree.boxKnown = true;
         }
         Box box{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max()), {m}};
@@ -117,9 +119,10 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
             return meshes[a].triangleCount() < meshes[b].triangleCount();
         });
         std::rotate(members.begin(), base, base + 1);  // the base first, the rest in index order
-        glm::dmat4 baseFromWorld = glm::inverse(meshes[members[0]].transform);
+        // Frames of the stored positions (relative to each mesh's origin).
+        glm::dmat4 baseFromWorld = glm::inverse(worldFromStored(meshes[members[0]], trees_[members[0]].origin));
         std::vector<glm::dmat4> relative;
-        for (uint32_t m : members) relative.push_back(baseFromWorld * meshes[m].transform);
+        for (uint32_t m : members) relative.push_back(baseFromWorld * worldFromStored(meshes[m], trees_[m].origin));
         bool found = false;
         for (size_t g = 0; g < groups_.size() && !found; ++g) {
             if (taken[g] || groups_[g].members != members) continue;
@@ -225,9 +228,10 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
         std::vector<glm::dvec3> positions;
         for (size_t i = 0; i < group.members.size(); ++i) {
             const Mesh& mesh = meshes[group.members[i]];
+            const glm::dvec3 origin = trees_[group.members[i]].origin;
             group.sourceStart.push_back(static_cast<uint32_t>(positions.size() / 3));
             for (const glm::dvec3& p : mesh.positions)
-                positions.push_back(i == 0 ? p : glm::dvec3(group.relative[i] * glm::dvec4(p, 1.0)));
+                positions.push_back(i == 0 ? p - origin : glm::dvec3(group.relative[i] * glm::dvec4(p - origin, 1.0)));
         }
         group.combined.build(positions);
         ++report_.groupTreesBuilt;
@@ -236,7 +240,9 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
         // A mesh on its own: its tree, built the first time it is alone.
         MeshTree& tree = trees_[group.members[0]];
         if (!tree.built) {
-            tree.tree.build(meshes[group.members[0]].positions);
+            std::vector<glm::dvec3> stored(meshes[group.members[0]].positions);
+            for (glm::dvec3& p : stored) p -= tree.origin;
+            tree.tree.build(stored);
             tree.tree.releaseWorkingMemory();  // built once
             tree.built = true;
             ++report_.meshTreesBuilt;
@@ -257,6 +263,7 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
         const uint32_t m = group.members[member];
         const Mesh& mesh = meshes[m];
         const size_t triangle = piece.source - group.sourceStart[member];
+        const glm::dvec3 origin = trees_[m].origin;
         group.meshes.push_back(m);
         for (int c = 0; c < 3; ++c) {
             // The base's own pieces are in its frame already: copied exactly.
@@ -265,8 +272,9 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
             group.positions.push_back(glm::vec3(local));
             glm::dvec3 normal(0.0, 0.0, 1.0);
             if (!mesh.normals.empty()) {
-                glm::dvec3 b = barycentric(local, mesh.positions[3 * triangle], mesh.positions[3 * triangle + 1],
-                                           mesh.positions[3 * triangle + 2]);
+                glm::dvec3 b = barycentric(local, mesh.positions[3 * triangle] - origin,
+                                           mesh.positions[3 * triangle + 1] - origin,
+                                           mesh.positions[3 * triangle + 2] - origin);
                 normal = b.x * glm::dvec3(mesh.normals[3 * triangle]) + b.y * glm::dvec3(mesh.normals[3 * triangle + 1]) +
                          b.z * glm::dvec3(mesh.normals[3 * triangle + 2]);
             }

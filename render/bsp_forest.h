@@ -32,8 +32,9 @@ public:
     // Piece indices, farthest first, for an eye (or view direction) in the world.
     void backToFront(const glm::dvec3& eye, std::vector<uint32_t>& order) const;
     void backToFrontOrthographic(const glm::dvec3& viewDirection, std::vector<uint32_t>& order) const;
-    // The pieces: three corners each in their own mesh's frame, normals
-    // interpolated from the mesh's, and the mesh each came from.
+    // The pieces: three corners each in their own mesh's frame relative to its
+    // origin (meshOrigin: built so, in double, they keep their digits as
+    // floats), normals interpolated from the mesh's, and the mesh each came from.
     const std::vector<glm::vec3>& piecePositions() const { return positions_; }
     const std::vector<glm::vec3>& pieceNormals() const { return normals_; }
     const std::vector<uint32_t>& pieceMeshes() const { return meshes_; }
@@ -46,10 +47,11 @@ private:
         bool built = false;  // only once the mesh is on its own in a group
         bool boxKnown = false;
         glm::dvec3 low{0.0}, high{0.0};  // the mesh's box in its frame
+        glm::dvec3 origin{0.0};          // trees and pieces are relative to it (mesh_origin.h)
     };
     struct Group {
         std::vector<uint32_t> members;     // the base (largest) first
-        std::vector<glm::dmat4> relative;  // each member's frame in the base's, as built
+        std::vector<glm::dmat4> relative;  // each member's stored frame in the base's, as built
         std::vector<uint32_t> sourceStart; // each member's first source in the tree
         BspTree combined;                  // for two members or more
         std::vector<glm::vec3> positions, normals;

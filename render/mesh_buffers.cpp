@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "render/mesh_origin.h"
+
 namespace dovetail {
 namespace {
 // Grows a storage buffer geometrically so steady-state frames never reallocate.
@@ -33,12 +35,14 @@ void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
     positions_.clear();
     firstTriangle_.clear();
     triangleCount_.clear();
+    origins_.clear();
     for (size_t m = 0; m < meshes.size(); ++m) {
         const Mesh& mesh = meshes[m];
         firstTriangle_.push_back(static_cast<uint32_t>(positions_.size() / 3));
         triangleCount_.push_back(static_cast<uint32_t>(mesh.triangleCount()));
+        origins_.push_back(meshOrigin(mesh));
         for (size_t i = 0; i < 3 * mesh.triangleCount(); ++i) {
-            glm::vec3 p(mesh.positions[i]);
+            glm::vec3 p(mesh.positions[i] - origins_.back());  // subtracted in double
             glm::vec3 n = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
             positions_.push_back(p);
             baseVertices_.push_back(glm::vec4(p, static_cast<float>(m)));

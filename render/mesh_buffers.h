@@ -1,7 +1,8 @@
 #pragma once
-// Every mesh's triangles on the GPU in its own frame (a storage buffer the
-// polygon shader reads by gl_VertexID), plus float copies on the CPU for
-// bucketing. Moving a mesh changes only its record, never these buffers.
+// Every mesh's triangles on the GPU in its own frame, relative to the mesh's
+// origin (mesh_origin.h), as a storage buffer the polygon shader reads by
+// gl_VertexID, plus float copies on the CPU for bucketing. Moving a mesh
+// changes only its record, never these buffers.
 #include <cstdint>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace dovetail {
 
 // Matches MeshRecord in polygon.vert (std430).
 struct MeshRecord {
-    glm::mat4 eyeFromMesh;
+    glm::mat4 eyeFromMesh;  // from the stored positions (relative to the mesh's origin)
     glm::mat4 normalFromMesh;
     glm::vec4 color;
     glm::vec4 options;  // x: lit
@@ -29,7 +30,8 @@ public:
 
     void upload(const std::vector<Mesh>& meshes);
     // Triangles appended after every mesh's (split pieces from the BSP tree),
-    // each in its source mesh's frame: positions, normals, mesh index.
+    // each in its source mesh's frame relative to its origin: positions,
+    // normals, mesh index.
     void setExtraTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                            const std::vector<uint32_t>& meshIndex);
     uint32_t baseTriangleCount() const { return baseTriangles_; }
@@ -44,13 +46,16 @@ public:
     size_t meshCount() const { return firstTriangle_.size(); }
     uint32_t firstTriangle(size_t mesh) const { return firstTriangle_[mesh]; }
     uint32_t triangleCount(size_t mesh) const { return triangleCount_[mesh]; }
-    // Mesh-frame positions, three per triangle, as the GPU has them.
+    // What the stored positions of a mesh are relative to, in its frame.
+    const glm::dvec3& origin(size_t mesh) const { return origins_[mesh]; }
+    // Positions relative to their mesh's origin, three per triangle, as the GPU has them.
     const std::vector<glm::vec3>& positions() const { return positions_; }
 
 private:
     GLuint vertexBuffer_ = 0, entryBuffer_ = 0, recordBuffer_ = 0;
     size_t entryCapacity_ = 0, recordCapacity_ = 0;
     std::vector<uint32_t> firstTriangle_, triangleCount_;
+    std::vector<glm::dvec3> origins_;
     std::vector<glm::vec3> positions_;
     // Per vertex, as Vertex in polygon.vert (std430): position (w: mesh index), normal.
     std::vector<glm::vec4> baseVertices_;

@@ -14,6 +14,7 @@
 #include "shaders/fragment_resolve.frag.h"
 #include "shaders/fragment_resolve.vert.h"
 #include "shaders/slice.vert.h"
+#include "render/mesh_origin.h"
 #include "render/slice_shader.h"
 
 namespace dovetail {
@@ -106,6 +107,7 @@ void SlabRenderer::setScene(const Scene& scene) {
     }
     updateTransferFunctions(scene);
     records_.resize(scene.meshes.size());
+    eyeFromMesh_.resize(scene.meshes.size());
 }
 
 void MediumUniforms::locate(const ShaderProgram& program, int count) {
@@ -227,7 +229,9 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     depthRows.resize(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
-        glm::dmat4 eyeFromMesh = view_.eyeFromWorld * mesh.transform;
+        // From the stored positions: the mesh's origin folded in, in double.
+        const glm::dmat4& eyeFromMesh = eyeFromMesh_[m] =
+            view_.eyeFromWorld * worldFromStored(mesh, meshes_.origin(m));
         MeshRecord& record = records_[m];
         record.eyeFromMesh = glm::mat4(eyeFromMesh);
         record.normalFromMesh = glm::mat4(glm::inverseTranspose(glm::dmat3(eyeFromMesh)));
@@ -425,7 +429,7 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
     triangleMesh_.resize(translucentToGlobal_.size());
     for (size_t m = 0, k = 0; m < scene.meshes.size(); ++m) {
         if (!scene.meshes[m].translucent()) continue;
-        glm::dmat4 clipFromMesh = view_.projection * view_.eyeFromWorld * scene.meshes[m].transform;
+        glm::dmat4 clipFromMesh = view_.projection * eyeFromMesh_[m];
         uint32_t first = meshes_.firstTriangle(m);
         for (uint32_t t = first; t < first + meshes_.triangleCount(m); ++t, ++k) {
             glm::vec4 box(1e30f, 1e30f, -1e30f, -1e30f);

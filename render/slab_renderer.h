@@ -97,6 +97,7 @@ private:
     std::vector<glm::vec3> clipPositions_, clipNormals_;
     std::vector<uint32_t> clipMesh_;
     std::vector<MeshRecord> records_;
+    std::vector<glm::dmat4> eyeFromMesh_;  // per mesh, this frame, from its stored positions
     std::vector<float> vertexDepths_;
     std::vector<uint32_t> translucentToGlobal_;
     std::vector<uint32_t> uploadEntries_;

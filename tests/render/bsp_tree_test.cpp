@@ -14,6 +14,7 @@
 
 #include "render/bsp_forest.h"
 #include "render/bsp_tree.h"
+#include "render/mesh_origin.h"
 #include "scene/procedural.h"
 
 using namespace dovetail;
@@ -228,7 +229,8 @@ TEST(BspForest, OrdersInterlockedAndSeparateMeshes) {
     EXPECT_EQ(forest.groupCount(), 2u);
     std::vector<std::array<glm::dvec3, 3>> pieces;
     for (size_t k = 0; k < forest.pieceCount(); ++k) {
-        const glm::dmat4& place = meshes[forest.pieceMeshes()[k]].transform;
+        const Mesh& mesh = meshes[forest.pieceMeshes()[k]];
+        const glm::dmat4 place = worldFromStored(mesh, meshOrigin(mesh));  // pieces are relative to the origin
         std::array<glm::dvec3, 3> piece;
         for (int c = 0; c < 3; ++c) piece[c] = glm::dvec3(place * glm::dvec4(glm::dvec3(forest.piecePositions()[3 * k + c]), 1.0));
         pieces.push_back(piece);
