@@ -548,6 +548,7 @@ void SlabRenderer::draw(const Scene& scene) {
         setUniform(u->inverseProjection, glm::mat4(glm::inverse(view_.projection)));
         setUniform(u->viewportSize, glm::vec2(settings.width, settings.height));
         setUniform(u->correctAttenuation, correct ? 1 : 0);
+        setUniform(u->orthographic, view_.orthographic ? 1 : 0);  // the headlight's direction, and the correction
         setUniform(u->useEntries, 1);
         setUniform(u->clipToSlab, layout_.sliceCount > 0 ? 1 : 0);
         const SlabAssignment assignment = assignmentInUse(settings);
@@ -559,7 +560,6 @@ void SlabRenderer::draw(const Scene& scene) {
         setUniform(u->clipMargin, static_cast<float>(0.01 * layout_.spacing));
         if (correct) {
             setUniform(u->sliceSpacing, static_cast<float>(layout_.spacing));
-            setUniform(u->orthographic, view_.orthographic ? 1 : 0);
             setUniform(u->sliceExtent, glm::vec2(layout_.sliceDepth(0), layout_.sliceDepth(layout_.sliceCount - 1)));
             for (size_t i = 0; i < scene.volumes.size(); ++i) setUniform(medium->textureFromEye[i], textureFromEye[i]);
         }

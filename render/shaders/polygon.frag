@@ -21,7 +21,7 @@ uniform vec2 viewportSize;
 // mediumAt() come from slice_shader.cpp.
 uniform bool correctAttenuation;
 uniform float sliceSpacing;
-uniform bool orthographic;
+uniform bool orthographic;  // also for the headlight's direction
 uniform vec2 sliceExtent;  // depths of the first (farthest) and the last slice
 
 out vec4 fragmentColor;
@@ -119,9 +119,11 @@ void main() {
     }
     vec3 color = meshColor.rgb;
     if (lit > 0.5) {
-        // A headlight: two-sided diffuse plus ambient.
+        // A headlight: two-sided diffuse plus ambient, along the ray (from the
+        // eye point in perspective, the view axis in orthographic views).
         vec3 n = normalize(eyeNormal);
-        float diffuse = abs(dot(n, normalize(-eyePosition)));
+        vec3 towardEye = orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-eyePosition);
+        float diffuse = abs(dot(n, towardEye));
         color *= 0.3 + 0.7 * diffuse;
     }
     float alpha = opaquePass ? 1.0 : meshColor.a;
