@@ -19,6 +19,7 @@ add_library(dovetail_render
   context/glfw_context.cpp
   frame_view.cpp
   mesh_origin.cpp
+  order_bound.cpp
   slab_layout.cpp
   slab_buckets.cpp
   bsp_tree.cpp

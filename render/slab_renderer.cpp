@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,7 @@
 #include "shaders/fragment_resolve.vert.h"
 #include "shaders/slice.vert.h"
 #include "render/mesh_origin.h"
+#include "render/order_bound.h"
 #include "render/slice_shader.h"
 
 namespace dovetail {
@@ -108,6 +110,7 @@ void SlabRenderer::setScene(const Scene& scene) {
     updateTransferFunctions(scene);
     records_.resize(scene.meshes.size());
     eyeFromMesh_.resize(scene.meshes.size());
+    meshColors_.resize(scene.meshes.size());
 }
 
 void MediumUniforms::locate(const ShaderProgram& program, int count) {
@@ -128,6 +131,13 @@ void MediumUniforms::locate(const ShaderProgram& program, int count) {
 
 void SlabRenderer::updateTransferFunctions(const Scene& scene) {
     if (scene.volumes.size() == 1) bricks_.classify(scene.volumes[0].transfer);
+    // The scalars the GPU can meet: its texture values 0 to 1, mapped.
+    std::vector<glm::dvec2> scalarRanges;
+    for (size_t i = 0; i < scene.volumes.size(); ++i) {
+        glm::dvec2 map(volumes_.valueToScalar(i));
+        scalarRanges.push_back({std::min(map.y, map.x + map.y), std::max(map.y, map.x + map.y)});
+    }
+    medium_ = mediumBounds(scene.volumes, scalarRanges);
     std::vector<glm::vec2> segments(scene.volumes.size() * pointCapacity_, glm::vec2(0.0f));
     std::vector<glm::vec4> deltas(segments.size(), glm::vec4(0.0f));
     std::vector<TransferUniforms> functions;
@@ -418,11 +428,25 @@ void SlabRenderer::clipOnCpu() {
 
 // The paper's bound on the storage-order error of each slab: the sum over
 // pairs of its triangles whose screen boxes overlap of a_i a_j |C_i - C_j|
-// (largest channel), with lit colours taken at the ends of their shading range
-// [0.3, 1] (see polygon.frag), so the bound holds for any shading.
+// (largest channel), over the colours composited (order_bound.h): lit
+// colours at the ends of their shading range [0.3, 1] (see polygon.frag),
+// and with the slab correction on, rewritten by up to half a slab of medium.
 void SlabRenderer::measureOrderBounds(const Scene& scene) {
     const int count = layout_.bucketCount();
     slabBounds_.assign(count, 0.0);
+    double mediumOpacity = 0.0;
+    if (scene.render.attenuationCorrection && layout_.sliceCount > 0) {
+        // Ray length per unit depth, largest at the corners of the view.
+        double perDepth = 1.0;
+        if (!view_.orthographic) {
+            double tangent = std::tan(glm::radians(0.5 * scene.camera.fovDegrees));
+            double aspect = static_cast<double>(view_.width) / view_.height;
+            perDepth = std::sqrt(1.0 + tangent * tangent * (1.0 + aspect * aspect));
+        }
+        mediumOpacity = -std::expm1(-medium_.extinction * 0.5 * layout_.spacing * perDepth);
+    }
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+        meshColors_[m] = correctedRange(shadedRange(scene.meshes[m]), medium_, mediumOpacity);
     // Screen boxes of the storage-order triangles, in NDC.
     const std::vector<glm::vec3>& positions = meshes_.positions();
     screenBoxes_.resize(translucentToGlobal_.size());
@@ -446,16 +470,9 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
             triangleMesh_[k] = static_cast<uint32_t>(m);
         }
     }
-    auto pairBound = [&](uint32_t i, uint32_t j) {
-        const Mesh &a = scene.meshes[triangleMesh_[i]], &b = scene.meshes[triangleMesh_[j]];
-        double worst = 0.0;
-        for (double sa : {0.3, 1.0})
-            for (double sb : {0.3, 1.0})
-                for (int c = 0; c < 3; ++c) {
-                    double ca = a.color[c] * (a.lit ? sa : 1.0), cb = b.color[c] * (b.lit ? sb : 1.0);
-                    worst = std::max(worst, std::abs(ca - cb));
-                }
-        return double(a.color.a) * b.color.a * worst;
+    auto boundOf = [&](uint32_t i, uint32_t j) {
+        const uint32_t a = triangleMesh_[i], b = triangleMesh_[j];
+        return pairBound(scene.meshes[a].color.a, meshColors_[a], scene.meshes[b].color.a, meshColors_[b]);
     };
     for (int b = 0; b < count; ++b) {
         const uint32_t* entries = buckets_.entries().data() + buckets_.bucketBegin(b);
@@ -469,7 +486,7 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
             for (size_t j = i + 1; j < sweep_.size() && screenBoxes_[sweep_[j]].x <= bi.z; ++j) {
                 const glm::vec4& bj = screenBoxes_[sweep_[j]];
                 if (bj.y > bi.w || bj.w < bi.y) continue;
-                bound += pairBound(sweep_[i], sweep_[j]);
+                bound += boundOf(sweep_[i], sweep_[j]);
                 if (bound > scene.render.adaptiveTolerance) break;
             }
         }

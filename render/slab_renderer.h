@@ -15,6 +15,7 @@
 #include "render/frame_stats.h"
 #include "render/frame_view.h"
 #include "render/mesh_buffers.h"
+#include "render/order_bound.h"
 #include "render/render_target.h"
 #include "render/shader_program.h"
 #include "render/slab_buckets.h"
@@ -98,6 +99,8 @@ private:
     std::vector<uint32_t> clipMesh_;
     std::vector<MeshRecord> records_;
     std::vector<glm::dmat4> eyeFromMesh_;  // per mesh, this frame, from its stored positions
+    MediumBounds medium_;                  // for the adaptive bound
+    std::vector<ColorRange> meshColors_;   // per mesh, this frame: the colours composited
     std::vector<float> vertexDepths_;
     std::vector<uint32_t> translucentToGlobal_;
     std::vector<uint32_t> uploadEntries_;

@@ -15,7 +15,8 @@ dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
-dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp)
+dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
+  render/order_bound_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
@@ -24,7 +25,7 @@ dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io)
 # Precision and correctness of the GL path (issue 9).
 target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_origin_test.cpp
-  render/orthographic_lighting_test.cpp)
+  render/orthographic_lighting_test.cpp render/adaptive_bound_test.cpp)
 
 dovetail_test(cli_tests app/cli_test.cpp)
 add_dependencies(cli_tests dovetail)

@@ -1,0 +1,58 @@
+#include "render/order_bound.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace dovetail {
+
+MediumBounds mediumBounds(const std::vector<Volume>& volumes, const std::vector<glm::dvec2>& scalarRanges) {
+    MediumBounds bounds;
+    bounds.color.low = glm::dvec3(std::numeric_limits<double>::max());
+    bounds.color.high = glm::dvec3(-std::numeric_limits<double>::max());
+    for (size_t v = 0; v < volumes.size(); ++v) {
+        const TransferFunction& transfer = volumes[v].transfer;
+        const double low = scalarRanges[v].x, high = scalarRanges[v].y;
+        // Overlapping volumes add their extinctions.
+        bounds.extinction += extinctionFromOpacity(transfer.maxOpacity(low, high), transfer.unitDistance);
+        // Piecewise linear: the colours lie between those at the ends and at the points between.
+        auto include = [&](const glm::dvec4& rgba) {
+            bounds.color.low = glm::min(bounds.color.low, glm::dvec3(rgba));
+            bounds.color.high = glm::max(bounds.color.high, glm::dvec3(rgba));
+        };
+        include(transfer.evaluate(low));
+        include(transfer.evaluate(high));
+        for (const TransferPoint& p : transfer.points)
+            if (p.scalar > low && p.scalar < high) include(p.rgba);
+    }
+    if (volumes.empty()) bounds.color = {};
+    return bounds;
+}
+
+ColorRange shadedRange(const Mesh& mesh) {
+    glm::dvec3 color(mesh.color);
+    return {mesh.lit ? 0.3 * color : color, color};
+}
+
+ColorRange correctedRange(const ColorRange& shaded, const MediumBounds& medium, double mediumOpacity) {
+    if (mediumOpacity <= 0.0) return shaded;
+    ColorRange range = shaded;
+    // The shader divides by at least 1e-4 (polygon.frag).
+    const double kept = std::max(1.0 - mediumOpacity, 1e-4);
+    for (int c = 0; c < 3; ++c)
+        for (double color : {shaded.low[c], shaded.high[c]})
+            for (double emission : {medium.color.low[c], medium.color.high[c]}) {
+                double mediumDrawnInFront = (color - mediumOpacity * emission) / kept;
+                double mediumDrawnBehind = (1.0 - mediumOpacity) * color + mediumOpacity * emission;
+                range.low[c] = std::min({range.low[c], mediumDrawnInFront, mediumDrawnBehind});
+                range.high[c] = std::max({range.high[c], mediumDrawnInFront, mediumDrawnBehind});
+            }
+    return range;
+}
+
+double pairBound(double alphaI, const ColorRange& i, double alphaJ, const ColorRange& j) {
+    double worst = 0.0;
+    for (int c = 0; c < 3; ++c) worst = std::max({worst, i.high[c] - j.low[c], j.high[c] - i.low[c]});
+    return alphaI * alphaJ * worst;
+}
+
+}  // namespace dovetail
