@@ -72,7 +72,16 @@ void main() {
     float span = max(max(-corners[0].z, -corners[1].z), -corners[2].z) -
                  min(min(-corners[0].z, -corners[1].z), -corners[2].z);
     bool clip = clipToSlab && span > unclippedSlabs * (slabRange.y - slabRange.x);
-    if (clip) margin = max(margin, pixelDepthMargin(corners));
+    if (clip) {
+        // A triangle crossing the eye plane (or seen edge-on) has no pixel
+        // margin: it is drawn whole, the per-sample test alone keeping each
+        // sample in one slab. (Clipped with an infinite margin, its clip
+        // distances overflowed in the outer slabs and the near-plane cut
+        // made them NaN: the triangle vanished.)
+        float pixelMargin = pixelDepthMargin(corners);
+        clip = pixelMargin < 1.0e30;
+        margin = max(margin, pixelMargin);
+    }
     vec3 normal = cross(corners[1].xyz - corners[0].xyz, corners[2].xyz - corners[0].xyz);
     trianglePlane = vec4(normal, dot(normal, corners[0].xyz));
     triangleDepthRange = vec2(-max(max(corners[0].z, corners[1].z), corners[2].z),
