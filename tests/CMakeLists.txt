@@ -26,7 +26,7 @@ target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io)
 # Precision and correctness of the GL path (issue 9).
 target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_origin_test.cpp
   render/orthographic_lighting_test.cpp render/adaptive_bound_test.cpp
-  render/eye_plane_test.cpp)
+  render/eye_plane_test.cpp render/per_pixel_test.cpp)
 
 dovetail_test(cli_tests app/cli_test.cpp)
 add_dependencies(cli_tests dovetail)

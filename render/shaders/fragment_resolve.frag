@@ -4,12 +4,15 @@
 // A pixel with more than MAX_LAYERS fragments in one slab keeps the first
 // MAX_LAYERS of its list (the last drawn) and counts itself in `overflow`
 // (reported with the frame's statistics).
+// At equal depth the later drawn (the later mesh in scene order, then the
+// later triangle) is in front, as storage order paints them.
 #define MAX_LAYERS 32
 struct ListNode {
     vec4 color;
     float depth;
     uint next;
-    uint unused0, unused1;
+    uint drawIndex;
+    uint unused;
 };
 layout(std430, binding = 3) buffer FragmentNodes {
     uint nodeCount;
@@ -21,15 +24,22 @@ layout(std430, binding = 3) buffer FragmentNodes {
 layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
 out vec4 fragmentColor;
 
+// Composited before: farther, or as far and drawn earlier.
+bool before(float depthA, uint drawA, float depthB, uint drawB) {
+    return depthA > depthB || (depthA == depthB && drawA < drawB);
+}
+
 void main() {
     uint index = imageAtomicExchange(listHeads, ivec2(gl_FragCoord.xy), 0xFFFFFFFFu);
     if (index == 0xFFFFFFFFu) discard;
     vec4 colors[MAX_LAYERS];
     float depths[MAX_LAYERS];
+    uint draws[MAX_LAYERS];
     int n = 0;
     while (index != 0xFFFFFFFFu && n < MAX_LAYERS) {
         colors[n] = nodes[index].color;
         depths[n] = nodes[index].depth;
+        draws[n] = nodes[index].drawIndex;
         index = nodes[index].next;
         ++n;
     }
@@ -38,14 +48,17 @@ void main() {
     for (int i = 1; i < n; ++i) {
         vec4 c = colors[i];
         float d = depths[i];
-        int j = i - 1;
-        while (j >= 0 && depths[j] < d) {
-            colors[j + 1] = colors[j];
-            depths[j + 1] = depths[j];
-            --j;
+        uint k = draws[i];
+        int j = i;
+        for (; j > 0; --j) {
+            if (!before(d, k, depths[j - 1], draws[j - 1])) break;
+            colors[j] = colors[j - 1];
+            depths[j] = depths[j - 1];
+            draws[j] = draws[j - 1];
         }
-        colors[j + 1] = c;
-        depths[j + 1] = d;
+        colors[j] = c;
+        depths[j] = d;
+        draws[j] = k;
     }
     vec4 result = vec4(0.0);
     for (int i = 0; i < n; ++i) result = colors[i] + (1.0 - colors[i].a) * result;

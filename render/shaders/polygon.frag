@@ -10,6 +10,7 @@ flat in vec2 triangleDepthRange;
 in vec3 eyeNormal;
 flat in vec4 meshColor;
 flat in float lit;
+flat in uint drawIndex;
 
 uniform bool clipToSlab;
 uniform bool piecesClippedOnCpu;  // the cpu-clip slab assignment
@@ -36,7 +37,8 @@ struct ListNode {
     vec4 color;
     float depth;
     uint next;
-    uint unused0, unused1;
+    uint drawIndex;  // ties of depth: the later drawn in front
+    uint unused;
 };
 layout(std430, binding = 3) buffer FragmentNodes {
     uint nodeCount;
@@ -148,6 +150,7 @@ void main() {
         }
         nodes[index].color = fragmentColor;
         nodes[index].depth = listDepth;
+        nodes[index].drawIndex = drawIndex;
         nodes[index].next = imageAtomicExchange(listHeads, ivec2(gl_FragCoord.xy), index);
     }
 #endif

@@ -33,6 +33,9 @@ flat out vec2 triangleDepthRange;
 out vec3 eyeNormal;
 flat out vec4 meshColor;
 flat out float lit;
+// The triangle's place in the vertex buffer: meshes in scene order, each
+// mesh's triangles in order. The per-pixel order breaks ties of depth by it.
+flat out uint drawIndex;
 out float gl_ClipDistance[2];
 
 // How far in depth the triangle's surface moves across one and a half pixels.
@@ -91,6 +94,7 @@ void main() {
     eyeNormal = mat3(mesh.normalFromMesh) * v.normal.xyz;
     meshColor = mesh.color;
     lit = mesh.options.x;
+    drawIndex = triangle;
     gl_ClipDistance[0] = clip ? eyeDepth - (slabRange.x - margin) : 1.0;
     gl_ClipDistance[1] = clip ? (slabRange.y + margin) - eyeDepth : 1.0;
     gl_Position = projection * eye;
