@@ -202,6 +202,9 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         if (!output.empty()) writeImage(image, output);
         if (line.value("--error-vs")) reportError(scene, reference, renderer.stats(), image, line.has("--json"));
         if (auto stats = line.value("--stats")) writeTextFile(*stats, statsJson(renderer.stats()));
+        // Per-pixel lists that overflowed: grown and drawn again, or drawn in the bsp order.
+        if (std::string report = fragmentListReport(renderer.stats()); !report.empty())
+            std::cerr << "dovetail render: " << report << "\n";
     } catch (const InputError& error) {
         std::cerr << "dovetail render: " << error.what() << "\n";
         return 2;

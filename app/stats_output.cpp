@@ -24,6 +24,13 @@ std::string statsJson(const FrameStats& stats) {
     j["bsp_traversal_ms"] = stats.bspTraversalMs;
     j["slabs_sorted"] = stats.slabsSorted;
     j["fragment_overflow"] = stats.fragmentOverflow;
+    // The per-pixel lists: the budget asked and used, the resolve's layers,
+    // and what was done when they overflowed.
+    j["fragment_budget"] = stats.fragmentBudgetAsked;
+    j["fragment_budget_used"] = stats.fragmentBudgetUsed;
+    j["fragment_layers"] = stats.fragmentLayersUsed;
+    j["fragment_lists_redrawn"] = stats.fragmentListsRedrawn;
+    j["fragment_fallback"] = stats.fragmentFallbackToBsp ? "bsp" : "none";
     j["largest_unsorted_bound"] = stats.largestUnsortedBound;
     j["gl_renderer"] = stats.renderer;
     return j.dump(2) + "\n";

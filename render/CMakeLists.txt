@@ -17,6 +17,7 @@ add_library(dovetail_render
   context/osmesa_context.cpp
   context/egl_context.cpp
   context/glfw_context.cpp
+  frame_stats.cpp
   frame_view.cpp
   mesh_origin.cpp
   order_bound.cpp

@@ -29,10 +29,23 @@ struct FrameStats {
     size_t trianglesAfterSplit = 0;
     // The adaptive order: slabs sorted, and the largest bound left unsorted.
     int slabsSorted = 0;
-    // The per-pixel order: fragments dropped for want of list nodes or layers.
-    uint64_t fragmentOverflow = 0;
     double largestUnsortedBound = 0.0;
+    // The per-pixel order. What did not fit the lists on the frame's first
+    // drawing: fragments beyond the nodes, and pixels of a slab with more
+    // layers than the resolve sorts.
+    // The renderer then grows the lists and draws the frame again, or, past
+    // what it can hold, draws it in the bsp order: the image is complete.
+    uint64_t fragmentOverflow = 0;
+    int fragmentBudgetAsked = 0;  // nodes a pixel (render.fragment_budget)
+    int fragmentBudgetUsed = 0;   // nodes a pixel the frame was drawn with (grown lists stay grown)
+    int fragmentLayersUsed = 0;   // layers the resolve sorts per pixel and slab
+    bool fragmentListsRedrawn = false;   // this frame was drawn again with grown lists
+    bool fragmentFallbackToBsp = false;  // this frame was drawn in the bsp order instead
     std::string renderer;
 };
+
+// What the per-pixel lists did beyond the budget asked (for stderr and the
+// viewer's panel); empty when they kept within it.
+std::string fragmentListReport(const FrameStats& stats);
 
 }  // namespace dovetail

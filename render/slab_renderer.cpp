@@ -33,9 +33,18 @@ float finiteOrFar(double depth) {
 
 // The paper's alternatives replace bucketing in storage order only; the other
 // orders always bucket.
-SlabAssignment assignmentInUse(const RenderSettings& settings) {
-    return settings.intraSlabOrder == IntraSlabOrder::None ? settings.slabAssignment : SlabAssignment::Buckets;
+SlabAssignment assignmentInUse(const RenderSettings& settings, IntraSlabOrder order) {
+    return order == IntraSlabOrder::None ? settings.slabAssignment : SlabAssignment::Buckets;
 }
+
+// The per-pixel lists: the resolve's layers before any growth, and the most it
+// may grow to (each layer costs the resolve 24 bytes of registers a pixel).
+constexpr int kDefaultLayers = 32;
+constexpr int kMostLayers = 256;
+// The node buffer: a header of 8 counters (polygon.frag), then 32-byte nodes.
+constexpr size_t kListHeaderBytes = 32, kListNodeBytes = 32;
+
+std::string layersPrelude(int layers) { return "#define MAX_LAYERS " + std::to_string(layers) + "\n"; }
 
 // Triangles at most this many slabs deep are drawn whole in each slab they
 // reach, not clipped (polygon.vert says why).
@@ -93,7 +102,8 @@ void SlabRenderer::setScene(const Scene& scene) {
     polygonProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "", polygonShaderPrelude(pointCounts));
     listProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "",
                                  polygonShaderPrelude(pointCounts) + "#define FRAGMENT_LISTS 1\n");
-    resolveProgram_ = ShaderProgram(k_fragment_resolve_vert, k_fragment_resolve_frag);
+    resolveProgram_ = ShaderProgram(k_fragment_resolve_vert, k_fragment_resolve_frag, layersPrelude(kDefaultLayers));
+    listLayers_ = kDefaultLayers;
     const ShaderProgram& s = sliceProgram_;
     sliceUniforms_ = {s.location("projection"), s.location("sliceSpacing"), s.location("orthographic")};
     sliceMedium_.locate(s, count);
@@ -226,7 +236,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     stats_.translucentTriangles = stats_.opaqueTriangles = 0;
     stats_.slabsSorted = 0;
     stats_.largestUnsortedBound = 0.0;
-    const IntraSlabOrder order = scene.render.intraSlabOrder;
+    const IntraSlabOrder order = order_;
     const bool useNone = order != IntraSlabOrder::Bsp;
     const bool useBsp = order == IntraSlabOrder::Bsp || order == IntraSlabOrder::Adaptive;
     if (useBsp) updateBspTree(scene);
@@ -292,7 +302,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     const int count = layout_.bucketCount();
     drawOffsets_.assign(count + 1, 0);
     uploadEntries_.clear();
-    if (const SlabAssignment assignment = assignmentInUse(scene.render); assignment != SlabAssignment::Buckets) {
+    if (const SlabAssignment assignment = assignmentInUse(scene.render, order); assignment != SlabAssignment::Buckets) {
         assignWithoutBuckets(assignment, tolerance);
         stats_.trianglesDrawn = uploadEntries_.size();
         stats_.slices = layout_.sliceCount;
@@ -495,6 +505,65 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
 }
 
 void SlabRenderer::render(const Scene& scene) {
+    order_ = scene.render.intraSlabOrder;
+    stats_.fragmentOverflow = 0;
+    stats_.fragmentListsRedrawn = stats_.fragmentFallbackToBsp = false;
+    renderOnce(scene);
+    if (order_ != IntraSlabOrder::PerPixel) {
+        stats_.fragmentBudgetAsked = stats_.fragmentBudgetUsed = stats_.fragmentLayersUsed = 0;
+        return;
+    }
+    // What did not fit the lists: grow them and draw the frame again (the
+    // same fragments, so the nodes fit at once; the layers double until they
+    // do), or, past what the GPU can bind or the resolve can sort, draw it
+    // in the bsp order. Either way the image is complete.
+    stats_.fragmentOverflow = uint64_t(listHeader_[kDroppedNodes]) + listHeader_[kOverflowedPixels];
+    double bucketing = 0.0, upload = 0.0, drawing = 0.0;
+    for (int redrawing = 0; listHeader_[kDroppedNodes] || listHeader_[kOverflowedPixels]; ++redrawing) {
+        bucketing += stats_.bucketingMs;
+        upload += stats_.uploadMs;
+        drawing += stats_.drawingMs;
+        // Layers double from 32 to at most 256: three more drawings, a fourth to spare.
+        if (redrawing == 4 || !growFragmentLists(scene.render)) {
+            order_ = IntraSlabOrder::Bsp;
+            renderOnce(scene);
+            stats_.fragmentFallbackToBsp = true;
+            break;
+        }
+        renderOnce(scene);
+        stats_.fragmentListsRedrawn = true;
+    }
+    // The frame's cost is every drawing of it.
+    stats_.bucketingMs += bucketing;
+    stats_.uploadMs += upload;
+    stats_.drawingMs += drawing;
+    stats_.fragmentBudgetAsked = scene.render.fragmentBudget;
+    stats_.fragmentBudgetUsed = listBudget_;
+    stats_.fragmentLayersUsed = listLayers_;
+}
+
+// Room for what the last drawing dropped: a slab that dropped k fragments
+// needed its capacity plus k nodes, and k is at most the frame's total, so
+// capacity + total holds every slab; twice the layers where a pixel had more.
+// False when that is more than the GPU can bind or the resolve can sort.
+bool SlabRenderer::growFragmentLists(const RenderSettings& settings) {
+    const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
+    const size_t needed = listCapacity_ + listHeader_[kDroppedNodes];
+    const size_t budget = (needed + pixels - 1) / pixels;
+    GLint largestBlock = 0;
+    gl::GetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &largestBlock);
+    if (kListHeaderBytes + kListNodeBytes * pixels * budget > static_cast<size_t>(largestBlock)) return false;
+    const int layers = listHeader_[kOverflowedPixels] ? 2 * listLayers_ : listLayers_;
+    if (layers > kMostLayers) return false;
+    listBudget_ = static_cast<int>(budget);
+    if (layers != listLayers_) {
+        resolveProgram_ = ShaderProgram(k_fragment_resolve_vert, k_fragment_resolve_frag, layersPrelude(layers));
+        listLayers_ = layers;
+    }
+    return true;
+}
+
+void SlabRenderer::renderOnce(const Scene& scene) {
     using Clock = std::chrono::steady_clock;
     const RenderSettings& settings = scene.render;
     Clock::time_point start = Clock::now();
@@ -568,7 +637,7 @@ void SlabRenderer::draw(const Scene& scene) {
         setUniform(u->orthographic, view_.orthographic ? 1 : 0);  // the headlight's direction, and the correction
         setUniform(u->useEntries, 1);
         setUniform(u->clipToSlab, layout_.sliceCount > 0 ? 1 : 0);
-        const SlabAssignment assignment = assignmentInUse(settings);
+        const SlabAssignment assignment = assignmentInUse(settings, order_);
         setUniform(u->piecesClippedOnCpu, assignment == SlabAssignment::CpuClip ? 1 : 0);
         // Naive, as the paper has it: every triangle in every slab, cut by the clip planes.
         setUniform(u->unclippedSlabs, assignment == SlabAssignment::Naive ? 0.0f : kUnclippedSlabs);
@@ -582,7 +651,7 @@ void SlabRenderer::draw(const Scene& scene) {
         }
     }
     // polygonProgram_ is in use now.
-    perPixel_ = settings.intraSlabOrder == IntraSlabOrder::PerPixel;
+    perPixel_ = order_ == IntraSlabOrder::PerPixel;
     if (perPixel_) prepareFragmentLists(settings);
 
     // (a) opaque meshes write depth; everything after only tests against it.
@@ -611,11 +680,9 @@ void SlabRenderer::draw(const Scene& scene) {
     }
     gl::BindVertexArray(0);
     if (perPixel_) {
-        uint32_t header[2] = {0, 0};
         gl::MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
-        gl::GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(header), header);
-        stats_.fragmentOverflow = header[1];
+        gl::GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(listHeader_), listHeader_);
     }
     target_.resolve();
     gl::ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default, for whoever draws next (the viewer's panel)
@@ -658,27 +725,35 @@ void SlabRenderer::drawBucket(int bucket) {
 }
 
 // The per-pixel lists' storage: one head per pixel, `fragmentBudget` nodes
-// per pixel for one slab (32 bytes each). Reallocated only when the size or
-// the budget changes; the heads start empty each frame.
+// per pixel for one slab (32 bytes each), or more where a frame overflowed
+// them (they stay grown while the size and the budget asked stay). Reallocated
+// only when the size or the budget changes; the heads start empty each frame.
 void SlabRenderer::prepareFragmentLists(const RenderSettings& settings) {
     if (settings.msaa > 1) throw std::runtime_error("the per-pixel order needs msaa 1 (its lists are per pixel)");
-    size_t capacity = static_cast<size_t>(settings.width) * settings.height * settings.fragmentBudget;
+    if (listWidth_ != settings.width || listHeight_ != settings.height || listBudgetAsked_ != settings.fragmentBudget) {
+        listBudget_ = listBudgetAsked_ = settings.fragmentBudget;
+    }
+    size_t capacity = static_cast<size_t>(settings.width) * settings.height * listBudget_;
     if (!listHeads_) {
         gl::GenTextures(1, &listHeads_);
         gl::GenBuffers(1, &listNodes_);
     }
-    if (listWidth_ != settings.width || listHeight_ != settings.height || listCapacity_ != capacity) {
+    if (listWidth_ != settings.width || listHeight_ != settings.height) {
         gl::BindTexture(GL_TEXTURE_2D, listHeads_);
         gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R32UI, settings.width, settings.height, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
-        gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
-        gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(16 + 32 * capacity), nullptr, GL_DYNAMIC_DRAW);
         listWidth_ = settings.width;
         listHeight_ = settings.height;
+    }
+    if (listCapacity_ != capacity) {
+        gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
+        gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(kListHeaderBytes + kListNodeBytes * capacity),
+                       nullptr, GL_DYNAMIC_DRAW);
         listCapacity_ = capacity;
     }
     const uint32_t empty = 0xFFFFFFFFu;
     gl::ClearTexImage(listHeads_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
-    const uint32_t header[4] = {0, 0, static_cast<uint32_t>(capacity), 0};
+    uint32_t header[kListHeaderBytes / 4] = {};
+    header[kListCapacity] = static_cast<uint32_t>(capacity);
     gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, listNodes_);
     gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(header), header);
     gl::BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, listNodes_);

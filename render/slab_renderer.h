@@ -60,7 +60,9 @@ private:
     void measureOrderBounds(const Scene& scene);
     void assignWithoutBuckets(SlabAssignment assignment, double tolerance);
     void clipOnCpu();
+    void renderOnce(const Scene& scene);
     void prepareFragmentLists(const RenderSettings& settings);
+    bool growFragmentLists(const RenderSettings& settings);
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
@@ -69,10 +71,16 @@ private:
     ShaderProgram sliceProgram_;
     ShaderProgram listProgram_;     // polygon.frag storing per-pixel lists
     ShaderProgram resolveProgram_;  // sorts and composites them
+    IntraSlabOrder order_ = IntraSlabOrder::None;  // this drawing's (per-pixel may fall back to bsp)
     bool perPixel_ = false;
     GLuint listHeads_ = 0, listNodes_ = 0;
     int listWidth_ = 0, listHeight_ = 0;
+    int listBudget_ = 0, listBudgetAsked_ = 0;  // nodes a pixel: in use, and as the settings asked
+    int listLayers_ = 0;                        // the resolve's MAX_LAYERS
     size_t listCapacity_ = 0;
+    // The node buffer's counters after the last drawing (polygon.frag).
+    enum { kNodeCount, kDroppedNodes, kListCapacity, kOverflowedPixels };
+    uint32_t listHeader_[8] = {};
     VolumeTextures volumes_;
     MeshBuffers meshes_;
     RenderTarget target_;

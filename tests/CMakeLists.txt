@@ -29,6 +29,8 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
   render/eye_plane_test.cpp render/per_pixel_test.cpp)
 
 dovetail_test(cli_tests app/cli_test.cpp)
+target_sources(cli_tests PRIVATE app/per_pixel_report_test.cpp)  # issue 9, item 11
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests dovetail)
 
 # The window under a virtual X server, as a user would open it.

@@ -43,9 +43,8 @@ bool ScenePanel::draw(Scene& scene, const FrameStats& stats) {
     }
     if (scene.render.intraSlabOrder == IntraSlabOrder::Adaptive)
         ImGui::Text("adaptive: %d slabs sorted, bound left %.4f", stats.slabsSorted, stats.largestUnsortedBound);
-    if (scene.render.intraSlabOrder == IntraSlabOrder::PerPixel && stats.fragmentOverflow)
-        ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.3f, 1.0f), "per-pixel: %llu fragments over budget",
-                           static_cast<unsigned long long>(stats.fragmentOverflow));
+    if (std::string report = fragmentListReport(stats); !report.empty())
+        ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.3f, 1.0f), "%s", report.c_str());
     changed |= ImGui::Checkbox("slab attenuation correction", &scene.render.attenuationCorrection);
     if (!scene.meshes.empty()) {
         ImGui::Separator();

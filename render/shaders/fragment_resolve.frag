@@ -1,12 +1,12 @@
 #version 450 core
 // Sorts one slab's fragments of this pixel by depth and composites them, far
 // to near; the result is blended over the frame, and the list is emptied.
-// A pixel with more than MAX_LAYERS fragments in one slab keeps the first
-// MAX_LAYERS of its list (the last drawn) and counts itself in `overflow`
-// (reported with the frame's statistics).
+// MAX_LAYERS comes from slab_renderer.cpp: 32, more after a frame overflowed
+// it. A pixel with more fragments in one slab composites the first MAX_LAYERS
+// of its list and counts itself (overflowedPixels): the renderer then doubles
+// MAX_LAYERS and draws the frame again.
 // At equal depth the later drawn (the later mesh in scene order, then the
 // later triangle) is in front, as storage order paints them.
-#define MAX_LAYERS 32
 struct ListNode {
     vec4 color;
     float depth;
@@ -16,9 +16,10 @@ struct ListNode {
 };
 layout(std430, binding = 3) buffer FragmentNodes {
     uint nodeCount;
-    uint overflow;
+    uint droppedNodes;
     uint capacity;
-    uint unused;
+    uint overflowedPixels;
+    uint unused0, unused1, unused2, unused3;
     ListNode nodes[];
 };
 layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
@@ -43,7 +44,10 @@ void main() {
         index = nodes[index].next;
         ++n;
     }
-    if (index != 0xFFFFFFFFu) atomicAdd(overflow, 1u);
+    // More in the list: counted, and the renderer grows MAX_LAYERS. (Walking
+    // on to count them made llvmpipe lose a layer of other pixels in the
+    // same 4x4 block, measured: tests/render/per_pixel_test.cpp.)
+    if (index != 0xFFFFFFFFu) atomicAdd(overflowedPixels, 1u);
     // Insertion sort, farthest first.
     for (int i = 1; i < n; ++i) {
         vec4 c = colors[i];

@@ -40,11 +40,13 @@ struct ListNode {
     uint drawIndex;  // ties of depth: the later drawn in front
     uint unused;
 };
+// As in fragment_resolve.frag.
 layout(std430, binding = 3) buffer FragmentNodes {
-    uint nodeCount;
-    uint overflow;
+    uint nodeCount;      // this slab's fragments so far, also those beyond the capacity
+    uint droppedNodes;   // fragments beyond the capacity, over the frame
     uint capacity;
-    uint unused;
+    uint overflowedPixels;  // pixels of a slab with more fragments than the resolve's layers
+    uint unused0, unused1, unused2, unused3;
     ListNode nodes[];
 };
 layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
@@ -145,7 +147,7 @@ void main() {
     if (!opaquePass) {
         uint index = atomicAdd(nodeCount, 1u);
         if (index >= capacity) {
-            atomicAdd(overflow, 1u);  // beyond the budget: dropped and counted
+            atomicAdd(droppedNodes, 1u);  // beyond the budget: counted, and the frame drawn again
             return;
         }
         nodes[index].color = fragmentColor;
