@@ -10,6 +10,7 @@ flat in vec2 triangleDepthRange;
 in vec3 eyeNormal;
 flat in vec4 meshColor;
 flat in float lit;
+flat in uint drawIndex;
 
 uniform bool clipToSlab;
 uniform bool piecesClippedOnCpu;  // the cpu-clip slab assignment
@@ -21,7 +22,7 @@ uniform vec2 viewportSize;
 // mediumAt() come from slice_shader.cpp.
 uniform bool correctAttenuation;
 uniform float sliceSpacing;
-uniform bool orthographic;
+uniform bool orthographic;  // also for the headlight's direction
 uniform vec2 sliceExtent;  // depths of the first (farthest) and the last slice
 
 out vec4 fragmentColor;
@@ -36,13 +37,16 @@ struct ListNode {
     vec4 color;
     float depth;
     uint next;
-    uint unused0, unused1;
-};
-layout(std430, binding = 3) buffer FragmentNodes {
-    uint nodeCount;
-    uint overflow;
-    uint capacity;
+    uint drawIndex;  // ties of depth: the later drawn in front
     uint unused;
+};
+// As in fragment_resolve.frag.
+layout(std430, binding = 3) buffer FragmentNodes {
+    uint nodeCount;      // this slab's fragments so far, also those beyond the capacity
+    uint droppedNodes;   // fragments beyond the capacity, over the frame
+    uint capacity;
+    uint overflowedPixels;  // pixels of a slab with more fragments than the resolve's layers
+    uint unused0, unused1, unused2, unused3;
     ListNode nodes[];
 };
 layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
@@ -55,8 +59,9 @@ layout(r32ui, binding = 0) uniform coherent uimage2D listHeads;
 // unclipped triangle, so each sample lands in exactly one slab.
 float sampleDepth() {
     vec2 ndc = 2.0 * gl_FragCoord.xy / viewportSize - 1.0;
-    vec4 nearPoint = inverseProjection * vec4(ndc, -1.0, 1.0);
-    vec4 farPoint = inverseProjection * vec4(ndc, 1.0, 1.0);
+    // Reversed depth: the near plane at 1, the far one at 0.
+    vec4 nearPoint = inverseProjection * vec4(ndc, 1.0, 1.0);
+    vec4 farPoint = inverseProjection * vec4(ndc, 0.0, 1.0);
     vec3 a = nearPoint.xyz / nearPoint.w, b = farPoint.xyz / farPoint.w;
     float along = dot(trianglePlane.xyz, b - a);
     if (abs(along) < 1e-20) return eyeDepth;  // the ray lies in the plane
@@ -118,9 +123,11 @@ void main() {
     }
     vec3 color = meshColor.rgb;
     if (lit > 0.5) {
-        // A headlight: two-sided diffuse plus ambient.
+        // A headlight: two-sided diffuse plus ambient, along the ray (from the
+        // eye point in perspective, the view axis in orthographic views).
         vec3 n = normalize(eyeNormal);
-        float diffuse = abs(dot(n, normalize(-eyePosition)));
+        vec3 towardEye = orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-eyePosition);
+        float diffuse = abs(dot(n, towardEye));
         color *= 0.3 + 0.7 * diffuse;
     }
     float alpha = opaquePass ? 1.0 : meshColor.a;
@@ -140,11 +147,12 @@ void main() {
     if (!opaquePass) {
         uint index = atomicAdd(nodeCount, 1u);
         if (index >= capacity) {
-            atomicAdd(overflow, 1u);  // beyond the budget: dropped and counted
+            atomicAdd(droppedNodes, 1u);  // beyond the budget: counted, and the frame drawn again
             return;
         }
         nodes[index].color = fragmentColor;
         nodes[index].depth = listDepth;
+        nodes[index].drawIndex = drawIndex;
         nodes[index].next = imageAtomicExchange(listHeads, ivec2(gl_FragCoord.xy), index);
     }
 #endif

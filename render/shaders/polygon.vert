@@ -33,6 +33,9 @@ flat out vec2 triangleDepthRange;
 out vec3 eyeNormal;
 flat out vec4 meshColor;
 flat out float lit;
+// The triangle's place in the vertex buffer: meshes in scene order, each
+// mesh's triangles in order. The per-pixel order breaks ties of depth by it.
+flat out uint drawIndex;
 out float gl_ClipDistance[2];
 
 // How far in depth the triangle's surface moves across one and a half pixels.
@@ -72,7 +75,16 @@ void main() {
     float span = max(max(-corners[0].z, -corners[1].z), -corners[2].z) -
                  min(min(-corners[0].z, -corners[1].z), -corners[2].z);
     bool clip = clipToSlab && span > unclippedSlabs * (slabRange.y - slabRange.x);
-    if (clip) margin = max(margin, pixelDepthMargin(corners));
+    if (clip) {
+        // A triangle crossing the eye plane (or seen edge-on) has no pixel
+        // margin: it is drawn whole, the per-sample test alone keeping each
+        // sample in one slab. (Clipped with an infinite margin, its clip
+        // distances overflowed in the outer slabs and the near-plane cut
+        // made them NaN: the triangle vanished.)
+        float pixelMargin = pixelDepthMargin(corners);
+        clip = pixelMargin < 1.0e30;
+        margin = max(margin, pixelMargin);
+    }
     vec3 normal = cross(corners[1].xyz - corners[0].xyz, corners[2].xyz - corners[0].xyz);
     trianglePlane = vec4(normal, dot(normal, corners[0].xyz));
     triangleDepthRange = vec2(-max(max(corners[0].z, corners[1].z), corners[2].z),
@@ -82,6 +94,7 @@ void main() {
     eyeNormal = mat3(mesh.normalFromMesh) * v.normal.xyz;
     meshColor = mesh.color;
     lit = mesh.options.x;
+    drawIndex = triangle;
     gl_ClipDistance[0] = clip ? eyeDepth - (slabRange.x - margin) : 1.0;
     gl_ClipDistance[1] = clip ? (slabRange.y + margin) - eyeDepth : 1.0;
     gl_Position = projection * eye;
