@@ -15,6 +15,7 @@
 #include "render/error_metrics.h"
 #include "render/gl_context.h"
 #include "render/reference/reference_renderer.h"
+#include "render/sample_positions.h"
 #include "render/slab_renderer.h"
 
 namespace dovetail {
@@ -31,7 +32,8 @@ const char* const kRenderUsage =
     "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"
     "  --backend NAME         auto, osmesa, egl or glfw (default auto: osmesa, then egl)\n"
     "  --verbose              print the GL renderer\n"
-    "  --reference exact|slab render with the CPU reference instead of OpenGL\n"
+    "  --reference exact|slab render with the CPU reference instead of OpenGL (with MSAA at the\n"
+    "                         sample positions of the GL context --backend gives)\n"
     "  --error-vs exact|slab  render with OpenGL and the reference; print both times and the error\n"
     "  --step-fraction F      exact reference step as a fraction of the slice spacing (default 0.125)\n"
     "  --threads N            reference threads (default: one per core)\n"
@@ -180,15 +182,20 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         return 2;
     }
 
-    if (line.value("--reference")) return renderWithReference(scene, reference, output);
+    // Without MSAA the reference needs no context; with it, the context's sample positions.
+    bool referenceOnly = line.value("--reference").has_value();
+    if (referenceOnly && scene.render.msaa <= 1) return renderWithReference(scene, reference, output);
 
     std::unique_ptr<GLContext> context;
     try {
         context = createContext(line.value("--backend").value_or("auto"));
-    } catch (const BackendError& error) {
+        if (referenceOnly || line.value("--error-vs"))
+            reference.samplePositions = querySamplePattern(scene.render.msaa).positions;
+    } catch (const std::runtime_error& error) {  // no backend, or not that many samples
         std::cerr << "dovetail render: " << error.what() << "\n";
         return 2;
     }
+    if (referenceOnly) return renderWithReference(scene, reference, output);
     if (line.has("--verbose"))
         std::cerr << "backend " << context->backendName() << ", GL_RENDERER " << context->rendererName() << "\n";
 

@@ -27,6 +27,7 @@ add_library(dovetail_render
   slice_shader.cpp
   shader_program.cpp
   render_target.cpp
+  sample_positions.cpp
   volume_textures.cpp
   mesh_buffers.cpp
   slab_renderer.cpp

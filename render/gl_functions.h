@@ -73,6 +73,7 @@
     X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                    \
     X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                          \
     X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
+    X(PFNGLGETMULTISAMPLEFVPROC, GetMultisamplefv)                          \
     X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture)                          \
     X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                                \
     X(PFNGLCLEARTEXIMAGEPROC, ClearTexImage)                                \

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -17,17 +19,6 @@ bool parseReferenceMode(const std::string& name, ReferenceMode& mode) {
     else if (name == "slab") mode = ReferenceMode::Slab;
     else return false;
     return true;
-}
-
-std::vector<glm::dvec2> samplePositions(int samples) {
-    if (samples <= 1) return {{0.5, 0.5}};
-    if (samples == 4)  // the standard 4x pattern (Direct3D, used by Mesa)
-        return {{0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}};
-    int side = static_cast<int>(std::ceil(std::sqrt(double(samples))));
-    std::vector<glm::dvec2> positions;
-    for (int y = 0; y < side; ++y)
-        for (int x = 0; x < side; ++x) positions.push_back({(x + 0.5) / side, (y + 0.5) / side});
-    return positions;
 }
 
 namespace {
@@ -46,6 +37,13 @@ struct VolumeOnRay {
 class Tracer {
 public:
     Tracer(const Scene& scene, const ReferenceOptions& options) : scene_(scene), options_(options) {
+        // Contexts place (and count) samples their own way: no pattern is assumed.
+        if (options_.samplePositions.empty()) {
+            if (scene.render.msaa > 1)
+                throw std::invalid_argument("the reference needs the GL context's sample positions for MSAA " +
+                                            std::to_string(scene.render.msaa) + " (render/sample_positions.h)");
+            options_.samplePositions = {{0.5, 0.5}};
+        }
         view_ = makeFrameView(scene, scene.render.width, scene.render.height);
         frame_ = eyeFrame(scene.camera);
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -66,11 +64,10 @@ public:
     }
 
     glm::dvec3 tracePixel(int x, int y, std::vector<RayHit>& hits) const {
-        std::vector<glm::dvec2> positions = samplePositions(scene_.render.msaa);
         glm::dvec3 sum(0.0);
-        for (const glm::dvec2& p : positions)
+        for (const glm::dvec2& p : options_.samplePositions)
             sum += traceSample(x + p.x + options_.sampleOffset.x, y + p.y + options_.sampleOffset.y, hits);
-        return sum / double(positions.size());
+        return sum / double(options_.samplePositions.size());
     }
 
 private:

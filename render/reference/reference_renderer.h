@@ -11,6 +11,7 @@
 //          correction, polygons at their true depth: isolates the error of
 //          the intra-slab order from the error of slicing.
 #include <string>
+#include <vector>
 
 #include "scene/image.h"
 #include "scene/scene.h"
@@ -29,12 +30,13 @@ struct ReferenceOptions {
     // Moves every sample by this many pixels (tests use it to find the pixels
     // whose coverage depends on rasterisation precision).
     glm::dvec2 sampleOffset{0.0};
+    // The samples of a pixel, from its top-left corner (render/sample_positions.h:
+    // the GL context's own, to compare with its image). Empty: one sample at
+    // the pixel centre, which only a scene without MSAA may ask for.
+    std::vector<glm::dvec2> samplePositions;
 };
 
-// Sample positions inside a pixel, in [0, 1)^2 from its top-left corner, for
-// an MSAA sample count: the centre for 1, the standard pattern for 4, a
-// regular grid otherwise.
-std::vector<glm::dvec2> samplePositions(int samples);
+// Throws std::invalid_argument for a scene with MSAA and no sample positions.
 
 Image renderReference(const Scene& scene, const ReferenceOptions& options);
 

@@ -122,9 +122,3 @@ TEST(Reference, CorrectedAttenuationRemovesTheSlabStep) {
     // The step the correction removes is there without it (the paper's Fig. 13).
     EXPECT_GT(worstUncorrected, 1e-3);
 }
-
-TEST(Reference, SampleCountFollowsMsaa) {
-    EXPECT_EQ(samplePositions(1).size(), 1u);
-    EXPECT_EQ(samplePositions(4).size(), 4u);
-    EXPECT_GE(samplePositions(8).size(), 8u);
-}
