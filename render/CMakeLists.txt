@@ -32,6 +32,7 @@ add_library(dovetail_render
   mesh_buffers.cpp
   slab_renderer.cpp
   error_metrics.cpp
+  reference/watertight_ray.cpp
   reference/triangle_bvh.cpp
   reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

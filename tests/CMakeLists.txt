@@ -15,7 +15,8 @@ dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
-dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp)
+dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
+  render/triangle_bvh_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 # Image tests: rendered through OSMesa (no display, no GPU).

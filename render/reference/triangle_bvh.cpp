@@ -1,5 +1,7 @@
 #include "render/reference/triangle_bvh.h"
 
+#include "render/reference/watertight_ray.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,6 +58,7 @@ uint32_t TriangleBvh::buildNode(uint32_t first, uint32_t count) {
 void TriangleBvh::intersectAll(const glm::dvec3& origin, const glm::dvec3& direction, double tMin, double tMax,
                                std::vector<RayHit>& hits) const {
     if (nodes_.empty()) return;
+    const WatertightRay ray(origin, direction);
     glm::dvec3 inverse = 1.0 / direction;  // infinities for axis-parallel rays are fine here
     uint32_t stack[128];
     int top = 0;
@@ -85,22 +88,12 @@ void TriangleBvh::intersectAll(const glm::dvec3& origin, const glm::dvec3& direc
         }
         for (uint32_t i = node.first; i < node.first + node.count; ++i) {
             uint32_t t = order_[i];
-            // Moller-Trumbore in double.
-            const glm::dvec3& p0 = vertices_[3 * t];
-            glm::dvec3 e1 = vertices_[3 * t + 1] - p0, e2 = vertices_[3 * t + 2] - p0;
-            glm::dvec3 p = glm::cross(direction, e2);
-            double determinant = glm::dot(e1, p);
-            double scale = glm::length(e1) * glm::length(e2);
-            if (!(std::abs(determinant) > 1e-14 * scale)) continue;
-            double inverseDeterminant = 1.0 / determinant;
-            glm::dvec3 s = origin - p0;
-            double u = glm::dot(s, p) * inverseDeterminant;
-            if (u < 0.0 || u > 1.0) continue;
-            glm::dvec3 q = glm::cross(s, e1);
-            double v = glm::dot(direction, q) * inverseDeterminant;
-            if (v < 0.0 || u + v > 1.0) continue;
-            double distance = glm::dot(e2, q) * inverseDeterminant;
-            if (distance > tMin && distance < tMax) hits.push_back({distance, t, u, v});
+            RayHit hit;
+            if (ray.intersect(vertices_[3 * t], vertices_[3 * t + 1], vertices_[3 * t + 2], tMin, tMax, hit.t, hit.u,
+                              hit.v)) {
+                hit.triangle = t;
+                hits.push_back(hit);
+            }
         }
     }
 }

@@ -19,8 +19,10 @@ class TriangleBvh {
 public:
     // Three vertices per triangle.
     void build(const std::vector<glm::dvec3>& vertices);
-    // Appends every hit with t in (tMin, tMax), unordered. Zero-area triangles
-    // and rays in a triangle's plane hit nothing.
+    // Appends every hit with t in (tMin, tMax), unordered, by the watertight
+    // test (watertight_ray.h): a ray through an edge or a vertex shared by
+    // neighbours hits one of them. Zero-area triangles and rays in a
+    // triangle's plane hit nothing.
     void intersectAll(const glm::dvec3& origin, const glm::dvec3& direction, double tMin, double tMax,
                       std::vector<RayHit>& hits) const;
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/reference/reference_renderer.h"
+#include "scene/procedural.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -121,4 +122,57 @@ TEST(Reference, CorrectedAttenuationRemovesTheSlabStep) {
     }
     // The step the correction removes is there without it (the paper's Fig. 13).
     EXPECT_GT(worstUncorrected, 1e-3);
+}
+
+// A translucent sphere centred on the view axis: every ray well inside its
+// outline crosses the front and the back surface once each, also the rays
+// through the diagonal pixels, which pass within rounding of the meridian
+// edges at 45 degrees, and the centre pixel's of an odd size, exactly through
+// both poles (a vertex shared by a fan). Measured before the watertight test:
+// one or two pixels of the odd-sized perspective views showed one surface only.
+TEST(Reference, SphereOnTheViewAxisShowsBothSurfacesOnEveryPixel) {
+    for (int size : {33, 64, 65})
+        for (bool orthographic : {true, false}) {
+            Scene scene = headOnScene(size, 16, orthographic);
+            scene.background = kBackground;
+            Mesh sphere;
+            ProceduralMesh description;
+            description.shape = MeshShape::Sphere;
+            description.radius = 20.0;
+            description.segments = 32;
+            description.rings = 16;
+            generateMesh(description, sphere);
+            const glm::dvec3 centre(kBoxSize / 2, kBoxSize / 2, 32.0);
+            sphere.transform[3] = glm::dvec4(centre, 1.0);
+            sphere.color = kQuad;
+            sphere.lit = false;
+            scene.meshes.push_back(sphere);
+            Image image = renderReference(scene, ReferenceOptions{});
+            const double a = kQuad.a;
+            size_t checked = 0, wrong = 0;
+            for (int y = 0; y < size; ++y)
+                for (int x = 0; x < size; ++x) {
+                    // Where the pixel centre's ray passes the sphere's centre (the camera of headOnScene).
+                    double nx = 2.0 * (x + 0.5) / size - 1.0, ny = 1.0 - 2.0 * (y + 0.5) / size;
+                    glm::dvec3 eye = scene.camera.eye, direction(0.0, 0.0, -1.0);
+                    if (orthographic) {
+                        eye += glm::dvec3(nx, ny, 0.0) * (0.5 * scene.camera.orthoHeight);
+                    } else {
+                        double tanHalf = std::tan(glm::radians(scene.camera.fovDegrees) / 2);
+                        direction = glm::normalize(glm::dvec3(nx * tanHalf, ny * tanHalf, -1.0));
+                    }
+                    // Inside the polygon that is the mesh's outline: its vertices lie on the sphere.
+                    if (glm::length(glm::cross(centre - eye, direction)) > 0.9 * description.radius) continue;
+                    ++checked;
+                    bool right = true;
+                    for (int c = 0; c < 3; ++c) {
+                        double once = a * kQuad[c] + (1 - a) * kBackground[c];
+                        double twice = a * kQuad[c] + (1 - a) * once;
+                        right = right && std::abs(image.at(x, y)[c] - twice) <= 1e-6;  // float output
+                    }
+                    if (!right) ++wrong;
+                }
+            EXPECT_EQ(wrong, 0u) << size << " pixels, " << (orthographic ? "orthographic" : "perspective");
+            EXPECT_GT(checked, size_t(size * size / 8)) << size;
+        }
 }
