@@ -119,14 +119,8 @@ private:
             const SceneTriangle &ta = triangles_[a.triangle], &tb = triangles_[b.triangle];
             return ta.mesh != tb.mesh ? ta.mesh < tb.mesh : ta.triangle < tb.triangle;
         });
-        // Two triangles of one mesh hit at one distance meet at an edge the ray
-        // passes through: that is one surface point, composited once.
-        hits.erase(std::unique(hits.begin(), hits.end(),
-                               [&](const RayHit& a, const RayHit& b) {
-                                   return triangles_[a.triangle].mesh == triangles_[b.triangle].mesh &&
-                                          std::abs(a.t - b.t) <= 1e-9 * std::max(1.0, std::abs(a.t));
-                               }),
-                   hits.end());
+        // Every hit counts, coincident triangles too, as GL draws them: a ray
+        // through an edge two neighbours share hits one of them (watertight_ray.h).
 
         VolumeOnRay volumes[16];
         size_t volumeCount = std::min<size_t>(scene_.volumes.size(), 16);

@@ -1,7 +1,8 @@
 #pragma once
 // An independent CPU reference (it shares the scene model, the camera model
 // and the transfer functions, none of the GL path's slab code). Per sample ray
-// it finds every triangle hit through a BVH, orders the hits by exact distance
+// it finds every triangle hit through a BVH (watertight, coincident triangles
+// each counted, as GL draws them), orders the hits by exact distance
 // (ties by mesh, then triangle), integrates the volumes and composites exactly,
 // front to back, in double precision. Multi-threaded over rows.
 //

@@ -176,3 +176,27 @@ TEST(Reference, SphereOnTheViewAxisShowsBothSurfacesOnEveryPixel) {
             EXPECT_GT(checked, size_t(size * size / 8)) << size;
         }
 }
+
+// A mesh that holds the same quad twice (a doubled wall in an exported
+// model): the GL path draws both copies, so the reference composites both,
+// layer over layer; and a ray through the quad's diagonal, which the two
+// triangles of each copy share, still meets each copy once.
+TEST(Reference, CoincidentTrianglesOfOneMeshAreCompositedEachTime) {
+    Scene scene = headOnScene(16, 16, true);
+    scene.background = kBackground;
+    Mesh doubled = flatSquare(32.0, 40.0, kQuad);
+    doubled.positions.insert(doubled.positions.end(), doubled.positions.begin(), doubled.positions.end());
+    scene.meshes.push_back(doubled);
+    Image reference = renderReference(scene, ReferenceOptions{});
+    Image gl = render(scene);
+    const double a = kQuad.a;
+    for (int c = 0; c < 3; ++c) {
+        double once = a * kQuad[c] + (1 - a) * kBackground[c];
+        double twice = a * kQuad[c] + (1 - a) * once;
+        for (int i = 4; i < 12; ++i) {  // along the diagonal, inside the quad (+-20 mm of the 80 mm view)
+            EXPECT_NEAR(reference.at(i, i)[c], twice, 1e-6) << "pixel " << i;  // float output
+            EXPECT_NEAR(reference.at(i, 15 - i)[c], twice, 1e-6) << "pixel " << i;
+            EXPECT_NEAR(gl.at(i, i)[c], twice, 2e-4) << "GL, pixel " << i;  // float32 blending
+        }
+    }
+}
