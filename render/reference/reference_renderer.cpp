@@ -114,11 +114,7 @@ private:
 
         hits.clear();
         bvh_.intersectAll(origin, direction, tNear, tFar, hits);
-        std::sort(hits.begin(), hits.end(), [&](const RayHit& a, const RayHit& b) {
-            if (a.t != b.t) return a.t < b.t;
-            const SceneTriangle &ta = triangles_[a.triangle], &tb = triangles_[b.triangle];
-            return ta.mesh != tb.mesh ? ta.mesh < tb.mesh : ta.triangle < tb.triangle;
-        });
+        orderFrontToBack(hits);
         // Every hit counts, coincident triangles too, as GL draws them: a ray
         // through an edge two neighbours share hits one of them (watertight_ray.h).
 
@@ -142,6 +138,29 @@ private:
         }
         integrate(volumes, volumeCount, origin, direction, depthPerT, t, tFar, nextSlice, color, transmittance, true);
         return color + transmittance * scene_.background;
+    }
+
+    // Front to back. Layers at one depth have the scene's order (docs/scene-format.md):
+    // the later mesh in front, and within a mesh the later triangle, as GL's
+    // storage order paints them. One depth: within a billionth of the distance,
+    // far above the rounding of a hit's distance in double (a few 1e-16 times
+    // the ratio of the distance to the triangle's size) and far below what a
+    // float depth tells apart (1e-7); the layers then share the nearest one's
+    // distance.
+    static void orderFrontToBack(std::vector<RayHit>& hits) {
+        std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) { return a.t < b.t; });
+        for (size_t first = 0; first < hits.size();) {
+            const double depth = hits[first].t, limit = depth + 1e-9 * std::abs(depth);
+            size_t end = first + 1;
+            while (end < hits.size() && hits[end].t <= limit) ++end;
+            if (end - first > 1) {
+                // Triangles are numbered mesh by mesh in scene order: later is larger.
+                std::sort(hits.begin() + first, hits.begin() + end,
+                          [](const RayHit& a, const RayHit& b) { return a.triangle > b.triangle; });
+                for (size_t i = first; i < end; ++i) hits[i].t = depth;
+            }
+            first = end;
+        }
     }
 
     double volumeStartT(double tNear, double depthPerT, const glm::dvec3& origin) const {

@@ -3,8 +3,9 @@
 // and the transfer functions, none of the GL path's slab code). Per sample ray
 // it finds every triangle hit through a BVH (watertight, coincident triangles
 // each counted, as GL draws them), orders the hits by exact distance
-// (ties by mesh, then triangle), integrates the volumes and composites exactly,
-// front to back, in double precision. Multi-threaded over rows.
+// (at one depth the later mesh, then the later triangle, in front), integrates
+// the volumes and composites exactly, front to back, in double precision.
+// Multi-threaded over rows.
 //
 //   exact: volumes integrated with a fine step (stepFraction of the GL slice
 //          spacing), polygons at their true depth: the converged image.

@@ -3,6 +3,7 @@
 // in front of and behind it), and two quads sharing a slab.
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "render/reference/reference_renderer.h"
@@ -197,6 +198,71 @@ TEST(Reference, CoincidentTrianglesOfOneMeshAreCompositedEachTime) {
             EXPECT_NEAR(reference.at(i, i)[c], twice, 1e-6) << "pixel " << i;  // float output
             EXPECT_NEAR(reference.at(i, 15 - i)[c], twice, 1e-6) << "pixel " << i;
             EXPECT_NEAR(gl.at(i, i)[c], twice, 2e-4) << "GL, pixel " << i;  // float32 blending
+        }
+    }
+}
+
+// Layers at exactly equal depth have one order in every renderer: the later
+// mesh in scene order in front (as GL's storage order paints it), and within
+// one mesh the later triangle. Two coplanar quads of different colours and
+// sizes, in a plane tilted to the view (so their hit distances come from
+// different vertices), in both scene orders: the later one's colour lies on
+// top, over the earlier one's, over the background.
+TEST(Reference, CoplanarLayersPutTheLaterMeshInFront) {
+    const glm::vec4 red(0.9f, 0.1f, 0.1f, 0.6f), green(0.1f, 0.8f, 0.2f, 0.5f);
+    glm::dmat4 tilt = glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(kBoxSize / 2, kBoxSize / 2, 30.0)),
+                                  0.5, glm::normalize(glm::dvec3(1.0, 0.3, 0.0)));
+    Mesh large = flatSquare(0.0, 40.0, red), small = flatSquare(0.0, 24.0, green);
+    large.transform = tilt;
+    small.transform = glm::translate(tilt, glm::dvec3(1.7, -2.3, 0.0));  // moved within the plane
+    for (bool largeFirst : {true, false}) {
+        for (bool orthographic : {true, false}) {
+            Scene scene = headOnScene(32, 16, orthographic);
+            scene.background = kBackground;
+            scene.meshes = largeFirst ? std::vector<Mesh>{large, small} : std::vector<Mesh>{small, large};
+            const glm::dvec4 back(scene.meshes[0].color), front(scene.meshes[1].color);
+            Image reference = renderReference(scene, ReferenceOptions{});
+            Image gl = render(scene);  // storage order
+            size_t checked = 0;
+            for (int y = 13; y < 19; ++y)
+                for (int x = 13; x < 19; ++x) {  // inside both quads (within 7.5 mm of the view axis)
+                    ++checked;
+                    for (int c = 0; c < 3; ++c) {
+                        double under = back.a * back[c] + (1 - back.a) * kBackground[c];
+                        double expected = front.a * front[c] + (1 - front.a) * under;
+                        EXPECT_NEAR(reference.at(x, y)[c], expected, 1e-6)
+                            << (largeFirst ? "large first" : "small first") << ", pixel " << x << ", " << y;
+                        EXPECT_NEAR(gl.at(x, y)[c], expected, 2e-4) << "GL, pixel " << x << ", " << y;
+                    }
+                }
+            EXPECT_EQ(checked, 36u);
+        }
+    }
+}
+
+// Within one mesh: two coincident quads, lit, with normals that shade them
+// differently (one faces the eye, the other turned 60 degrees away): the later
+// triangles' shade lies on top.
+TEST(Reference, CoincidentLayersOfOneMeshPutTheLaterTriangleInFront) {
+    Scene scene = headOnScene(16, 16, true);
+    scene.background = kBackground;
+    Mesh mesh = flatSquare(32.0, 40.0, kQuad);
+    mesh.lit = true;
+    size_t corners = mesh.positions.size();
+    mesh.positions.insert(mesh.positions.end(), mesh.positions.begin(), mesh.positions.end());
+    const glm::vec3 facing(0.0f, 0.0f, 1.0f), turned(0.0f, std::sqrt(0.75f), 0.5f);
+    for (bool facingFirst : {true, false}) {
+        mesh.normals.assign(2 * corners, facingFirst ? turned : facing);
+        std::fill(mesh.normals.begin(), mesh.normals.begin() + corners, facingFirst ? facing : turned);
+        scene.meshes = {mesh};
+        Image reference = renderReference(scene, ReferenceOptions{});
+        // The GL shader's headlight: 0.3 + 0.7 |n . view|.
+        double firstShade = 0.3 + 0.7 * (facingFirst ? 1.0 : 0.5), laterShade = 0.3 + 0.7 * (facingFirst ? 0.5 : 1.0);
+        const double a = kQuad.a;
+        for (int c = 0; c < 3; ++c) {
+            double under = a * kQuad[c] * firstShade + (1 - a) * kBackground[c];
+            double expected = a * kQuad[c] * laterShade + (1 - a) * under;
+            EXPECT_NEAR(reference.at(5, 6)[c], expected, 1e-6) << (facingFirst ? "facing first" : "turned first");
         }
     }
 }
