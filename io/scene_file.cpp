@@ -285,6 +285,9 @@ struct SceneReader {
         Scene scene;
         if (root.has("volumes")) {
             JsonFields list = root.child("volumes");
+            if (list.arraySize() > kMaxVolumes)
+                list.fail("expected at most " + std::to_string(kMaxVolumes) + " volumes (every renderer's limit), got " +
+                          std::to_string(list.arraySize()));
             for (size_t i = 0; i < list.arraySize(); ++i) scene.volumes.push_back(volume(list.element(i), i));
         }
         if (root.has("meshes")) {

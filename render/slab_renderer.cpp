@@ -65,11 +65,13 @@ SlabRenderer::~SlabRenderer() {
 }
 
 void SlabRenderer::setScene(const Scene& scene) {
-    GLint units = 0;
+    if (scene.volumes.size() > kMaxVolumes)
+        throw std::invalid_argument("a scene holds at most " + std::to_string(kMaxVolumes) + " volumes, this one " +
+                                    std::to_string(scene.volumes.size()));
+    GLint units = 0;  // one sampler per volume; OpenGL 4.5 guarantees kMaxVolumes
     gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    if (2 * static_cast<GLint>(scene.volumes.size()) > units)
-        throw std::runtime_error("this GL renderer can sample at most " + std::to_string(units / 2) +
-                                 " volumes at once");
+    if (static_cast<GLint>(scene.volumes.size()) > units)
+        throw std::runtime_error("this GL context can sample at most " + std::to_string(units) + " volumes at once");
     volumes_.upload(scene.volumes);
     meshes_.upload(scene.meshes);
     bsp_.clear();

@@ -11,6 +11,18 @@
 
 namespace dovetail {
 
+// The most volumes a scene may hold, in every renderer (scene files refuse
+// more, and both renderers throw if handed more). Each volume is one sampler
+// in the GL fragment shaders, and OpenGL 4.5 guarantees 16 texture units per
+// stage (GL_MAX_TEXTURE_IMAGE_UNITS; llvmpipe has 32). Its other per-volume
+// costs fit what 4.5 guarantees too at 16: the slice vertex shader's outputs
+// (3 floats per volume and 3 more, 51 of 64 components) and its matrices (256
+// of 1024 uniform components). The transfer functions' uniforms grow with
+// volumes times points and may not fit a small fragment uniform budget: that
+// limit is the context's (GL_MAX_FRAGMENT_UNIFORM_COMPONENTS), checked by the
+// shader linker.
+constexpr size_t kMaxVolumes = 16;
+
 struct Scene {
     std::vector<Volume> volumes;
     std::vector<Mesh> meshes;

@@ -44,6 +44,9 @@ public:
                                             std::to_string(scene.render.msaa) + " (render/sample_positions.h)");
             options_.samplePositions = {{0.5, 0.5}};
         }
+        if (scene.volumes.size() > kMaxVolumes)
+            throw std::invalid_argument("a scene holds at most " + std::to_string(kMaxVolumes) + " volumes, this one " +
+                                        std::to_string(scene.volumes.size()));
         view_ = makeFrameView(scene, scene.render.width, scene.render.height);
         frame_ = eyeFrame(scene.camera);
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -117,9 +120,8 @@ private:
         orderFrontToBack(hits);
         // Every hit counts, coincident triangles too, as GL draws them: a ray
         // through an edge two neighbours share hits one of them (watertight_ray.h).
-
-        VolumeOnRay volumes[16];
-        size_t volumeCount = std::min<size_t>(scene_.volumes.size(), 16);
+        VolumeOnRay volumes[kMaxVolumes];
+        size_t volumeCount = scene_.volumes.size();
         for (size_t i = 0; i < volumeCount; ++i) volumes[i] = volumeOnRay(i, origin, direction, tNear, tFar);
 
         glm::dvec3 color(0.0);
