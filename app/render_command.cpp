@@ -35,7 +35,8 @@ const char* const kRenderUsage =
     "  --reference exact|slab render with the CPU reference instead of OpenGL (with MSAA at the\n"
     "                         sample positions of the GL context --backend gives)\n"
     "  --error-vs exact|slab  render with OpenGL and the reference; print both times and the error\n"
-    "  --step-fraction F      exact reference step as a fraction of the slice spacing (default 0.125)\n"
+    "  --step-fraction F      exact reference: samples this fraction of the smallest voxel apart, closer\n"
+    "                         where the transfer function is steep (default 0.125; not the slices)\n"
     "  --threads N            reference threads (default: one per core)\n"
     "  --json                 with --error-vs: print the result as JSON too\n";
 

@@ -22,7 +22,8 @@ target_link_libraries(slab_tests PRIVATE dovetail_render)
 # Image tests: rendered through OSMesa (no display, no GPU).
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
-  render/sample_positions_test.cpp render/volume_limit_test.cpp)
+  render/sample_positions_test.cpp render/volume_limit_test.cpp
+  render/exact_reference_test.cpp)
 add_dependencies(gl_tests dovetail)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io)
 

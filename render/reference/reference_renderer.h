@@ -7,8 +7,9 @@
 // the volumes and composites exactly, front to back, in double precision.
 // Multi-threaded over rows.
 //
-//   exact: volumes integrated with a fine step (stepFraction of the GL slice
-//          spacing), polygons at their true depth: the converged image.
+//   exact: volumes integrated with a fine step (from the voxel size and the
+//          transfer function's steepness, not the slices), polygons at their
+//          true depth: the converged image.
 //   slab:  volumes sampled at the GL renderer's slice planes with its opacity
 //          correction, polygons at their true depth: isolates the error of
 //          the intra-slab order from the error of slicing.
@@ -25,7 +26,10 @@ bool parseReferenceMode(const std::string& name, ReferenceMode& mode);
 
 struct ReferenceOptions {
     ReferenceMode mode = ReferenceMode::Exact;
-    double stepFraction = 1.0 / 8.0;  // exact: step = this * slice spacing
+    // exact: samples this fraction of the smallest voxel apart, closer where
+    // the transfer function is steep over the data (a tolerance proportional
+    // to it), independent of the slices; halving it halves every step.
+    double stepFraction = 0.125;
     int threads = 0;                  // 0: one per core
     // Rays stop once less than this much light can still arrive from behind.
     double transmittanceCutoff = 1e-7;
