@@ -11,7 +11,7 @@ namespace dovetail {
 
 struct SamplePattern {
     int count = 1;  // the samples the context actually gives
-    // In [0, 1)^2 from the pixel's top-left corner, y down (an Image's rows).
+    // In [0, 1]^2 from the pixel's top-left corner, y down (an Image's rows).
     std::vector<glm::dvec2> positions{{0.5, 0.5}};
 };
 

@@ -42,7 +42,8 @@ struct ReferenceOptions {
     std::vector<glm::dvec2> samplePositions;
 };
 
-// Throws std::invalid_argument for a scene with MSAA and no sample positions.
+// Throws std::invalid_argument for a scene with MSAA and no sample positions,
+// or with more than kMaxVolumes volumes.
 
 Image renderReference(const Scene& scene, const ReferenceOptions& options);
 
