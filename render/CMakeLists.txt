@@ -30,10 +30,12 @@ add_library(dovetail_render
   slice_shader.cpp
   shader_program.cpp
   render_target.cpp
+  sample_positions.cpp
   volume_textures.cpp
   mesh_buffers.cpp
   slab_renderer.cpp
   error_metrics.cpp
+  reference/watertight_ray.cpp
   reference/triangle_bvh.cpp
   reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -21,13 +21,15 @@ dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
-  render/order_bound_test.cpp)
+  render/order_bound_test.cpp render/triangle_bvh_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
-  io/plan_render_test.cpp)
+  io/plan_render_test.cpp render/sample_positions_test.cpp render/volume_limit_test.cpp
+  render/exact_reference_test.cpp)
+add_dependencies(gl_tests dovetail)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -18,17 +20,6 @@ bool parseReferenceMode(const std::string& name, ReferenceMode& mode) {
     else if (name == "slab") mode = ReferenceMode::Slab;
     else return false;
     return true;
-}
-
-std::vector<glm::dvec2> samplePositions(int samples) {
-    if (samples <= 1) return {{0.5, 0.5}};
-    if (samples == 4)  // the standard 4x pattern (Direct3D, used by Mesa)
-        return {{0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}};
-    int side = static_cast<int>(std::ceil(std::sqrt(double(samples))));
-    std::vector<glm::dvec2> positions;
-    for (int y = 0; y < side; ++y)
-        for (int x = 0; x < side; ++x) positions.push_back({(x + 0.5) / side, (y + 0.5) / side});
-    return positions;
 }
 
 namespace {
@@ -47,6 +38,16 @@ struct VolumeOnRay {
 class Tracer {
 public:
     Tracer(const Scene& scene, const ReferenceOptions& options) : scene_(scene), options_(options) {
+        // Contexts place (and count) samples their own way: no pattern is assumed.
+        if (options_.samplePositions.empty()) {
+            if (scene.render.msaa > 1)
+                throw std::invalid_argument("the reference needs the GL context's sample positions for MSAA " +
+                                            std::to_string(scene.render.msaa) + " (render/sample_positions.h)");
+            options_.samplePositions = {{0.5, 0.5}};
+        }
+        if (scene.volumes.size() > kMaxVolumes)
+            throw std::invalid_argument("a scene holds at most " + std::to_string(kMaxVolumes) + " volumes, this one " +
+                                        std::to_string(scene.volumes.size()));
         view_ = makeFrameView(scene, scene.render.width, scene.render.height);
         frame_ = eyeFrame(scene.camera);
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -64,14 +65,14 @@ public:
         bvh_.build(worldVertices_);
         for (const Volume& volume : scene.volumes) worldToIndex_.push_back(glm::inverse(volume.indexToWorld()));
         setUpSlices();
+        setUpExactSteps();
     }
 
     glm::dvec3 tracePixel(int x, int y, std::vector<RayHit>& hits) const {
-        std::vector<glm::dvec2> positions = samplePositions(scene_.render.msaa);
         glm::dvec3 sum(0.0);
-        for (const glm::dvec2& p : positions)
+        for (const glm::dvec2& p : options_.samplePositions)
             sum += traceSample(x + p.x + options_.sampleOffset.x, y + p.y + options_.sampleOffset.y, hits);
-        return sum / double(positions.size());
+        return sum / double(options_.samplePositions.size());
     }
 
 private:
@@ -111,22 +112,11 @@ private:
 
         hits.clear();
         bvh_.intersectAll(origin, direction, tNear, tFar, hits);
-        std::sort(hits.begin(), hits.end(), [&](const RayHit& a, const RayHit& b) {
-            if (a.t != b.t) return a.t < b.t;
-            const SceneTriangle &ta = triangles_[a.triangle], &tb = triangles_[b.triangle];
-            return ta.mesh != tb.mesh ? ta.mesh < tb.mesh : ta.triangle < tb.triangle;
-        });
-        // Two triangles of one mesh hit at one distance meet at an edge the ray
-        // passes through: that is one surface point, composited once.
-        hits.erase(std::unique(hits.begin(), hits.end(),
-                               [&](const RayHit& a, const RayHit& b) {
-                                   return triangles_[a.triangle].mesh == triangles_[b.triangle].mesh &&
-                                          std::abs(a.t - b.t) <= 1e-9 * std::max(1.0, std::abs(a.t));
-                               }),
-                   hits.end());
-
-        VolumeOnRay volumes[16];
-        size_t volumeCount = std::min<size_t>(scene_.volumes.size(), 16);
+        orderFrontToBack(hits);
+        // Every hit counts, coincident triangles too, as GL draws them: a ray
+        // through an edge two neighbours share hits one of them (watertight_ray.h).
+        VolumeOnRay volumes[kMaxVolumes];
+        size_t volumeCount = scene_.volumes.size();
         for (size_t i = 0; i < volumeCount; ++i) volumes[i] = volumeOnRay(i, origin, direction, tNear, tFar);
 
         glm::dvec3 color(0.0);
@@ -145,6 +135,29 @@ private:
         }
         integrate(volumes, volumeCount, origin, direction, depthPerT, t, tFar, nextSlice, color, transmittance, true);
         return color + transmittance * scene_.background;
+    }
+
+    // Front to back. Layers at one depth have the scene's order (docs/scene-format.md):
+    // the later mesh in front, and within a mesh the later triangle, as GL's
+    // storage order paints them. One depth: within a billionth of the distance,
+    // far above the rounding of a hit's distance in double (a few 1e-16 times
+    // the ratio of the distance to the triangle's size) and far below what a
+    // float depth tells apart (1e-7); the layers then share the nearest one's
+    // distance.
+    static void orderFrontToBack(std::vector<RayHit>& hits) {
+        std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) { return a.t < b.t; });
+        for (size_t first = 0; first < hits.size();) {
+            const double depth = hits[first].t, limit = depth + 1e-9 * std::abs(depth);
+            size_t end = first + 1;
+            while (end < hits.size() && hits[end].t <= limit) ++end;
+            if (end - first > 1) {
+                // Triangles are numbered mesh by mesh in scene order: later is larger.
+                std::sort(hits.begin() + first, hits.begin() + end,
+                          [](const RayHit& a, const RayHit& b) { return a.triangle > b.triangle; });
+                for (size_t i = first; i < end; ++i) hits[i].t = depth;
+            }
+            first = end;
+        }
     }
 
     double volumeStartT(double tNear, double depthPerT, const glm::dvec3& origin) const {
@@ -220,27 +233,116 @@ private:
             }
             return;
         }
-        // Exact: midpoint rule on equal sub-steps no longer than the step.
-        double enter = 1e300, exit = -1e300;
+        integrateExact(volumes, count, t0, t1, color, transmittance);
+    }
+
+    // The exact step, from the volumes alone (not the slices): samples a
+    // fraction of the smallest voxel apart, refined where the transfer
+    // function is steep over the data (integrateStep). Halving the fraction
+    // halves every step and tolerance (the convergence test).
+    void setUpExactSteps() {
+        double voxel = std::numeric_limits<double>::max();
+        for (const Volume& volume : scene_.volumes) {
+            glm::dmat3 axes(volume.indexToWorld());
+            for (int a = 0; a < 3; ++a) voxel = std::min(voxel, glm::length(axes[a]));
+            double narrowest = std::numeric_limits<double>::infinity();
+            const std::vector<TransferPoint>& points = volume.transfer.points;
+            for (size_t j = 1; j < points.size(); ++j)
+                if (points[j].rgba != points[j - 1].rgba)
+                    narrowest = std::min(narrowest, points[j].scalar - points[j - 1].scalar);
+            scalarStep_.push_back(options_.stepFraction * narrowest);
+        }
+        exactStep_ = 2 * options_.stepFraction * voxel;  // a step is two halves
+        opticalDepthStep_ = options_.stepFraction * kOpticalDepthPerFraction;
+    }
+
+    // The medium at t of the volumes present on the piece of ray being
+    // integrated, their positions held to their bounds (the piece's ends lie
+    // on bounds, within rounding).
+    struct MediumSample {
+        double t = 0, sigma = 0;
+        glm::dvec3 emission{0.0};
+        double scalars[kMaxVolumes];
+    };
+    MediumSample sampleAt(const VolumeOnRay* volumes, const bool* present, size_t count, double t) const {
+        MediumSample sample;
+        sample.t = t;
         for (size_t i = 0; i < count; ++i) {
-            enter = std::min(enter, volumes[i].tEnter);
-            exit = std::max(exit, volumes[i].tExit);
+            if (!present[i]) continue;
+            const Volume& volume = scene_.volumes[i];
+            glm::dvec3 index = glm::clamp(volumes[i].origin + volumes[i].direction * t, glm::dvec3(-0.5),
+                                          glm::dvec3(volume.dims) - 0.5);
+            bool inside = false;
+            sample.scalars[i] = volume.sampleIndex(index, inside);
+            glm::dvec4 rgba = volume.transfer.evaluate(sample.scalars[i]);
+            double sigma = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance);
+            sample.sigma += sigma;
+            sample.emission += sigma * glm::dvec3(rgba);
         }
-        double a = std::max(t0, enter), b = std::min(t1, exit);
-        if (!(b > a)) return;
-        double step = options_.stepFraction * sliceSpacing_ / depthPerT;
-        int steps = std::max(1, static_cast<int>(std::ceil((b - a) / step)));
-        double h = (b - a) / steps;
-        for (int i = 0; i < steps; ++i) {
-            double sigma;
-            glm::dvec3 emission;
-            medium(volumes, count, a + (i + 0.5) * h, sigma, emission);
+        return sample;
+    }
+
+    // Exact: cut at every volume's entry and exit (where the medium jumps),
+    // then equal steps no longer than exactStep_, refined where needed.
+    void integrateExact(const VolumeOnRay* volumes, size_t count, double t0, double t1, glm::dvec3& color,
+                        double& transmittance) const {
+        double cuts[2 * kMaxVolumes + 2];
+        size_t cutCount = 0;
+        cuts[cutCount++] = t0;
+        for (size_t i = 0; i < count; ++i)
+            for (double cut : {volumes[i].tEnter, volumes[i].tExit})
+                if (volumes[i].tEnter < volumes[i].tExit && cut > t0 && cut < t1) cuts[cutCount++] = cut;
+        cuts[cutCount++] = t1;
+        std::sort(cuts, cuts + cutCount);
+        bool present[kMaxVolumes];
+        for (size_t c = 0; c + 1 < cutCount; ++c) {
+            const double a = cuts[c], b = cuts[c + 1];
+            if (!(b > a)) continue;
+            bool any = false;
+            for (size_t i = 0; i < count; ++i) {
+                double middle = 0.5 * (a + b);
+                present[i] = middle >= volumes[i].tEnter && middle <= volumes[i].tExit;
+                any = any || present[i];
+            }
+            if (!any) continue;
+            const int steps = std::max(1, static_cast<int>(std::ceil((b - a) / exactStep_)));
+            MediumSample start = sampleAt(volumes, present, count, a);
+            for (int k = 0; k < steps; ++k) {
+                MediumSample end = sampleAt(volumes, present, count, k + 1 == steps ? b : a + (k + 1) * (b - a) / steps);
+                if (!integrateStep(volumes, present, count, start, end, 0, color, transmittance)) return;
+                start = end;
+            }
+        }
+    }
+
+    // One step, halved (front half first) while the trapezoid rule and the
+    // midpoint rule disagree on its optical depth by more than
+    // opticalDepthStep_ (the integrand curves or jumps inside it: where the
+    // opacity nears 1, extinction is steeper than any segment width says), or
+    // a volume's scalar changes across a half by more than its scalarStep_ (a
+    // fraction of the transfer function's narrowest segment: steep data meets
+    // every segment). A leaf is composited as two homogeneous halves with the
+    // means of their ends' extinction and emission (the trapezoid rule, second
+    // order). False once the ray is opaque.
+    bool integrateStep(const VolumeOnRay* volumes, const bool* present, size_t count, const MediumSample& start,
+                       const MediumSample& end, int depth, glm::dvec3& color, double& transmittance) const {
+        const double length = end.t - start.t;
+        const MediumSample middle = sampleAt(volumes, present, count, 0.5 * (start.t + end.t));
+        bool refine = std::abs(middle.sigma - 0.5 * (start.sigma + end.sigma)) * length > opticalDepthStep_;
+        for (size_t i = 0; i < count && !refine; ++i)
+            refine = present[i] && std::max(std::abs(middle.scalars[i] - start.scalars[i]),
+                                            std::abs(end.scalars[i] - middle.scalars[i])) > scalarStep_[i];
+        if (refine && depth < kDeepestHalving)
+            return integrateStep(volumes, present, count, start, middle, depth + 1, color, transmittance) &&
+                   integrateStep(volumes, present, count, middle, end, depth + 1, color, transmittance);
+        for (const auto& [a, b] : {std::pair{&start, &middle}, std::pair{&middle, &end}}) {
+            const double sigma = 0.5 * (a->sigma + b->sigma);
             if (sigma <= 0) continue;
-            double alpha = -std::expm1(-sigma * h);
-            color += transmittance * emission / sigma * alpha;
+            double alpha = -std::expm1(-sigma * 0.5 * length);
+            color += transmittance * 0.5 * (a->emission + b->emission) / sigma * alpha;
             transmittance *= 1.0 - alpha;
-            if (transmittance < options_.transmittanceCutoff) return;
         }
+        return transmittance >= options_.transmittanceCutoff;
     }
 
     // Colour (not premultiplied) and opacity of a surface hit, as the GL shader shades it.
@@ -267,6 +369,15 @@ private:
     TriangleBvh bvh_;
     int sliceCount_ = 0;
     double sliceBack_ = 0, sliceSpacing_ = 1, volumeFront_ = -1e300;
+    // Exact steps (setUpExactSteps): the longest, in mm along the ray (two
+    // samples apart); the most scalar change per volume across a half step,
+    // and the most disagreement of the trapezoid and midpoint optical depths
+    // of a step, before it is halved, at most kDeepestHalving times (at the
+    // default fraction, from a quarter voxel down to 1/16384 voxel).
+    static constexpr double kOpticalDepthPerFraction = 1e-3;
+    static constexpr int kDeepestHalving = 12;
+    double exactStep_ = 1, opticalDepthStep_ = 1e-3;
+    std::vector<double> scalarStep_;
 };
 
 }  // namespace
