@@ -203,6 +203,11 @@ private:
                    double depthPerT, double t0, double t1, int& nextSlice, glm::dvec3& color,
                    double& transmittance, bool last) const {
         if (count == 0 || transmittance < options_.transmittanceCutoff) return;
+        if (options_.mode == ReferenceMode::Slab && scene_.render.attenuationCorrection) {
+            integrateShares(volumes, count, origin, depthPerT, t0, last ? 1e300 : t1, nextSlice, color,
+                            transmittance);
+            return;
+        }
         if (options_.mode == ReferenceMode::Slab) {
             // Slices whose plane the ray meets in [t0, t1): a polygon exactly
             // on slice k's plane lies behind it (bucket [D_k, D_k-1)).
@@ -246,6 +251,39 @@ private:
             color += transmittance * emission / sigma * alpha;
             transmittance *= 1.0 - alpha;
             if (transmittance < options_.transmittanceCutoff) return;
+        }
+    }
+
+    // Slab mode with the attenuation correction, as the GL path intends it:
+    // each slice's sample stands for the medium of its share of the ray (half
+    // a slab either side of its plane, in depth), homogeneous. Composites the
+    // parts of the shares that lie in [t0, t1) along the ray, front to back;
+    // `share` is the slice whose share the ray is in, and a share that goes on
+    // behind t1 is left for the next call. A hit inside a share so splits it
+    // at the hit's distance along the ray, the part in front composited in
+    // front of the hit and the rest behind it. The shares tile the volumes'
+    // depth range, so in a homogeneous medium this is Beer-Lambert.
+    void integrateShares(const VolumeOnRay* volumes, size_t count, const glm::dvec3& origin, double depthPerT,
+                         double t0, double t1, int& share, glm::dvec3& color, double& transmittance) const {
+        double depthAtOrigin = glm::dot(origin - frame_.eye, frame_.forward);
+        auto tAtDepth = [&](double depth) { return (depth - depthAtOrigin) / depthPerT; };
+        while (share >= 0) {
+            double sliceDepth = sliceBack_ - (share + 0.5) * sliceSpacing_;
+            double shareBack = tAtDepth(sliceDepth + 0.5 * sliceSpacing_);
+            double front = std::max(t0, tAtDepth(sliceDepth - 0.5 * sliceSpacing_)), back = std::min(t1, shareBack);
+            if (back > front) {
+                double sigma;
+                glm::dvec3 emission;
+                medium(volumes, count, tAtDepth(sliceDepth), sigma, emission);
+                if (sigma > 0) {
+                    double alpha = -std::expm1(-sigma * (back - front));
+                    color += transmittance * emission / sigma * alpha;
+                    transmittance *= 1.0 - alpha;
+                    if (transmittance < options_.transmittanceCutoff) return;
+                }
+            }
+            if (shareBack > t1) return;
+            --share;
         }
     }
 

@@ -9,7 +9,11 @@
 //          spacing), polygons at their true depth: the converged image.
 //   slab:  volumes sampled at the GL renderer's slice planes with its opacity
 //          correction, polygons at their true depth: isolates the error of
-//          the intra-slab order from the error of slicing.
+//          the intra-slab order from the error of slicing. It follows the
+//          scene's attenuation_correction: on, each slice's sample stands for
+//          its share of the ray (half a slab either side, homogeneous), split
+//          at every hit inside it; off, each slice is composited whole at its
+//          plane (the paper's renderer).
 #include <string>
 
 #include "scene/image.h"

@@ -54,10 +54,15 @@ const HardCase kCases[] = {
     {"two_overlapping_volumes", 0.0},
 };
 
-// The slab reference models the slab order without the per-fragment
-// correction, so the cases are compared with it off.
+Scene loadCaseAsWritten(const std::string& name) {
+    return loadSceneFile((std::filesystem::path(DOVETAIL_SOURCE) / "tests/scenes" / (name + ".json")).string());
+}
+
+// The cases above were written for the paper's renderer (their bounds assume
+// unlit layers with no correction), so they are compared with it off; the
+// slab reference follows the scene's setting.
 Scene loadCase(const std::string& name) {
-    Scene scene = loadSceneFile((std::filesystem::path(DOVETAIL_SOURCE) / "tests/scenes" / (name + ".json")).string());
+    Scene scene = loadCaseAsWritten(name);
     scene.render.attenuationCorrection = false;
     return scene;
 }
@@ -323,3 +328,111 @@ TEST(HardCases, PerPixelOrderIsExactAndCountsOverflow) {
     tight.render.msaa = 4;
     EXPECT_THROW(renderStats(tight), std::runtime_error);
 }
+
+// ---------------------------------------------------------------------------
+// The GL path as it is used: lit meshes, perspective, MSAA 4, the slab
+// attenuation correction on, against the slab reference modelling that
+// correction (each slice's sample stands for its share of the ray, half a
+// slab either side, split at every hit: docs/design.md).
+
+namespace {
+
+// The longest ray per unit of eye depth in the image: 1 / cos of the corner ray.
+double longestRayPerDepth(const Scene& scene) {
+    if (scene.camera.projection == Projection::Orthographic) return 1.0;
+    double tanHalf = std::tan(glm::radians(scene.camera.fovDegrees) * 0.5);
+    double aspect = double(scene.render.width) / scene.render.height;
+    return std::sqrt(1.0 + tanHalf * tanHalf * (1.0 + aspect * aspect));
+}
+
+// At most the slab spacing: the volumes' whole depth range over the slice
+// count (the near plane can only shorten it).
+double largestSlabSpacing(const Scene& scene) {
+    EyeFrame frame = eyeFrame(scene.camera);
+    double low = 1e300, high = -1e300;
+    for (const Volume& volume : scene.volumes)
+        for (const glm::dvec3& corner : volume.worldCorners()) {
+            low = std::min(low, frame.depth(corner));
+            high = std::max(high, frame.depth(corner));
+        }
+    return (high - low) / scene.render.slices;
+}
+
+// Storage order's error bound with lighting and the correction: the paper's
+// a_i a_j |C_i - C_j| over every pair of translucent layers one ray can meet
+// (`layers` per mesh: 2 for a convex mesh), with the colours a layer can
+// take. Lit, a channel lies in [0.3, 1] times the mesh's (the headlight,
+// 0.3 + 0.7 |n . v|). Corrected, the layer's colour moves by a_m (e - C) in
+// front of the far slice and by a_m (C - e) / (1 - a_m) behind the near one
+// (docs/design.md), so by at most s = a_m / (1 - a_m) for colours in [0, 1],
+// a_m the opacity of half a slab of the densest medium along the longest ray.
+double storageOrderBound(const Scene& scene, const std::vector<int>& layers) {
+    double shift = 0.0;
+    if (scene.render.attenuationCorrection && !scene.volumes.empty()) {
+        double sigma = 0.0;  // overlapping volumes' extinctions add
+        for (const Volume& volume : scene.volumes) {
+            double densest = 0.0;
+            for (const TransferPoint& point : volume.transfer.points)
+                densest = std::max(densest, extinctionFromOpacity(point.rgba.a, volume.transfer.unitDistance));
+            sigma += densest;
+        }
+        double alphaMedium = -std::expm1(-sigma * 0.5 * largestSlabSpacing(scene) * longestRayPerDepth(scene));
+        shift = alphaMedium / (1.0 - alphaMedium);
+    }
+    struct Layer {
+        double alpha;
+        glm::dvec3 low, high;
+    };
+    std::vector<Layer> all;
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        if (!mesh.translucent()) continue;
+        glm::dvec3 color(mesh.color);
+        for (int l = 0; l < layers.at(m); ++l) all.push_back({mesh.color.a, mesh.lit ? 0.3 * color : color, color});
+    }
+    double bound = 0.0;
+    for (size_t i = 0; i < all.size(); ++i)
+        for (size_t j = i + 1; j < all.size(); ++j) {
+            double difference = 0.0;
+            for (int c = 0; c < 3; ++c)
+                difference = std::max({difference, all[i].high[c] - all[j].low[c], all[j].high[c] - all[i].low[c]});
+            bound += all[i].alpha * all[j].alpha * (difference + 2.0 * shift);
+        }
+    return bound;
+}
+
+struct LitCase {
+    const char* name;
+    std::vector<int> layers;  // per mesh, the most layers one ray meets (opaque meshes: ignored)
+};
+
+const LitCase kLitCases[] = {
+    {"lit_spheres_in_gel", {2, 2}},
+    {"stretched_lit_sphere", {2}},
+    {"wide_fov_tilted_quads", {1, 1}},
+    {"opaque_in_gel", {0, 4}},  // a torus: four layers
+};
+
+}  // namespace
+
+class LitHardCases : public ::testing::TestWithParam<LitCase> {};
+
+// Every intra-slab order: the exact ones (bsp, per-pixel) within float of
+// the slab reference; storage order and adaptive (whose unsorted slabs are
+// storage order) within the storage-order bound. per-pixel refuses MSAA.
+TEST_P(LitHardCases, EveryOrderStaysWithinItsBoundOfTheCorrectedSlabReference) {
+    Scene scene = loadCaseAsWritten(GetParam().name);
+    ASSERT_TRUE(scene.render.attenuationCorrection) << "the case is meant with the correction";
+    double storageBound = storageOrderBound(scene, GetParam().layers);
+    for (IntraSlabOrder order : {IntraSlabOrder::Bsp, IntraSlabOrder::PerPixel, IntraSlabOrder::None,
+                                 IntraSlabOrder::Adaptive}) {
+        if (order == IntraSlabOrder::PerPixel && scene.render.msaa > 1) continue;
+        scene.render.intraSlabOrder = order;
+        bool exact = order == IntraSlabOrder::Bsp || order == IntraSlabOrder::PerPixel;
+        expectWithinBound(scene, exact ? 0.0 : storageBound,
+                          std::string(GetParam().name) + " " + intraSlabOrderName(order));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, LitHardCases, ::testing::ValuesIn(kLitCases),
+                         [](const auto& info) { return std::string(info.param.name); });
