@@ -1,7 +1,8 @@
 #pragma once
 // An independent CPU reference (it shares the scene model, the camera model
 // and the transfer functions, none of the GL path's slab code). Per sample ray
-// it finds every triangle hit through a BVH, orders the hits by exact distance
+// it finds every triangle hit through a BVH (watertight, coincident triangles
+// each counted, as GL draws them), orders the hits by exact distance
 // (ties by mesh, then triangle), integrates the volumes and composites exactly,
 // front to back, in double precision. Multi-threaded over rows.
 //
@@ -15,6 +16,7 @@
 //          at every hit inside it; off, each slice is composited whole at its
 //          plane (the paper's renderer).
 #include <string>
+#include <vector>
 
 #include "scene/image.h"
 #include "scene/scene.h"
@@ -33,12 +35,13 @@ struct ReferenceOptions {
     // Moves every sample by this many pixels (tests use it to find the pixels
     // whose coverage depends on rasterisation precision).
     glm::dvec2 sampleOffset{0.0};
+    // The samples of a pixel, from its top-left corner (render/sample_positions.h:
+    // the GL context's own, to compare with its image). Empty: one sample at
+    // the pixel centre, which only a scene without MSAA may ask for.
+    std::vector<glm::dvec2> samplePositions;
 };
 
-// Sample positions inside a pixel, in [0, 1)^2 from its top-left corner, for
-// an MSAA sample count: the centre for 1, the standard pattern for 4, a
-// regular grid otherwise.
-std::vector<glm::dvec2> samplePositions(int samples);
+// Throws std::invalid_argument for a scene with MSAA and no sample positions.
 
 Image renderReference(const Scene& scene, const ReferenceOptions& options);
 
