@@ -21,7 +21,9 @@
 #include "io/scene_file.h"
 #include "render/error_metrics.h"
 #include "render/reference/reference_renderer.h"
+#include "render/sample_positions.h"
 #include "render/slab_renderer.h"
+#include "scene/procedural.h"
 #include "scene/sample_meshes.h"
 #include "tests/render/gl_test_support.h"
 
@@ -67,13 +69,20 @@ Scene loadCase(const std::string& name) {
     return scene;
 }
 
+// The slab reference at the GL context's sample positions (the context must be current).
+ReferenceOptions slabReferenceOptions(const Scene& scene) {
+    ReferenceOptions options;
+    options.mode = ReferenceMode::Slab;
+    options.samplePositions = querySamplePattern(scene.render.msaa).positions;
+    return options;
+}
+
 // Pixels whose reference value depends on where, within 1/128 pixel, the sample lies.
 std::vector<bool> coverageAmbiguous(const Scene& scene, const Image& reference) {
     std::vector<bool> ambiguous(reference.pixels.size(), false);
     const double d = 1.0 / 128;
     for (glm::dvec2 shift : {glm::dvec2(d, d), glm::dvec2(-d, d), glm::dvec2(d, -d), glm::dvec2(-d, -d)}) {
-        ReferenceOptions options;
-        options.mode = ReferenceMode::Slab;
+        ReferenceOptions options = slabReferenceOptions(scene);
         options.sampleOffset = shift;
         Image moved = renderReference(scene, options);
         for (size_t i = 0; i < moved.pixels.size(); ++i)
@@ -85,9 +94,7 @@ std::vector<bool> coverageAmbiguous(const Scene& scene, const Image& reference) 
 // The largest error of the GL image against the slab reference over the
 // pixels whose coverage is defined; `excluded` counts the others.
 double worstDefinedErrorOf(const Scene& scene, const Image& gl, size_t& excluded, size_t* over1 = nullptr) {
-    ReferenceOptions options;
-    options.mode = ReferenceMode::Slab;
-    Image reference = renderReference(scene, options);
+    Image reference = renderReference(scene, slabReferenceOptions(scene));
     std::vector<bool> ambiguous = coverageAmbiguous(scene, reference);
     double worst = 0.0;
     excluded = 0;
@@ -401,16 +408,83 @@ double storageOrderBound(const Scene& scene, const std::vector<int>& layers) {
     return bound;
 }
 
+// MSAA shades a slice once per pixel, at the pixel centre, and composites
+// that over every covered sample: its opacity 1 - exp(-sigma d / cos) takes
+// the centre ray's length per slab where the reference takes each sample's
+// (the correction in the polygon shader takes the sample's own). In a
+// homogeneous medium that is the only difference. 1 / cos = sqrt(1 + r^2),
+// r the ray's slope on the image plane (at most tan(fov/2) sqrt(1 + aspect^2)),
+// so ln(1 / cos) moves by at most r dr between the centre and a sample,
+// dr = |offset| 2 tan(fov/2) / height; every part of a share then has its
+// optical depth tau off by a factor within exp(+-rel). The colour's derivative
+// in the optical depth of a share is at most the transmittance T_k in front
+// of it (colours in [0, 1]), and sum_k tau_k T_k <= 1 + tau_max (each term is
+// T_k (1 - exp(-tau_k)) tau_k / (1 - exp(-tau_k)), the first factors sum to at
+// most 1, the last is at most 1 + tau_k), so the error is at most
+// (exp(rel) - 1) (1 + tau_max), tau_max a slab of the densest medium along
+// the longest ray.
+double msaaSliceShadingBound(const Scene& scene, const std::vector<glm::dvec2>& positions) {
+    if (scene.render.msaa <= 1 || scene.volumes.empty()) return 0.0;
+    double sigma = 0.0;
+    for (const Volume& volume : scene.volumes) {
+        for (const TransferPoint& point : volume.transfer.points)
+            if (point.rgba != volume.transfer.points.front().rgba)
+                throw std::logic_error("the MSAA bound holds for homogeneous media only");
+        sigma += extinctionFromOpacity(volume.transfer.points.front().rgba.a, volume.transfer.unitDistance);
+    }
+    double offset = 0.0;
+    for (const glm::dvec2& position : positions) offset = std::max(offset, glm::length(position - glm::dvec2(0.5)));
+    double tanHalf = std::tan(glm::radians(scene.camera.fovDegrees) * 0.5);
+    double slope = std::sqrt(longestRayPerDepth(scene) * longestRayPerDepth(scene) - 1.0);
+    double rel = scene.camera.projection == Projection::Orthographic ? 0.0
+                                                                     : slope * offset * 2.0 * tanHalf / scene.render.height;
+    double tauMax = sigma * largestSlabSpacing(scene) * longestRayPerDepth(scene);
+    return std::expm1(rel) * (1.0 + tauMax);
+}
+
+// A gel 256 x 256 mm wide and 64 mm deep seen from 10 mm in front of it
+// through a 100-degree field of view: the corner pixel's ray is 1.87 times
+// longer than its depth and stays in the gel to the back. 8 slices, so half
+// a slab is 4 mm of depth.
+constexpr double kWideGelAlpha = 0.04;
+const glm::dvec3 kWideGel(0.3, 0.5, 0.9);
+const glm::vec4 kWideQuad(1.0f, 0.6f, 0.1f, 0.5f);
+
+Scene wideGelScene(double quadDepth, bool corrected) {
+    Scene scene;
+    scene.camera.eye = {128.0, 128.0, 74.0};
+    scene.camera.center = {128.0, 128.0, 0.0};
+    scene.camera.fovDegrees = 100.0;
+    scene.render.width = scene.render.height = 16;
+    scene.render.slices = 8;
+    scene.render.attenuationCorrection = corrected;
+    scene.background = {0.1, 0.1, 0.1};
+    Volume gel;
+    ProceduralVolume box;
+    box.dims = {64, 64, 16};
+    box.spacing = glm::dvec3(4.0);
+    generateVolume(box, gel);
+    gel.transfer.points = {{0.0, glm::dvec4(kWideGel, kWideGelAlpha)}, {1.0, glm::dvec4(kWideGel, kWideGelAlpha)}};
+    scene.volumes.push_back(gel);
+    Mesh quad = flatSquare(0.0, 600.0, kWideQuad);
+    quad.transform[3] = glm::dvec4(128.0, 128.0, 74.0 - quadDepth, 1.0);
+    scene.meshes.push_back(quad);
+    return scene;
+}
+
 struct LitCase {
     const char* name;
     std::vector<int> layers;  // per mesh, the most layers one ray meets (opaque meshes: ignored)
 };
+
+void PrintTo(const LitCase& c, std::ostream* out) { *out << c.name; }
 
 const LitCase kLitCases[] = {
     {"lit_spheres_in_gel", {2, 2}},
     {"stretched_lit_sphere", {2}},
     {"wide_fov_tilted_quads", {1, 1}},
     {"opaque_in_gel", {0, 4}},  // a torus: four layers
+    {"msaa4_edges_in_gel", {2, 1}},
 };
 
 }  // namespace
@@ -424,15 +498,89 @@ TEST_P(LitHardCases, EveryOrderStaysWithinItsBoundOfTheCorrectedSlabReference) {
     Scene scene = loadCaseAsWritten(GetParam().name);
     ASSERT_TRUE(scene.render.attenuationCorrection) << "the case is meant with the correction";
     double storageBound = storageOrderBound(scene, GetParam().layers);
+    render(scene);  // makes the context current for the sample positions
+    double msaaBound = msaaSliceShadingBound(scene, querySamplePattern(scene.render.msaa).positions);
     for (IntraSlabOrder order : {IntraSlabOrder::Bsp, IntraSlabOrder::PerPixel, IntraSlabOrder::None,
                                  IntraSlabOrder::Adaptive}) {
         if (order == IntraSlabOrder::PerPixel && scene.render.msaa > 1) continue;
         scene.render.intraSlabOrder = order;
         bool exact = order == IntraSlabOrder::Bsp || order == IntraSlabOrder::PerPixel;
-        expectWithinBound(scene, exact ? 0.0 : storageBound,
-                          std::string(GetParam().name) + " " + intraSlabOrderName(order));
+        std::string label = std::string(GetParam().name) + " " + intraSlabOrderName(order);
+        ::testing::Test::RecordProperty(label + "_bound", std::to_string((exact ? 0.0 : storageBound) + msaaBound));
+        expectWithinBound(scene, (exact ? 0.0 : storageBound) + msaaBound, label);
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, LitHardCases, ::testing::ValuesIn(kLitCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Cases the GL path fails today, off until it is fixed (render/ is another
+// task's; run them with --gtest_also_run_disabled_tests):
+//  - msaa4_lit_and_opaque_in_gel (measured 2.3/255): with MSAA the opaque
+//    pass takes its slab and correction from -eyePosition.z, which on llvmpipe
+//    is up to 0.69 mm off the sample's depth (the translucent pass's
+//    sampleDepth() is right), so samples beside a slice plane get the other
+//    slab's correction; and eyeNormal is not `sample`-qualified, so lit
+//    silhouettes are shaded from a normal at the pixel centre.
+//  - msaa4_volume_outline (measured 5.8/255): slice.frag is shaded once per
+//    pixel at its centre and discards the whole pixel where the centre lies
+//    outside the volume, so along the volume's outline the covered samples
+//    lose the slice (a `centroid` interpolation keeps them: measured 0.07/255).
+const LitCase kGlDefectCases[] = {
+    {"msaa4_lit_and_opaque_in_gel", {0, 2}},
+    {"msaa4_volume_outline", {1}},
+};
+
+INSTANTIATE_TEST_SUITE_P(DISABLED_KnownGlDefects, LitHardCases, ::testing::ValuesIn(kGlDefectCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// The correction's yardstick: in a homogeneous gel the corrected slab
+// reference is Beer-Lambert along the ray, wherever the quad lies in its
+// slab (on a slice plane, on the boundary between two shares), and so is the
+// GL image; at the corner pixel the gel in front of the quad is 1.87 times
+// its depth, so a correction that measured the wrong part in depth instead of
+// along the ray would be off there. The reference computes in double and
+// stores float (half an ulp below 1: 2^-25, 3e-8; 1e-7 with the double
+// roundings); GL in float32 (the file's floatBound).
+TEST(HardCases, CorrectedSlabReferenceAndGlAreBeerLambertAlongAnObliqueRay) {
+    const int x = 0, y = 0;
+    double sigma = extinction(kWideGelAlpha);
+    double worstUncorrected = 0.0;
+    for (int step = 0; step <= 16; ++step) {
+        // Across the share of the slice at depth 30 (shares: [26, 34]).
+        double depth = 26.0 + step * 0.5 + 1e-3;
+        Scene scene = wideGelScene(depth, true);
+        double tanHalf = std::tan(glm::radians(50.0));
+        double nx = 2.0 * (x + 0.5) / 16 - 1.0, ny = 1.0 - 2.0 * (y + 0.5) / 16;
+        double rayPerDepth = std::sqrt(1.0 + nx * nx * tanHalf * tanHalf + ny * ny * tanHalf * tanHalf);
+        double e1 = std::exp(-sigma * (depth - 10.0) * rayPerDepth), e2 = std::exp(-sigma * (74.0 - depth) * rayPerDepth);
+        double a = kWideQuad.a;
+        glm::dvec3 behind = kWideGel * (1 - e2) + e2 * scene.background;
+        glm::dvec3 expected = kWideGel * (1 - e1) + e1 * (a * glm::dvec3(kWideQuad) + (1 - a) * behind);
+        glm::dvec3 reference(renderReference(scene, slabReferenceOptions(scene)).at(x, y));
+        glm::dvec3 gl(render(scene).at(x, y));
+        glm::dvec3 uncorrected(render(wideGelScene(depth, false)).at(x, y));
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(reference[c], expected[c], 1e-7) << "depth " << depth;
+            EXPECT_NEAR(gl[c], expected[c], floatBound(scene)) << "depth " << depth;
+            worstUncorrected = std::max(worstUncorrected, std::abs(uncorrected[c] - expected[c]));
+        }
+    }
+    // Without the correction the paper's Fig. 13 step is there.
+    EXPECT_GT(worstUncorrected, 10 * floatBound(wideGelScene(30.0, true)));
+}
+
+// The first set of cases with the correction on, in the bsp order (exact, so
+// the only allowance is float): camera inside the gel, two overlapping
+// volumes (whose extinctions the correction adds), polygons on slice planes.
+// Not thin_slabs_2048: it alone takes 20 s above, and its shares are 1/2048
+// of the box.
+TEST(HardCases, EveryCaseWithTheCorrectionOnIsExactInBsp) {
+    for (const HardCase& hardCase : kCases) {
+        if (std::string(hardCase.name) == "thin_slabs_2048") continue;
+        Scene scene = loadCaseAsWritten(hardCase.name);
+        scene.render.attenuationCorrection = true;
+        scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
+        expectWithinBound(scene, 0.0, std::string(hardCase.name) + " corrected");
+    }
+}
