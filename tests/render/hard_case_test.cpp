@@ -584,3 +584,30 @@ TEST(HardCases, EveryCaseWithTheCorrectionOnIsExactInBsp) {
         expectWithinBound(scene, 0.0, std::string(hardCase.name) + " corrected");
     }
 }
+
+// The half-open rule itself: a quad exactly on a slice plane (in eye depth:
+// head-on, so its depth is the same float everywhere, equal to the slice's
+// bound) lies behind that slice, in ortho and perspective, with the
+// correction off (with it on, either side gives the same image by design).
+// tests/scenes/coplanar_with_slices does not do this: its camera is tilted,
+// so its quads cross the slice planes along a line.
+TEST(HardCases, AQuadOnASlicePlaneLiesBehindThatSlice) {
+    for (bool orthographic : {true, false}) {
+        Scene scene = headOnScene(16, 64, orthographic);
+        scene.volumes.push_back(gelBox({0.3, 0.5, 0.9}, 0.05));
+        // Slice 20 of 64 over depths 136 to 200 lies at depth 179.5: world z 20.5.
+        scene.meshes.push_back(flatSquare(kEyeZ - 179.5, 40.0, {1.0f, 0.6f, 0.1f, 0.5f}));
+        glm::dvec3 gl(render(scene).at(8, 8));
+        glm::dvec3 reference(renderReference(scene, slabReferenceOptions(scene)).at(8, 8));
+        Scene inFront = scene;
+        inFront.meshes[0].transform[3].z += 1e-3;
+        glm::dvec3 otherSide(renderReference(inFront, slabReferenceOptions(inFront)).at(8, 8));
+        double step = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(gl[c], reference[c], floatBound(scene)) << (orthographic ? "ortho" : "perspective");
+            step = std::max(step, std::abs(otherSide[c] - reference[c]));
+        }
+        // The slice's share on the other side is far above float.
+        EXPECT_GT(step, 10 * floatBound(scene));
+    }
+}
