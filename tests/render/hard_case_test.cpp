@@ -516,7 +516,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LitHardCases, ::testing::ValuesIn(kLitCases),
 
 // Cases the GL path fails today, off until it is fixed (render/ is another
 // task's; run them with --gtest_also_run_disabled_tests):
-//  - msaa4_lit_and_opaque_in_gel (measured 2.3/255): with MSAA the opaque
+//  - msaa4_lit_and_opaque_in_gel (measured 2.6/255): with MSAA the opaque
 //    pass takes its slab and correction from -eyePosition.z, which on llvmpipe
 //    is up to 0.69 mm off the sample's depth (the translucent pass's
 //    sampleDepth() is right), so samples beside a slice plane get the other
