@@ -422,7 +422,11 @@ double storageOrderBound(const Scene& scene, const std::vector<int>& layers) {
 // T_k (1 - exp(-tau_k)) tau_k / (1 - exp(-tau_k)), the first factors sum to at
 // most 1, the last is at most 1 + tau_k), so the error is at most
 // (exp(rel) - 1) (1 + tau_max), tau_max a slab of the densest medium along
-// the longest ray.
+// the longest ray. Not included: on llvmpipe the polygon shader's
+// sample-qualified eyePosition has the sample's direction but a length up to
+// 0.47% off (measured), and the correction takes its ray length per depth
+// from it (a GL defect, reported with the disabled cases below); in
+// msaa4_edges_in_gel that stays far inside this bound (measured 2.4e-5).
 double msaaSliceShadingBound(const Scene& scene, const std::vector<glm::dvec2>& positions) {
     if (scene.render.msaa <= 1 || scene.volumes.empty()) return 0.0;
     double sigma = 0.0;
@@ -517,8 +521,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LitHardCases, ::testing::ValuesIn(kLitCases),
 // Cases the GL path fails today, off until it is fixed (render/ is another
 // task's; run them with --gtest_also_run_disabled_tests):
 //  - msaa4_lit_and_opaque_in_gel (measured 2.6/255): with MSAA the opaque
-//    pass takes its slab and correction from -eyePosition.z, which on llvmpipe
-//    is up to 0.69 mm off the sample's depth (the translucent pass's
+//    pass takes its slab and correction from -eyePosition.z; on llvmpipe the
+//    sample-qualified eyePosition points along the sample's ray but its
+//    length is up to 0.47% off, 0.69 mm of depth here (the translucent pass's
 //    sampleDepth() is right), so samples beside a slice plane get the other
 //    slab's correction; and eyeNormal is not `sample`-qualified, so lit
 //    silhouettes are shaded from a normal at the pixel centre.
