@@ -11,7 +11,10 @@
 //  - coverage: llvmpipe snaps vertices to 1/256 pixel, so a pixel whose centre
 //    lies that close to an edge may or may not be covered. Such pixels are
 //    found by moving the reference's samples by 1/128 pixel diagonally and are
-//    left out (they are counted, and few).
+//    left out (they are counted, and few);
+//  - for the lit, corrected and MSAA cases further down: lit and corrected
+//    colours in the storage-order bound (storageOrderBound), and with MSAA
+//    the slices shaded once per pixel (msaaSliceShadingBound).
 #include <cmath>
 #include <filesystem>
 
