@@ -15,6 +15,7 @@
 #include "render/frame_stats.h"
 #include "render/frame_view.h"
 #include "render/mesh_buffers.h"
+#include "render/order_bound.h"
 #include "render/render_target.h"
 #include "render/shader_program.h"
 #include "render/slab_buckets.h"
@@ -59,7 +60,9 @@ private:
     void measureOrderBounds(const Scene& scene);
     void assignWithoutBuckets(SlabAssignment assignment, double tolerance);
     void clipOnCpu();
+    void renderOnce(const Scene& scene);
     void prepareFragmentLists(const RenderSettings& settings);
+    bool growFragmentLists(const RenderSettings& settings);
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
@@ -68,10 +71,16 @@ private:
     ShaderProgram sliceProgram_;
     ShaderProgram listProgram_;     // polygon.frag storing per-pixel lists
     ShaderProgram resolveProgram_;  // sorts and composites them
+    IntraSlabOrder order_ = IntraSlabOrder::None;  // this drawing's (per-pixel may fall back to bsp)
     bool perPixel_ = false;
     GLuint listHeads_ = 0, listNodes_ = 0;
     int listWidth_ = 0, listHeight_ = 0;
+    int listBudget_ = 0, listBudgetAsked_ = 0;  // nodes a pixel: in use, and as the settings asked
+    int listLayers_ = 0;                        // the resolve's MAX_LAYERS
     size_t listCapacity_ = 0;
+    // The node buffer's counters after the last drawing (polygon.frag).
+    enum { kNodeCount, kDroppedNodes, kListCapacity, kOverflowedPixels };
+    uint32_t listHeader_[8] = {};
     VolumeTextures volumes_;
     MeshBuffers meshes_;
     RenderTarget target_;
@@ -97,6 +106,9 @@ private:
     std::vector<glm::vec3> clipPositions_, clipNormals_;
     std::vector<uint32_t> clipMesh_;
     std::vector<MeshRecord> records_;
+    std::vector<glm::dmat4> eyeFromMesh_;  // per mesh, this frame, from its stored positions
+    MediumBounds medium_;                  // for the adaptive bound
+    std::vector<ColorRange> meshColors_;   // per mesh, this frame: the colours composited
     std::vector<float> vertexDepths_;
     std::vector<uint32_t> translucentToGlobal_;
     std::vector<uint32_t> uploadEntries_;

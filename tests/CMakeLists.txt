@@ -20,7 +20,8 @@ target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 
-dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp)
+dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
+  render/order_bound_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
@@ -28,6 +29,10 @@ dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
   io/plan_render_test.cpp)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit)
+# Precision and correctness of the GL path (issue 9).
+target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_origin_test.cpp
+  render/orthographic_lighting_test.cpp render/adaptive_bound_test.cpp
+  render/eye_plane_test.cpp render/per_pixel_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
@@ -38,6 +43,8 @@ if(TARGET dovetail_ui_math)
 endif()
 
 dovetail_test(cli_tests app/cli_test.cpp)
+target_sources(cli_tests PRIVATE app/per_pixel_report_test.cpp)  # issue 9, item 11
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests dovetail)
 
 # The window under a virtual X server, as a user would open it.
