@@ -8,9 +8,13 @@
 
 #include "render/frame_view.h"
 #include "render/mesh_origin.h"
+#include "render/shown_objects.h"
 
 namespace dovetail {
 namespace {
+
+// Hidden meshes are left out of the trees, as opaque ones are.
+bool sortedByTree(const Mesh& mesh) { return mesh.translucent() && drawn(mesh); }
 
 bool boxesOverlap(const glm::dvec3& lowA, const glm::dvec3& highA, const glm::dvec3& lowB, const glm::dvec3& highB) {
     for (int axis = 0; axis < 3; ++axis)
@@ -61,16 +65,16 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
     // Nothing moved (the camera may have): nothing to do, nothing allocated.
     bool same = placements_.size() == meshes.size();
     for (size_t m = 0; same && m < meshes.size(); ++m)
-        same = placements_[m].first == meshes[m].transform && placements_[m].second == meshes[m].translucent();
+        same = placements_[m].first == meshes[m].transform && placements_[m].second == sortedByTree(meshes[m]);
     report_.groups = static_cast<int>(groups_.size());
     if (same) return report_;
     placements_.clear();
-    for (const Mesh& mesh : meshes) placements_.push_back({mesh.transform, mesh.translucent()});
+    for (const Mesh& mesh : meshes) placements_.push_back({mesh.transform, sortedByTree(mesh)});
     // Each translucent mesh's box in the world.
     std::vector<Box> boxes;
     for (uint32_t m = 0; m < meshes.size(); ++m) {
         const Mesh& mesh = meshes[m];
-        if (!mesh.translucent() || mesh.triangleCount() == 0) continue;
+        if (!sortedByTree(mesh) || mesh.triangleCount() == 0) continue;
         MeshTree& tree = trees_[m];
         if (!tree.boxKnown) {
             tree.low = glm::dvec3(std::numeric_limits<double>::max());

@@ -27,7 +27,7 @@ class BspForest {
 public:
     void clear();  // the meshes' triangles changed: every tree goes
     // Brings the trees and groups up to date with the meshes' placement and
-    // translucency (opaque meshes are left out).
+    // translucency and visibility (opaque and hidden meshes are left out).
     const BspForestUpdate& update(const std::vector<Mesh>& meshes);
     // Piece indices, farthest first, for an eye (or view direction) in the world.
     void backToFront(const glm::dvec3& eye, std::vector<uint32_t>& order) const;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "render/shown_objects.h"
+
 namespace dovetail {
 
 MediumBounds mediumBounds(const std::vector<Volume>& volumes, const std::vector<glm::dvec2>& scalarRanges) {
@@ -10,10 +12,12 @@ MediumBounds mediumBounds(const std::vector<Volume>& volumes, const std::vector<
     bounds.color.low = glm::dvec3(std::numeric_limits<double>::max());
     bounds.color.high = glm::dvec3(-std::numeric_limits<double>::max());
     for (size_t v = 0; v < volumes.size(); ++v) {
+        if (!contributes(volumes[v])) continue;
         const TransferFunction& transfer = volumes[v].transfer;
         const double low = scalarRanges[v].x, high = scalarRanges[v].y;
         // Overlapping volumes add their extinctions.
-        bounds.extinction += extinctionFromOpacity(transfer.maxOpacity(low, high), transfer.unitDistance);
+        bounds.extinction += extinctionFromOpacity(transfer.maxOpacity(low, high), transfer.unitDistance) *
+                             extinctionScale(volumes[v]);
         // Piecewise linear: the colours lie between those at the ends and at the points between.
         auto include = [&](const glm::dvec4& rgba) {
             bounds.color.low = glm::min(bounds.color.low, glm::dvec3(rgba));
@@ -24,7 +28,7 @@ MediumBounds mediumBounds(const std::vector<Volume>& volumes, const std::vector<
         for (const TransferPoint& p : transfer.points)
             if (p.scalar > low && p.scalar < high) include(p.rgba);
     }
-    if (volumes.empty()) bounds.color = {};
+    if (bounds.color.low.x > bounds.color.high.x) bounds.color = {};  // no volume contributes
     return bounds;
 }
 

@@ -17,6 +17,8 @@
 #include "shaders/slice.vert.h"
 #include "render/mesh_origin.h"
 #include "render/order_bound.h"
+#include "render/shown_objects.h"
+#include "scene/scene_objects.h"
 #include "render/slice_shader.h"
 
 namespace dovetail {
@@ -86,12 +88,28 @@ void SlabRenderer::setScene(const Scene& scene) {
     meshes_.upload(scene.meshes);
     bsp_.clear();
     bspPiecesUploaded_ = false;
-    if (scene.volumes.size() == 1) bricks_.build(scene.volumes[0]);
+    bricksVolume_ = -1;
 
+    buildMediumPrograms(scene);
+    resolveProgram_ = ShaderProgram(k_fragment_resolve_vert, k_fragment_resolve_frag, layersPrelude(kDefaultLayers));
+    listLayers_ = kDefaultLayers;
+    updateTransferFunctions(scene);
+    // The bricks of the one volume that contributes, now rather than in the first frame.
+    int contributing = -1, contributingCount = 0;
+    for (size_t v = 0; v < scene.volumes.size(); ++v)
+        if (contributes(scene.volumes[v])) contributing = static_cast<int>(v), ++contributingCount;
+    if (contributingCount == 1) classifyBricks(scene, contributing);
+    records_.resize(scene.meshes.size());
+    eyeFromMesh_.resize(scene.meshes.size());
+    meshColors_.resize(scene.meshes.size());
+}
+
+void SlabRenderer::buildMediumPrograms(const Scene& scene) {
     // Both programs are built for exactly the scene's volumes and transfer
     // point counts: unused volumes cost nothing.
     int count = std::max<int>(1, static_cast<int>(scene.volumes.size()));
-    std::vector<int> pointCounts;
+    std::vector<int>& pointCounts = pointCounts_;
+    pointCounts.clear();
     pointCapacity_ = 1;
     for (const Volume& volume : scene.volumes) {
         pointCounts.push_back(static_cast<int>(volume.transfer.points.size()));
@@ -102,8 +120,6 @@ void SlabRenderer::setScene(const Scene& scene) {
     polygonProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "", polygonShaderPrelude(pointCounts));
     listProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "",
                                  polygonShaderPrelude(pointCounts) + "#define FRAGMENT_LISTS 1\n");
-    resolveProgram_ = ShaderProgram(k_fragment_resolve_vert, k_fragment_resolve_frag, layersPrelude(kDefaultLayers));
-    listLayers_ = kDefaultLayers;
     const ShaderProgram& s = sliceProgram_;
     sliceUniforms_ = {s.location("projection"), s.location("sliceSpacing"), s.location("orthographic")};
     sliceMedium_.locate(s, count);
@@ -117,10 +133,6 @@ void SlabRenderer::setScene(const Scene& scene) {
                      p.location("sliceExtent"),       p.location("piecesClippedOnCpu"), p.location("unclippedSlabs")};
         medium->locate(p, count);
     }
-    updateTransferFunctions(scene);
-    records_.resize(scene.meshes.size());
-    eyeFromMesh_.resize(scene.meshes.size());
-    meshColors_.resize(scene.meshes.size());
 }
 
 void MediumUniforms::locate(const ShaderProgram& program, int count) {
@@ -129,25 +141,20 @@ void MediumUniforms::locate(const ShaderProgram& program, int count) {
     textureFromEye.clear();
     valueToScalar.clear();
     unitDistance.clear();
+    extinctionScale.clear();
     program.use();
     for (int i = 0; i < count; ++i) {
         std::string index = "[" + std::to_string(i) + "]";
         textureFromEye.push_back(program.location(("textureFromEye" + index).c_str()));
         valueToScalar.push_back(program.location(("valueToScalar" + index).c_str()));
         unitDistance.push_back(program.location(("unitDistance" + index).c_str()));
+        extinctionScale.push_back(program.location(("extinctionScale" + index).c_str()));
         setUniform(program.location(("voxels" + index).c_str()), i);
     }
 }
 
 void SlabRenderer::updateTransferFunctions(const Scene& scene) {
-    if (scene.volumes.size() == 1) bricks_.classify(scene.volumes[0].transfer);
-    // The scalars the GPU can meet: its texture values 0 to 1, mapped.
-    std::vector<glm::dvec2> scalarRanges;
-    for (size_t i = 0; i < scene.volumes.size(); ++i) {
-        glm::dvec2 map(volumes_.valueToScalar(i));
-        scalarRanges.push_back({std::min(map.y, map.x + map.y), std::max(map.y, map.x + map.y)});
-    }
-    medium_ = mediumBounds(scene.volumes, scalarRanges);
+    if (bricksVolume_ >= 0) bricks_.classify(scene.volumes[bricksVolume_].transfer);
     std::vector<glm::vec2> segments(scene.volumes.size() * pointCapacity_, glm::vec2(0.0f));
     std::vector<glm::vec4> deltas(segments.size(), glm::vec4(0.0f));
     std::vector<TransferUniforms> functions;
@@ -174,14 +181,55 @@ void SlabRenderer::updateTransferFunctions(const Scene& scene) {
     }
 }
 
+// Builds (when it holds another volume) and classifies the bricks of `volume`.
+void SlabRenderer::classifyBricks(const Scene& scene, int volume) {
+    if (bricksVolume_ != volume) bricks_.build(scene.volumes[volume]);
+    bricksVolume_ = volume;
+    bricks_.classify(scene.volumes[volume].transfer);
+}
+
+void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
+    if (scene.meshes.size() != records_.size() || scene.volumes.size() != pointCounts_.size()) {
+        setScene(scene);  // objects came or went: not an edit of these
+        return;
+    }
+    bool meshGeometry = false, volumeGeometry = false, transfer = false;
+    for (const auto& [id, change] : changes.objects()) {
+        bool isVolume = findVolume(scene, id) != nullptr;
+        if (contains(change, Change::Geometry)) (isVolume ? volumeGeometry : meshGeometry) = true;
+        if (isVolume && contains(change, Change::TransferFunction)) transfer = true;
+    }
+    if (volumeGeometry) {
+        setScene(scene);  // new voxels: their textures, ranges and bricks
+        return;
+    }
+    if (meshGeometry) {
+        meshes_.upload(scene.meshes);
+        bsp_.clear();
+        bspPiecesUploaded_ = false;
+    }
+    if (transfer) {
+        // The shaders unroll each transfer function point by point (slice_shader.h).
+        bool samePoints = true;
+        for (size_t v = 0; v < scene.volumes.size(); ++v)
+            samePoints = samePoints && static_cast<int>(scene.volumes[v].transfer.points.size()) == pointCounts_[v];
+        if (!samePoints) buildMediumPrograms(scene);
+        updateTransferFunctions(scene);
+    }
+}
+
 void SlabRenderer::prepareSlices(const Scene& scene) {
-    if (scene.volumes.empty()) {
+    // Only the volumes that contribute set the slices (shown_objects.h).
+    std::vector<size_t> contributing;
+    for (size_t v = 0; v < scene.volumes.size(); ++v)
+        if (contributes(scene.volumes[v])) contributing.push_back(v);
+    if (contributing.empty()) {
         layout_.rebuild(0.0, 0.0, 0);
         return;
     }
     double low = std::numeric_limits<double>::max(), high = -low;
-    for (const Volume& volume : scene.volumes)
-        for (const glm::dvec3& corner : volume.worldCorners()) {
+    for (size_t v : contributing)
+        for (const glm::dvec3& corner : scene.volumes[v].worldCorners()) {
             double d = view_.depth(corner);
             low = std::min(low, d);
             high = std::max(high, d);
@@ -190,25 +238,27 @@ void SlabRenderer::prepareSlices(const Scene& scene) {
     double front = view_.orthographic ? low : std::max(low, view_.nearDepth * (1.0 + 1e-6));
     layout_.rebuild(front, high, scene.render.slices);
 
-    // The proxy box, in the first volume's index space.
-    glm::dvec3 boxLow = glm::dvec3(-0.5), boxHigh = glm::dvec3(scene.volumes[0].dims) - 0.5;
+    // The proxy box, in the first contributing volume's index space.
+    const Volume& first = scene.volumes[contributing[0]];
+    glm::dvec3 boxLow = glm::dvec3(-0.5), boxHigh = glm::dvec3(first.dims) - 0.5;
     bool visible = true;
-    if (scene.volumes.size() == 1) {
+    if (contributing.size() == 1) {
         // One volume: the box around its visible bricks. (One cell per brick
         // skips more empty space but multiplies the slice triangles; on
         // llvmpipe that measured twice as slow, docs/design.md.)
-        visible = bricks_.visibleBounds(scene.volumes[0].dims, boxLow, boxHigh);
+        if (bricksVolume_ != static_cast<int>(contributing[0])) classifyBricks(scene, static_cast<int>(contributing[0]));
+        visible = bricks_.visibleBounds(first.dims, boxLow, boxHigh);
     } else {
-        // Several volumes: the first volume's box, grown to hold every other.
-        glm::dmat4 worldToIndex = glm::inverse(scene.volumes[0].indexToWorld());
-        for (size_t v = 1; v < scene.volumes.size(); ++v)
-            for (const glm::dvec3& corner : scene.volumes[v].worldCorners()) {
+        // Several volumes: the first one's box, grown to hold every other.
+        glm::dmat4 worldToIndex = glm::inverse(first.indexToWorld());
+        for (size_t k = 1; k < contributing.size(); ++k)
+            for (const glm::dvec3& corner : scene.volumes[contributing[k]].worldCorners()) {
                 glm::dvec3 index(worldToIndex * glm::dvec4(corner, 1.0));
                 boxLow = glm::min(boxLow, index);
                 boxHigh = glm::max(boxHigh, index);
             }
     }
-    glm::dmat4 eyeFromIndex = view_.eyeFromWorld * scene.volumes[0].indexToWorld();
+    glm::dmat4 eyeFromIndex = view_.eyeFromWorld * first.indexToWorld();
     BoxCorners eyeCorners;
     for (int i = 0; i < 8; ++i) {
         glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,
@@ -258,6 +308,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
         record.color = mesh.color;
         record.options = glm::vec4(mesh.lit ? 1.0f : 0.0f, 0, 0, 0);
         uint32_t first = meshes_.firstTriangle(m), count = meshes_.triangleCount(m);
+        if (!drawn(mesh)) continue;
         if (!mesh.translucent()) {
             stats_.opaqueTriangles += count;
             continue;
@@ -444,6 +495,14 @@ void SlabRenderer::clipOnCpu() {
 void SlabRenderer::measureOrderBounds(const Scene& scene) {
     const int count = layout_.bucketCount();
     slabBounds_.assign(count, 0.0);
+    // The scalars the GPU can meet: its texture values 0 to 1, mapped. Read
+    // each frame: visibility and opacity scales change without a new upload.
+    std::vector<glm::dvec2> scalarRanges;
+    for (size_t i = 0; i < scene.volumes.size(); ++i) {
+        glm::dvec2 map(volumes_.valueToScalar(i));
+        scalarRanges.push_back({std::min(map.y, map.x + map.y), std::max(map.y, map.x + map.y)});
+    }
+    medium_ = mediumBounds(scene.volumes, scalarRanges);
     double mediumOpacity = 0.0;
     if (scene.render.attenuationCorrection && layout_.sliceCount > 0) {
         // Ray length per unit depth, largest at the corners of the view.
@@ -462,7 +521,7 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
     screenBoxes_.resize(translucentToGlobal_.size());
     triangleMesh_.resize(translucentToGlobal_.size());
     for (size_t m = 0, k = 0; m < scene.meshes.size(); ++m) {
-        if (!scene.meshes[m].translucent()) continue;
+        if (!scene.meshes[m].translucent() || !drawn(scene.meshes[m])) continue;
         glm::dmat4 clipFromMesh = view_.projection * eyeFromMesh_[m];
         uint32_t first = meshes_.firstTriangle(m);
         for (uint32_t t = first; t < first + meshes_.triangleCount(m); ++t, ++k) {
@@ -618,6 +677,13 @@ void SlabRenderer::draw(const Scene& scene) {
     for (size_t i = 0; i < scene.volumes.size(); ++i)
         textureFromEye[i] = glm::mat4(volumes_.textureFromIndex(i) * glm::inverse(scene.volumes[i].indexToWorld()) *
                                       worldFromEye);
+    // Opacity scales and visibility: read each frame, like the placements.
+    for (auto [program, medium] : {std::pair{&sliceProgram_, &sliceMedium_}, std::pair{&polygonProgram_, &polygonMedium_},
+                                   std::pair{&listProgram_, &listMedium_}}) {
+        program->use();
+        for (size_t i = 0; i < scene.volumes.size(); ++i)
+            setUniform(medium->extinctionScale[i], static_cast<float>(extinctionScale(scene.volumes[i])));
+    }
     if (layout_.sliceCount > 0) {
         volumes_.bind();
         sliceProgram_.use();
@@ -662,7 +728,7 @@ void SlabRenderer::draw(const Scene& scene) {
     setUniform(polygonUniforms_.opaquePass, 1);
     gl::Disable(GL_BLEND);
     for (size_t m = 0; m < scene.meshes.size(); ++m)
-        if (!scene.meshes[m].translucent() && meshes_.triangleCount(m))
+        if (!scene.meshes[m].translucent() && drawn(scene.meshes[m]) && meshes_.triangleCount(m))
             gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * meshes_.firstTriangle(m)),
                            static_cast<GLsizei>(3 * meshes_.triangleCount(m)));
 

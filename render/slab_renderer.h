@@ -21,6 +21,7 @@
 #include "render/slab_buckets.h"
 #include "render/slice_polygons.h"
 #include "render/volume_textures.h"
+#include "edit/change_report.h"
 #include "scene/image.h"
 #include "scene/scene.h"
 
@@ -29,7 +30,7 @@ namespace dovetail {
 // The uniforms through which a program samples the scene's volumes.
 struct MediumUniforms {
     GLint transferSegment = -1, transferDelta = -1;
-    std::vector<GLint> textureFromEye, valueToScalar, unitDistance;
+    std::vector<GLint> textureFromEye, valueToScalar, unitDistance, extinctionScale;
     void locate(const ShaderProgram& program, int count);
 };
 
@@ -43,6 +44,13 @@ public:
     void setScene(const Scene& scene);
     // After a transfer function changed.
     void updateTransferFunctions(const Scene& scene);
+    // After edits to the scene given to setScene (same objects, same order),
+    // redoing only what they need: a transfer function's uniforms (its
+    // shaders when its point count changed; never a volume upload), a mesh's
+    // triangles after a Geometry change, the volumes after theirs. Placement,
+    // appearance, visibility, camera and render settings need nothing here:
+    // render() reads them each frame. The caller clears the report after.
+    void update(const Scene& scene, const ChangeReport& changes);
     // One frame of the scene given to setScene. Camera, render settings, and the
     // transforms and colours of meshes and volumes are read anew each frame.
     void render(const Scene& scene);
@@ -54,7 +62,9 @@ public:
     GLuint resolvedFramebuffer() const { return target_.resolvedFramebuffer(); }
 
 private:
+    void buildMediumPrograms(const Scene& scene);
     void prepareSlices(const Scene& scene);
+    void classifyBricks(const Scene& scene, int volume);
     void bucketTranslucentTriangles(const Scene& scene);
     void updateBspTree(const Scene& scene);
     void measureOrderBounds(const Scene& scene);
@@ -92,6 +102,7 @@ private:
     SlabBuckets buckets_;
     SlicePolygons slicePolygons_;
     BrickOccupancy bricks_;
+    int bricksVolume_ = -1;  // the volume bricks_ holds: the one volume that contributes, when one does
     BspForest bsp_;
     bool bspPiecesUploaded_ = false;  // the extra triangles on the GPU are the forest's pieces
     std::vector<uint32_t> bspOrder_;
@@ -115,6 +126,7 @@ private:
     FrameStats stats_;
     GLuint currentProgram_ = 0;
     int pointCapacity_ = 1;
+    std::vector<int> pointCounts_;  // each volume's transfer points, as the medium programs were built
 
     struct PolygonUniforms {
         GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;

@@ -20,6 +20,8 @@ uniform vec2 valueToScalar[VOLUME_COUNT];       // scalar = value * x + y
 uniform vec2 transferSegment[VOLUME_COUNT * POINT_COUNT];
 uniform vec4 transferDelta[VOLUME_COUNT * POINT_COUNT];
 uniform float unitDistance[VOLUME_COUNT];
+// Each volume's opacity scale, 0 when hidden (shown_objects.h): exact at 1.
+uniform float extinctionScale[VOLUME_COUNT];
 
 const float kMaxOpacity = 1.0 - 1e-7;
 
@@ -46,7 +48,7 @@ float opticalDepth(float a) {
             text += "    rgba += transferDelta[" + k + "] * clamp((scalar - transferSegment[" + k +
                     "].x) * transferSegment[" + k + "].y, 0.0, 1.0);\n";
         }
-        text += "    float sigma = inside * opticalDepth(rgba.a) / unitDistance[" + v + "];\n"
+        text += "    float sigma = inside * opticalDepth(rgba.a) / unitDistance[" + v + "] * extinctionScale[" + v + "];\n"
                 "    extinction += sigma;\n"
                 "    emission += sigma * rgba.rgb;\n}\n";
         calls += forSlices ? " accumulate" + v + "(textureCoordinate[" + v + "], extinction, emission);"

@@ -33,6 +33,8 @@ target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit
 target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_origin_test.cpp
   render/orthographic_lighting_test.cpp render/adaptive_bound_test.cpp
   render/eye_plane_test.cpp render/per_pixel_test.cpp)
+# Visibility, opacity scale and incremental updates (issue 10, item 2).
+target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.

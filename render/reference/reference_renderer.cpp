@@ -9,6 +9,7 @@
 
 #include "render/frame_view.h"
 #include "render/reference/triangle_bvh.h"
+#include "render/shown_objects.h"
 #include "scene/view_ray.h"
 
 namespace dovetail {
@@ -51,6 +52,7 @@ public:
         frame_ = eyeFrame(scene.camera);
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
             const Mesh& mesh = scene.meshes[m];
+            if (!drawn(mesh)) continue;
             glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(mesh.transform));
             for (size_t t = 0; t < mesh.triangleCount(); ++t) {
                 for (int c = 0; c < 3; ++c) {
@@ -81,12 +83,17 @@ private:
     void setUpSlices() {
         if (scene_.volumes.empty()) return;
         double low = std::numeric_limits<double>::max(), high = -low;
-        for (const Volume& volume : scene_.volumes)
+        bool any = false;
+        for (const Volume& volume : scene_.volumes) {
+            if (!contributes(volume)) continue;
+            any = true;
             for (const glm::dvec3& corner : volume.worldCorners()) {
                 double d = view_.depth(corner);
                 low = std::min(low, d);
                 high = std::max(high, d);
             }
+        }
+        if (!any) return;
         double front = view_.orthographic ? low : std::max(low, view_.nearDepth * (1.0 + 1e-6));
         if (!(high > front)) return;
         sliceCount_ = scene_.render.slices;
@@ -161,6 +168,7 @@ private:
         r.direction = glm::dvec3(worldToIndex_[i] * glm::dvec4(direction, 0.0));
         r.tEnter = tNear;
         r.tExit = tFar;
+        if (!contributes(volume)) r.tEnter = r.tExit + 1;  // never entered: the ray meets no medium of it
         for (int a = 0; a < 3; ++a) {
             double low = -0.5, high = volume.dims[a] - 0.5;
             if (std::abs(r.direction[a]) < 1e-300) {
@@ -182,11 +190,12 @@ private:
         for (size_t i = 0; i < count; ++i) {
             if (t < volumes[i].tEnter || t > volumes[i].tExit) continue;
             const Volume& volume = scene_.volumes[i];
+            if (!contributes(volume)) continue;
             bool inside = false;
             double scalar = volume.sampleIndex(volumes[i].origin + volumes[i].direction * t, inside);
             if (!inside) continue;
             glm::dvec4 rgba = volume.transfer.evaluate(scalar);
-            double s = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance);
+            double s = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance) * extinctionScale(volume);
             sigma += s;
             emission += s * glm::dvec3(rgba);
         }
