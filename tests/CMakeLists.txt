@@ -31,6 +31,12 @@ dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/exact_reference_test.cpp)
 add_dependencies(gl_tests dovetail)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit)
+# Precision and correctness of the GL path (issue 9).
+target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_origin_test.cpp
+  render/orthographic_lighting_test.cpp render/adaptive_bound_test.cpp
+  render/eye_plane_test.cpp render/per_pixel_test.cpp)
+# Visibility, opacity scale and incremental updates (issue 10, item 2).
+target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
@@ -42,10 +48,6 @@ endif()
 
 dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp ${PROJECT_SOURCE_DIR}/app/context_limits.cpp)
 target_link_libraries(cli_tests PRIVATE dovetail_render)
-# Precision and correctness of the GL path (issue 9).
-target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_origin_test.cpp
-  render/orthographic_lighting_test.cpp render/adaptive_bound_test.cpp
-  render/eye_plane_test.cpp render/per_pixel_test.cpp)
 target_sources(cli_tests PRIVATE app/per_pixel_report_test.cpp)  # issue 9, item 11
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests dovetail)
