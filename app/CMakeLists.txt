@@ -6,8 +6,14 @@ add_executable(dovetail
   compare_command.cpp
   info_command.cpp
   make_samples_command.cpp
-  stats_output.cpp)
+  stats_output.cpp
+  sweep_command.cpp
+  sweep_plan.cpp
+  sweep_plot.cpp
+  sweep_results.cpp)
 target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json::nlohmann_json)
+# sweep --plot finds bench/plot_sweep.py in the source tree it was built from.
+target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(DOVETAIL_BUILD_UI)
   target_link_libraries(dovetail PRIVATE dovetail_ui)
   target_compile_definitions(dovetail PRIVATE DOVETAIL_HAS_UI)

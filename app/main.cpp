@@ -7,6 +7,7 @@
 #include "app/info_command.h"
 #include "app/make_samples_command.h"
 #include "app/render_command.h"
+#include "app/sweep_command.h"
 #ifdef DOVETAIL_HAS_UI
 #include "ui/viewer.h"
 #endif
@@ -19,6 +20,7 @@ const char* const kUsage =
     "  info PATH                      what a volume file, DICOM folder or mesh file holds, as JSON\n"
     "  make-samples [FOLDER] [--mri M] write the sample scenes' synthetic meshes (and vessels for M)\n"
     "  compare A B                    error metrics between two images (see dovetail compare --help)\n"
+    "  sweep SCENE.json [--slices L]  frame time against error over settings (see dovetail sweep --help)\n"
     "  view SCENE.json                open the interactive viewer\n";
 }
 
@@ -52,6 +54,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         return dovetail::runCompareCommand(rest);
+    }
+    if (command == "sweep") {
+        if (wantsHelp) {
+            std::cout << dovetail::kSweepUsage;
+            return 0;
+        }
+        return dovetail::runSweepCommand(rest);
     }
 #ifdef DOVETAIL_HAS_UI
     if (command == "view") return dovetail::runViewer(rest);

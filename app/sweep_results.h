@@ -1,0 +1,47 @@
+#pragma once
+// The rows `dovetail sweep` measures, their Pareto front, and their output as
+// CSV, JSON and a text table.
+//
+// Units: times in milliseconds; errors on linear RGB in 0..1 (not /255), as
+// render/error_metrics.h defines them: rmse over all channels, max_error the
+// largest channel difference of any pixel, share_over_1 and share_over_4 the
+// share (0..1) of pixels whose error exceeds 1/255 and 4/255.
+#include <string>
+#include <vector>
+
+#include "app/sweep_plan.h"
+#include "render/error_metrics.h"
+
+namespace dovetail {
+
+// Frame times over the timed frames; stddev is the sample standard deviation
+// (n - 1 in the denominator; 0 for one frame).
+struct FrameTimes {
+    int frames = 0;
+    double median = 0.0, min = 0.0, max = 0.0, stddev = 0.0;
+};
+FrameTimes summarizeFrameTimes(std::vector<double> milliseconds);
+
+struct SweepRow {
+    SweepSetting setting;
+    FrameTimes time;
+    double bucketingMs = 0.0, drawingMs = 0.0;  // medians of the frame's stages
+    double drawnRatio = 0.0;                    // bucket entries over translucent triangles
+    ErrorMetrics error;
+    bool pareto = false;
+};
+
+// Within each image size (each has its own reference and its own pixels), a
+// row is on the front unless another row is at most as slow and at most as
+// far off (RMSE), and better in one of the two.
+void markParetoFront(std::vector<SweepRow>& rows);
+
+// The spec's columns first (scene .. pareto), then: attenuation_correction,
+// reference, bucketing_ms, drawing_ms, drawn_ratio.
+std::string sweepCsv(const std::string& scene, const std::string& reference, const std::vector<SweepRow>& rows);
+// The same fields, one object per row, in a JSON array.
+std::string sweepJson(const std::string& scene, const std::string& reference, const std::vector<SweepRow>& rows);
+// For a person: one line per row, errors in /255 and percent.
+std::string sweepTable(const std::vector<SweepRow>& rows);
+
+}  // namespace dovetail
