@@ -219,6 +219,7 @@ SweepRow measure(SlabRenderer& renderer, Scene& scene, const SweepSetting& setti
     SweepRow row;
     row.setting = setting;
     row.time = summarizeFrameTimes(total);
+    row.frameMs = total;
     row.bucketingMs = summarizeFrameTimes(bucketing).median;
     row.drawingMs = summarizeFrameTimes(drawing).median;
     row.drawnRatio = renderer.stats().drawnRatio();

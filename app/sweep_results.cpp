@@ -124,7 +124,8 @@ std::string sweepJson(const std::string& scene, const std::string& reference, co
                          {"reference", reference},
                          {"bucketing_ms", row.bucketingMs},
                          {"drawing_ms", row.drawingMs},
-                         {"drawn_ratio", row.drawnRatio}});
+                         {"drawn_ratio", row.drawnRatio},
+                         {"frame_ms", row.frameMs}});
     }
     return array.dump(2) + "\n";
 }

@@ -25,6 +25,7 @@ FrameTimes summarizeFrameTimes(std::vector<double> milliseconds);
 struct SweepRow {
     SweepSetting setting;
     FrameTimes time;
+    std::vector<double> frameMs;                // each timed frame, in order
     double bucketingMs = 0.0, drawingMs = 0.0;  // medians of the frame's stages
     double drawnRatio = 0.0;                    // bucket entries over translucent triangles
     ErrorMetrics error;
@@ -39,7 +40,8 @@ void markParetoFront(std::vector<SweepRow>& rows);
 // The spec's columns first (scene .. pareto), then: attenuation_correction,
 // reference, bucketing_ms, drawing_ms, drawn_ratio.
 std::string sweepCsv(const std::string& scene, const std::string& reference, const std::vector<SweepRow>& rows);
-// The same fields, one object per row, in a JSON array.
+// The same fields, one object per row, in a JSON array, and frame_ms: every
+// timed frame's time.
 std::string sweepJson(const std::string& scene, const std::string& reference, const std::vector<SweepRow>& rows);
 // For a person: one line per row, errors in /255 and percent.
 std::string sweepTable(const std::vector<SweepRow>& rows);

@@ -34,6 +34,10 @@ endif()
 dovetail_test(cli_tests app/cli_test.cpp)
 add_dependencies(cli_tests dovetail)
 
+dovetail_test(sweep_tests app/sweep_test.cpp)
+target_link_libraries(sweep_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(sweep_tests dovetail)
+
 # The window under a virtual X server, as a user would open it.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)

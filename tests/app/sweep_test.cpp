@@ -1,0 +1,306 @@
+// `dovetail sweep` as a user runs it: the CSV's columns and rows, errors that
+// fall as slices rise, the Pareto column, the JSON and the plot, the images
+// against separate `render` runs, and bad input refused before any work.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+    int code;
+    std::string output;
+};
+
+Result run(const std::string& arguments, const std::string& environment = "") {
+    std::string command = environment + " " + std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string output;
+    char buffer[512];
+    while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
+    int status = pclose(pipe);
+    return {WEXITSTATUS(status), output};
+}
+
+std::string readFile(const fs::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(file)), {});
+}
+
+// A ball of gel with a hard edge (the procedural sphere: 1 inside, 0 outside)
+// and a translucent triangle in front of its centre, so the orders have
+// something to order.
+const char* kBallScene = R"({
+  "volumes": [{"procedural": {"kind": "sphere", "dims": [16, 16, 16], "value": 1},
+               "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 0.5, 0.2, 0.2]]}}],
+  "meshes": [{"name": "plate", "triangles": [[0, 0, 8], [16, 0, 8], [16, 16, 8]], "color": [0, 1, 0, 0.5]}],
+  "camera": {"eye": [8, 8, 60], "center": [8, 8, 8], "fov_deg": 30},
+  "render": {"width": 32, "height": 32, "slices": 16}
+})";
+
+using Row = std::map<std::string, std::string>;
+
+std::vector<std::string> splitCommas(const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(field);
+    return fields;
+}
+
+// The header's names, and each row by them (the test scene's name needs no quoting).
+std::vector<Row> parseCsv(const std::string& text, std::vector<std::string>& header) {
+    std::stringstream stream(text);
+    std::string line;
+    std::getline(stream, line);
+    header = splitCommas(line);
+    std::vector<Row> rows;
+    while (std::getline(stream, line)) {
+        std::vector<std::string> fields = splitCommas(line);
+        EXPECT_EQ(fields.size(), header.size()) << line;
+        Row row;
+        for (size_t i = 0; i < fields.size() && i < header.size(); ++i) row[header[i]] = fields[i];
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+double number(const Row& row, const std::string& column) { return std::stod(row.at(column)); }
+
+// One sweep for the whole suite (2 slice counts x 2 orders at 32x32); the
+// tests read its outputs.
+class Sweep : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        folder_ = fs::temp_directory_path() / ("dovetail_sweep_" + std::to_string(::getpid()));
+        fs::create_directories(folder_);
+        std::ofstream(folder_ / "ball.json") << kBallScene;
+        result_ = new Result(run("sweep " + scene().string() +
+                                 " --slices 4,64 --order none,bsp --frames 3 --warmup 1 --csv " +
+                                 (folder_ / "sweep.csv").string() + " --json " + (folder_ / "sweep.json").string() +
+                                 " --plot " + (folder_ / "sweep.png").string() + " --images " +
+                                 (folder_ / "images").string()));
+        rows_ = new std::vector<Row>(parseCsv(readFile(folder_ / "sweep.csv"), header_));
+    }
+    static void TearDownTestSuite() {
+        delete result_;
+        delete rows_;
+        std::error_code ignored;
+        fs::remove_all(folder_, ignored);
+    }
+    static fs::path scene() { return folder_ / "ball.json"; }
+    static const Row& rowOf(int slices, const std::string& order) {
+        for (const Row& row : *rows_)
+            if (row.at("slices") == std::to_string(slices) && row.at("order") == order) return row;
+        throw std::runtime_error("no row for " + std::to_string(slices) + " slices, order " + order);
+    }
+
+    static fs::path folder_;
+    static Result* result_;
+    static std::vector<std::string> header_;
+    static std::vector<Row>* rows_;
+};
+
+fs::path Sweep::folder_;
+Result* Sweep::result_ = nullptr;
+std::vector<std::string> Sweep::header_;
+std::vector<Row>* Sweep::rows_ = nullptr;
+
+TEST_F(Sweep, CsvHasTheColumnsAndOneRowPerSetting) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    const std::vector<std::string> expected = {
+        "scene", "width",     "height",       "slices",       "msaa",     "order",     "frames",      "median_ms",
+        "min_ms", "max_ms",   "stddev_ms",    "rmse",         "max_error", "share_over_1", "share_over_4", "pareto"};
+    ASSERT_GE(header_.size(), expected.size());
+    EXPECT_EQ(std::vector<std::string>(header_.begin(), header_.begin() + expected.size()), expected);
+    ASSERT_EQ(rows_->size(), 4u);
+    for (int slices : {4, 64})
+        for (const char* order : {"none", "bsp"}) {
+            const Row& row = rowOf(slices, order);
+            EXPECT_EQ(row.at("scene"), "ball");
+            EXPECT_EQ(row.at("width"), "32");
+            EXPECT_EQ(row.at("height"), "32");
+            EXPECT_EQ(row.at("msaa"), "1");  // the scene's, as no --msaa was given
+            EXPECT_EQ(row.at("frames"), "3");
+            double median = number(row, "median_ms"), low = number(row, "min_ms"), high = number(row, "max_ms");
+            EXPECT_GT(low, 0.0);
+            EXPECT_LE(low, median);
+            EXPECT_LE(median, high);
+            // A sample standard deviation of n >= 2 values within a range R is
+            // at most R sqrt(n / (4 (n - 1))) <= R.
+            EXPECT_GE(number(row, "stddev_ms"), 0.0);
+            EXPECT_LE(number(row, "stddev_ms"), high - low + 1e-12);
+            // RMSE over channels is at most the largest channel difference;
+            // every pixel over 4/255 is also over 1/255.
+            EXPECT_LE(number(row, "rmse"), number(row, "max_error"));
+            EXPECT_LE(number(row, "share_over_4"), number(row, "share_over_1"));
+            EXPECT_LE(number(row, "share_over_1"), 1.0);
+            EXPECT_GE(number(row, "share_over_4"), 0.0);
+        }
+}
+
+// The ball's edge is a step in opacity: a ray's path through it is measured in
+// whole slice spacings, so entry and exit each miss up to half a spacing, an
+// error of first order in the spacing. From 4 to 64 slices the spacing shrinks
+// 16 times; the test asks for a quarter of that.
+TEST_F(Sweep, ErrorFallsAsSlicesRise) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    for (const char* order : {"none", "bsp"}) {
+        double coarse = number(rowOf(4, order), "rmse"), fine = number(rowOf(64, order), "rmse");
+        EXPECT_GT(coarse, 4.0 * fine) << order;
+        EXPECT_GT(number(rowOf(4, order), "share_over_4"), number(rowOf(64, order), "share_over_4")) << order;
+    }
+}
+
+// Recomputed from the rows: on the front unless another row is no slower and
+// no worse, and better in one of the two (all rows share one size).
+TEST_F(Sweep, ParetoColumnMatchesTheRows) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    int onFront = 0;
+    for (const Row& row : *rows_) {
+        bool dominated = false;
+        for (const Row& other : *rows_) {
+            double t = number(other, "median_ms"), e = number(other, "rmse");
+            double rowT = number(row, "median_ms"), rowE = number(row, "rmse");
+            dominated = dominated || (t <= rowT && e <= rowE && (t < rowT || e < rowE));
+        }
+        EXPECT_EQ(row.at("pareto"), dominated ? "0" : "1") << row.at("slices") << " " << row.at("order");
+        onFront += !dominated;
+    }
+    EXPECT_GE(onFront, 1);  // the fastest row is never dominated
+}
+
+TEST_F(Sweep, JsonHoldsTheSameRows) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    nlohmann::json rows = nlohmann::json::parse(readFile(folder_ / "sweep.json"));
+    ASSERT_TRUE(rows.is_array());
+    ASSERT_EQ(rows.size(), rows_->size());
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const Row& csv = (*rows_)[i];
+        EXPECT_EQ(rows[i]["order"], csv.at("order"));
+        EXPECT_EQ(rows[i]["slices"].get<int>(), std::stoi(csv.at("slices")));
+        EXPECT_EQ(rows[i]["median_ms"].get<double>(), number(csv, "median_ms"));  // both written exactly
+        EXPECT_EQ(rows[i]["rmse"].get<double>(), number(csv, "rmse"));
+        EXPECT_EQ(rows[i]["pareto"].get<bool>(), csv.at("pareto") == "1");
+        // The summary recomputed from every timed frame: median of three, the
+        // extremes, and the sample standard deviation (n - 1).
+        std::vector<double> frames = rows[i]["frame_ms"].get<std::vector<double>>();
+        ASSERT_EQ(frames.size(), 3u);
+        std::sort(frames.begin(), frames.end());
+        double mean = (frames[0] + frames[1] + frames[2]) / 3.0;
+        double squares = 0.0;
+        for (double frame : frames) squares += (frame - mean) * (frame - mean);
+        EXPECT_EQ(frames[1], number(csv, "median_ms"));
+        EXPECT_EQ(frames[0], number(csv, "min_ms"));
+        EXPECT_EQ(frames[2], number(csv, "max_ms"));
+        EXPECT_NEAR(std::sqrt(squares / 2.0), number(csv, "stddev_ms"), 1e-12 * (1.0 + frames[2]));
+    }
+}
+
+TEST_F(Sweep, PlotIsAPng) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    std::string bytes = readFile(folder_ / "sweep.png");
+    ASSERT_GT(bytes.size(), 8u);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    for (const auto& entry : fs::directory_iterator(folder_))  // no temporary left beside it
+        EXPECT_EQ(entry.path().filename().string().find(".sweep.png"), std::string::npos) << entry.path();
+}
+
+// One renderer serves every setting: each image must be what a separate
+// `render` of that setting gives, bit for bit, and the exact reference what
+// `render --reference exact` gives at the largest slice count (its step is a
+// fraction of that spacing).
+TEST_F(Sweep, ImagesMatchSeparateRenders) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    for (int slices : {4, 64})
+        for (const char* order : {"none", "bsp"}) {
+            fs::path alone = folder_ / ("alone_" + std::to_string(slices) + order + ".pfm");
+            Result r = run("render " + scene().string() + " --slices " + std::to_string(slices) + " --order " + order +
+                           " -o " + alone.string());
+            ASSERT_EQ(r.code, 0) << r.output;
+            fs::path swept = folder_ / "images" / ("32x32_s" + std::to_string(slices) + "_msaa1_" + order + ".pfm");
+            ASSERT_TRUE(fs::exists(swept)) << swept;
+            EXPECT_TRUE(readFile(alone) == readFile(swept)) << slices << " slices, order " << order;
+        }
+    fs::path reference = folder_ / "reference_alone.pfm";
+    Result r = run("render " + scene().string() + " --slices 64 --reference exact -o " + reference.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(readFile(reference) == readFile(folder_ / "images" / "reference_exact_32x32.pfm"));
+}
+
+TEST_F(Sweep, GivenReferenceImageGivesTheSameErrors) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    fs::path csv = folder_ / "given.csv";
+    Result r = run("sweep " + scene().string() + " --slices 4,64 --order none --frames 1 --warmup 0 --csv " +
+                   csv.string() + " --reference-image " + (folder_ / "images" / "reference_exact_32x32.pfm").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("given (--reference-image)"), std::string::npos) << r.output;
+    std::vector<std::string> header;
+    std::vector<Row> given = parseCsv(readFile(csv), header);
+    ASSERT_EQ(given.size(), 2u);
+    for (const Row& row : given) {
+        const Row& first = rowOf(std::stoi(row.at("slices")), "none");
+        EXPECT_EQ(row.at("rmse"), first.at("rmse"));
+        EXPECT_EQ(row.at("max_error"), first.at("max_error"));
+    }
+}
+
+TEST_F(Sweep, BadInputExitsWith2NamingTheOptionAndWritesNothing) {
+    fs::path csv = folder_ / "bad.csv";
+    const std::string tail = " --frames 1 --warmup 0 --csv " + csv.string();
+    struct Case {
+        std::string arguments, environment, named;
+    };
+    std::vector<Case> cases = {
+        {"--slices 0,abc", "", "--slices"},
+        {"--slices 4,,64", "", "--slices"},
+        {"--slices 4,4", "", "--slices: '4' is given twice"},
+        {"--order none,sideways", "", "--order: unknown order 'sideways'"},
+        {"--msaa 1,3", "", "--msaa"},
+        {"--size 0", "", "--size"},
+        {"--size 32x", "", "--size"},
+        {"--attenuation-correction maybe", "", "--attenuation-correction"},
+        {"--frames 0", "", "--frames"},
+        {"--reference approximate", "", "--reference"},
+        {"--plot " + (folder_ / "plot.txt").string(), "", "--plot"},
+        {"--plot " + (folder_ / "plot.png").string(), "DOVETAIL_PYTHON=/nonexistent/python3", "matplotlib"},
+        {"--reference-image " + (folder_ / "images" / "reference_exact_32x32.pfm").string() + " --size 16", "",
+         "--reference-image"},
+        {"--json " + (folder_ / "no_such_folder" / "out.json").string(), "", "--json"},
+    };
+    for (const Case& c : cases) {
+        // The case last: a repeated option takes its last value.
+        Result r = run("sweep " + scene().string() + tail + " " + c.arguments, c.environment);
+        EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.named), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(csv)) << c.arguments;
+        EXPECT_FALSE(fs::exists(folder_ / "plot.png")) << c.arguments;
+    }
+    Result missing = run("sweep " + (folder_ / "missing.json").string() + tail);
+    EXPECT_EQ(missing.code, 2) << missing.output;
+    EXPECT_NE(missing.output.find("missing.json"), std::string::npos) << missing.output;
+    EXPECT_FALSE(fs::exists(csv));
+}
+
+TEST(SweepHelp, NamesTheOptionsAndTheUnits) {
+    Result r = run("sweep --help");
+    EXPECT_EQ(r.code, 0);
+    for (const char* word : {"--slices", "--order", "--csv", "--plot", "--reference-image", "0..1"})
+        EXPECT_NE(r.output.find(word), std::string::npos) << word;
+}
+
+}  // namespace
