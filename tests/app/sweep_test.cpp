@@ -42,12 +42,16 @@ std::string readFile(const fs::path& path) {
 }
 
 // A ball of gel with a hard edge (the procedural sphere: 1 inside, 0 outside)
-// and a translucent triangle in front of its centre, so the orders have
-// something to order.
+// with a translucent triangle through its centre; in front of the volume, a
+// red triangle stored before a blue one 0.05 mm behind it: storage order
+// (none) draws them the wrong way round, bsp the right way, at every slice
+// count (both are in front of every slice, in one bucket).
 const char* kBallScene = R"({
   "volumes": [{"procedural": {"kind": "sphere", "dims": [16, 16, 16], "value": 1},
                "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 0.5, 0.2, 0.2]]}}],
-  "meshes": [{"name": "plate", "triangles": [[0, 0, 8], [16, 0, 8], [16, 16, 8]], "color": [0, 1, 0, 0.5]}],
+  "meshes": [{"name": "plate", "triangles": [[0, 0, 8], [16, 0, 8], [16, 16, 8]], "color": [0, 1, 0, 0.5]},
+             {"name": "front", "triangles": [[1, 11, 20], [6, 11, 20], [1, 16, 20]], "color": [1, 0, 0, 0.6]},
+             {"name": "back", "triangles": [[1, 11, 19.95], [6, 11, 19.95], [1, 16, 19.95]], "color": [0, 0, 1, 0.6]}],
   "camera": {"eye": [8, 8, 60], "center": [8, 8, 8], "fov_deg": 30},
   "render": {"width": 32, "height": 32, "slices": 16}
 })";
@@ -156,32 +160,41 @@ TEST_F(Sweep, CsvHasTheColumnsAndOneRowPerSetting) {
 // The ball's edge is a step in opacity: a ray's path through it is measured in
 // whole slice spacings, so entry and exit each miss up to half a spacing, an
 // error of first order in the spacing. From 4 to 64 slices the spacing shrinks
-// 16 times; the test asks for a quarter of that.
+// 16 times; the test asks for a quarter of that, with the exact order (bsp).
+// Storage order adds the wrong order of the red and blue pair, which no slice
+// count changes: at 64 slices it errs more than bsp.
 TEST_F(Sweep, ErrorFallsAsSlicesRise) {
     ASSERT_EQ(result_->code, 0) << result_->output;
-    for (const char* order : {"none", "bsp"}) {
-        double coarse = number(rowOf(4, order), "rmse"), fine = number(rowOf(64, order), "rmse");
-        EXPECT_GT(coarse, 4.0 * fine) << order;
-        EXPECT_GT(number(rowOf(4, order), "share_over_4"), number(rowOf(64, order), "share_over_4")) << order;
-    }
+    double coarse = number(rowOf(4, "bsp"), "rmse"), fine = number(rowOf(64, "bsp"), "rmse");
+    EXPECT_GT(coarse, 4.0 * fine);
+    EXPECT_GT(number(rowOf(4, "bsp"), "share_over_4"), number(rowOf(64, "bsp"), "share_over_4"));
+    EXPECT_GT(number(rowOf(4, "none"), "rmse"), number(rowOf(64, "none"), "rmse"));
+    EXPECT_GT(number(rowOf(64, "none"), "rmse"), number(rowOf(64, "bsp"), "rmse"));
 }
 
-// Recomputed from the rows: on the front unless another row is no slower and
-// no worse, and better in one of the two (all rows share one size).
-TEST_F(Sweep, ParetoColumnMatchesTheRows) {
-    ASSERT_EQ(result_->code, 0) << result_->output;
+// The Pareto column recomputed: a row is on the front unless another of its
+// size is no slower and no worse, and better in one of the two.
+void expectParetoColumnMatches(const std::vector<Row>& rows) {
     int onFront = 0;
-    for (const Row& row : *rows_) {
+    for (const Row& row : rows) {
         bool dominated = false;
-        for (const Row& other : *rows_) {
+        for (const Row& other : rows) {
+            if (other.at("width") != row.at("width") || other.at("height") != row.at("height")) continue;
             double t = number(other, "median_ms"), e = number(other, "rmse");
             double rowT = number(row, "median_ms"), rowE = number(row, "rmse");
             dominated = dominated || (t <= rowT && e <= rowE && (t < rowT || e < rowE));
         }
-        EXPECT_EQ(row.at("pareto"), dominated ? "0" : "1") << row.at("slices") << " " << row.at("order");
+        EXPECT_EQ(row.at("pareto"), dominated ? "0" : "1")
+            << row.at("width") << "x" << row.at("height") << ", " << row.at("slices") << " slices, " << row.at("order")
+            << ", MSAA " << row.at("msaa") << ", correction " << row.at("attenuation_correction");
         onFront += !dominated;
     }
     EXPECT_GE(onFront, 1);  // the fastest row is never dominated
+}
+
+TEST_F(Sweep, ParetoColumnMatchesTheRows) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    expectParetoColumnMatches(*rows_);
 }
 
 TEST_F(Sweep, JsonHoldsTheSameRows) {
@@ -226,6 +239,9 @@ TEST_F(Sweep, PlotIsAPng) {
 // fraction of that spacing).
 TEST_F(Sweep, ImagesMatchSeparateRenders) {
     ASSERT_EQ(result_->code, 0) << result_->output;
+    // The premise: the orders give different images here.
+    EXPECT_FALSE(readFile(folder_ / "images" / "32x32_s4_msaa1_none.pfm") ==
+                 readFile(folder_ / "images" / "32x32_s4_msaa1_bsp.pfm"));
     for (int slices : {4, 64})
         for (const char* order : {"none", "bsp"}) {
             fs::path alone = folder_ / ("alone_" + std::to_string(slices) + order + ".pfm");
@@ -257,6 +273,37 @@ TEST_F(Sweep, GivenReferenceImageGivesTheSameErrors) {
         EXPECT_EQ(row.at("rmse"), first.at("rmse"));
         EXPECT_EQ(row.at("max_error"), first.at("max_error"));
     }
+}
+
+// Size, MSAA and the slab correction are swept like the rest: the image of
+// 24x16, MSAA 4, correction off is what `render` gives for them, and differs
+// from the one at MSAA 1 and from the one with the correction on. The plate
+// sits inside the gel, where the correction acts, at 5 slices off a slice
+// plane (at an even count it lies on one: nothing to correct).
+TEST_F(Sweep, SizeMsaaAndCorrectionReachTheRenderer) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    fs::path images = folder_ / "more_settings";
+    fs::path csv = folder_ / "more_settings.csv";
+    Result r = run("sweep " + scene().string() + " --size 32,24x16 --msaa 1,4 --slices 5 --order none " +
+                   "--attenuation-correction on,off --frames 1 --warmup 0 --csv " + csv.string() + " --images " +
+                   images.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::vector<std::string> header;
+    std::vector<Row> rows = parseCsv(readFile(csv), header);
+    ASSERT_EQ(rows.size(), 8u);
+    expectParetoColumnMatches(rows);  // two sizes: a front each
+    // Size outermost, then MSAA, then the correction.
+    EXPECT_EQ(rows[7].at("width") + "x" + rows[7].at("height"), "24x16");
+    EXPECT_EQ(rows[7].at("msaa"), "4");
+    EXPECT_EQ(rows[7].at("attenuation_correction"), "off");
+    fs::path alone = folder_ / "alone_more_settings.pfm";
+    r = run("render " + scene().string() + " --width 24 --height 16 --msaa 4 --slices 5 " +
+            "--attenuation-correction off -o " + alone.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::string swept = readFile(images / "24x16_s5_msaa4_none_uncorrected.pfm");
+    EXPECT_TRUE(swept == readFile(alone));
+    EXPECT_FALSE(swept == readFile(images / "24x16_s5_msaa1_none_uncorrected.pfm"));
+    EXPECT_FALSE(swept == readFile(images / "24x16_s5_msaa4_none.pfm"));
 }
 
 TEST_F(Sweep, BadInputExitsWith2NamingTheOptionAndWritesNothing) {
