@@ -147,7 +147,12 @@ public:
     // restores them (no copy of the volumes).
     ReferenceCache(Scene& scene, const SweepOptions& options) : scene_(scene), options_(options) {}
 
-    const Image& imageFor(const SweepSetting& setting) {
+    struct Traced {
+        Image image;
+        double seconds = 0.0;  // 0 when given
+    };
+
+    const Traced& referenceFor(const SweepSetting& setting) {
         const bool exact = options_.reference.mode == ReferenceMode::Exact;
         // The exact reference's step is a fraction of the finest swept spacing.
         const int slices = exact ? options_.plan.largestSliceCount() : setting.slices;
@@ -158,7 +163,7 @@ public:
         if (exact && options_.givenReference && options_.givenReference->width == setting.size.width &&
             options_.givenReference->height == setting.size.height) {
             std::printf("reference exact %s: given (--reference-image)\n", sizeName(setting.size).c_str());
-            return images_[key] = *options_.givenReference;
+            return images_[key] = {*options_.givenReference, 0.0};
         }
         const RenderSettings kept = scene_.render;
         scene_.render.width = setting.size.width;
@@ -182,13 +187,13 @@ public:
                                (samples > 1 ? "_msaa" + std::to_string(samples) : "") + ".pfm";
             writeImage(image, (fs::path(options_.images) / name).string());
         }
-        return images_[key] = std::move(image);
+        return images_[key] = {std::move(image), seconds};
     }
 
 private:
     Scene& scene_;
     const SweepOptions& options_;
-    std::map<std::tuple<int, int, int, int>, Image> images_;
+    std::map<std::tuple<int, int, int, int>, Traced> images_;
 };
 
 std::string imageName(const SweepSetting& s) {
@@ -226,7 +231,9 @@ SweepRow measure(SlabRenderer& renderer, Scene& scene, const SweepSetting& setti
     Image image;
     renderer.readImage(image);
     if (!options.images.empty()) writeImage(image, (fs::path(options.images) / imageName(setting)).string());
-    row.error = compareImages(image, references.imageFor(setting));
+    const ReferenceCache::Traced& reference = references.referenceFor(setting);
+    row.error = compareImages(image, reference.image);
+    row.referenceSeconds = reference.seconds;
     return row;
 }
 
@@ -296,7 +303,7 @@ int runSweepCommand(const std::vector<std::string>& arguments) {
         renderer.setScene(scene);
         std::vector<SweepRow> rows;
         for (const SweepSetting& setting : settings) {
-            references.imageFor(setting);  // first, so its cost is printed before the GL rows
+            references.referenceFor(setting);  // first, so its cost is printed before the GL rows
             rows.push_back(measure(renderer, scene, setting, options, references));
         }
         markParetoFront(rows);

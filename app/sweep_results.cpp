@@ -15,7 +15,7 @@ namespace {
 const char* const kColumns[] = {"scene",        "width",        "height",     "slices",       "msaa",
                                 "order",        "frames",       "median_ms",  "min_ms",       "max_ms",
                                 "stddev_ms",    "rmse",         "max_error",  "share_over_1", "share_over_4",
-                                "pareto",       "attenuation_correction",     "reference",    "bucketing_ms",
+                                "pareto",       "attenuation_correction",     "reference",    "reference_s",  "bucketing_ms",
                                 "drawing_ms",   "drawn_ratio"};
 
 // RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
@@ -91,6 +91,7 @@ std::string sweepCsv(const std::string& scene, const std::string& reference, con
                                            row.pareto ? "1" : "0",
                                            s.attenuationCorrection ? "on" : "off",
                                            reference,
+                                           number(row.referenceSeconds),
                                            number(row.bucketingMs),
                                            number(row.drawingMs),
                                            number(row.drawnRatio)};
@@ -122,6 +123,7 @@ std::string sweepJson(const std::string& scene, const std::string& reference, co
                          {"pareto", row.pareto},
                          {"attenuation_correction", s.attenuationCorrection ? "on" : "off"},
                          {"reference", reference},
+                         {"reference_s", row.referenceSeconds},
                          {"bucketing_ms", row.bucketingMs},
                          {"drawing_ms", row.drawingMs},
                          {"drawn_ratio", row.drawnRatio},

@@ -29,6 +29,7 @@ struct SweepRow {
     double bucketingMs = 0.0, drawingMs = 0.0;  // medians of the frame's stages
     double drawnRatio = 0.0;                    // bucket entries over translucent triangles
     ErrorMetrics error;
+    double referenceSeconds = 0.0;  // what tracing its reference cost (0: given by --reference-image)
     bool pareto = false;
 };
 
@@ -38,7 +39,7 @@ struct SweepRow {
 void markParetoFront(std::vector<SweepRow>& rows);
 
 // The spec's columns first (scene .. pareto), then: attenuation_correction,
-// reference, bucketing_ms, drawing_ms, drawn_ratio.
+// reference, reference_s, bucketing_ms, drawing_ms, drawn_ratio.
 std::string sweepCsv(const std::string& scene, const std::string& reference, const std::vector<SweepRow>& rows);
 // The same fields, one object per row, in a JSON array, and frame_ms: every
 // timed frame's time.

@@ -1,48 +1,51 @@
 #!/usr/bin/env bash
 # Regenerates the figures of docs/performance.md: `./run bench`.
-# Each setting is run RUNS times (20 timed frames each, after 3 warm-up
-# frames); the table gives the median over runs of each run's median.
+# Frame times come from `dovetail sweep --json` (read by bench/sweep_tables.py,
+# nothing scraped from printed text): each setting is run RUNS times (FRAMES
+# timed frames each, after 3 warm-up frames); the table gives the median over
+# runs of each run's median, and the error against the exact reference.
+# SWEEP_FRAMES: timed frames per setting of the speed-against-error sweep.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DOVETAIL=build/app/dovetail
 SCENE=sample_data/scenes/bench_paper.json
 RUNS=${RUNS:-5}
+FRAMES=${FRAMES:-20}
+SWEEP_FRAMES=${SWEEP_FRAMES:-10}
+FIGURE=${FIGURE:-docs/sweep_bench_paper.png}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
 
-median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
-
-setting() {  # label, extra arguments
-  local label=$1; shift
-  local frames=() drawing=() bucketing=()
-  for _ in $(seq "$RUNS"); do
-    out=$("$DOVETAIL" render "$SCENE" --bench 20 "$@")
-    frames+=("$(sed -n 's/^frame: median \([0-9.]*\) ms.*/\1/p' <<<"$out")")
-    bucketing+=("$(sed -n 's/^stages (median ms): bucketing \([0-9.]*\),.*/\1/p' <<<"$out")")
-    drawing+=("$(sed -n 's/.*drawing \([0-9.]*\)$/\1/p' <<<"$out")")
-    ratio=$(sed -n 's/.*ratio \([0-9.]*\)).*/\1/p' <<<"$out")
-  done
-  f=$(printf '%s\n' "${frames[@]}" | median)
-  b=$(printf '%s\n' "${bucketing[@]}" | median)
-  d=$(printf '%s\n' "${drawing[@]}" | median)
-  printf '| %s | %s | %.1f | %s | %s | %s |\n' "$label" "$f" "$(awk "BEGIN {print 1000 / $f}")" "$b" "$d" "$ratio"
-}
-
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-echo "renderer: $("$DOVETAIL" render "$SCENE" --bench 1 --verbose 2>&1 >/dev/null | sed 's/.*GL_RENDERER //')"
-echo
-echo "| setting | frame ms | frames/s | bucketing ms | drawing ms | drawn / scene triangles |"
-echo "|---|---|---|---|---|---|"
-setting "300x300, 100 slices, MSAA off (paper)" --width 300 --height 300 --slices 100 --msaa 1
-setting "the same, slab correction off" --width 300 --height 300 --slices 100 --msaa 1 --attenuation-correction off
-setting "the same, order bsp" --width 300 --height 300 --slices 100 --msaa 1 --order bsp
-setting "the same, order adaptive" --width 300 --height 300 --slices 100 --msaa 1 --order adaptive
-setting "the same, order per-pixel" --width 300 --height 300 --slices 100 --msaa 1 --order per-pixel
-setting "300x300, 100 slices, MSAA 4" --width 300 --height 300 --slices 100 --msaa 4
-setting "512x512, 256 slices, MSAA off" --width 512 --height 512 --slices 256 --msaa 1
-echo
-stats=$(mktemp)
+stats=$work/stats.json
 "$DOVETAIL" render "$SCENE" --width 300 --height 300 --slices 100 --order bsp --stats "$stats" >/dev/null
-echo "bsp, first frame of one run (the tree is built on it): $(tr -d ' \n' < "$stats" | grep -oE '"(bsp_build_ms|bsp_trees_built|bsp_groups|bsp_traversal_ms|bucketing_ms|translucent_triangles|triangles_after_split)":[0-9.e+-]*' | tr '\n' ' ')"
-rm -f "$stats"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "renderer: $(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["gl_renderer"])' "$stats")"
+echo
+# The runs interleave the settings, so a slow hour of the shared machine
+# falls on all of them.
+for run in $(seq "$RUNS"); do
+  "$DOVETAIL" sweep "$SCENE" --size 300 --slices 100 --msaa 1 --order none,bsp,adaptive,per-pixel \
+    --attenuation-correction on,off --frames "$FRAMES" --json "$work/paper_$run.json" >/dev/null
+  "$DOVETAIL" sweep "$SCENE" --size 300 --slices 100 --msaa 4 --order none \
+    --frames "$FRAMES" --json "$work/msaa_$run.json" >/dev/null
+  "$DOVETAIL" sweep "$SCENE" --size 512 --slices 256 --msaa 1 --order none \
+    --frames "$FRAMES" --json "$work/large_$run.json" >/dev/null
+done
+python3 bench/sweep_tables.py frames "$work"/paper_*.json "$work"/msaa_*.json "$work"/large_*.json
+echo
+echo "bsp, first frame of one run (the tree is built on it): $(python3 -c '
+import json, sys
+stats = json.load(open(sys.argv[1]))
+names = ("bsp_build_ms", "bsp_trees_built", "bsp_groups", "bsp_traversal_ms", "bucketing_ms",
+         "translucent_triangles", "triangles_after_split")
+print(", ".join(f"{name} {stats[name]:.4g}" for name in names))' "$stats")"
+echo
+# Speed against error: every order and MSAA over slice counts at two sizes,
+# one run, the Pareto front marked; the plot is the figure of the section.
+"$DOVETAIL" sweep "$SCENE" --size 300,512 --slices 32,64,128,256 --msaa 1,4 --order none,bsp,adaptive,per-pixel \
+  --frames "$SWEEP_FRAMES" --json "$work/sweep.json" --plot "$FIGURE" >/dev/null 2>&1
+python3 bench/sweep_tables.py front "$work/sweep.json"
+echo "plot: $FIGURE"
 echo
 build/bench/bucketing_benchmark --benchmark_repetitions="$RUNS" --benchmark_report_aggregates_only=true \
   2>/dev/null | grep -E "_median"
