@@ -49,7 +49,10 @@ const char* const kSweepUsage =
     "Frame time: bucketing + upload + drawing, drawing ending in glFinish, as render --bench measures it.\n"
     "Errors: linear RGB in 0..1 (not /255), as dovetail compare: rmse, max_error, share_over_1 and\n"
     "share_over_4 (the share of pixels off by more than 1/255 and 4/255). With --reference-msaa 1 the\n"
-    "error at MSAA above 1 includes the difference of edge pixels' averages to their centres. pareto: 1 where no setting of the same size is both no slower and no worse.\n";
+    "error at MSAA above 1 includes the difference of edge pixels' averages to their centres.\n"
+    "pareto: 1 where no setting of the same size is no slower and no worse, and better in one.\n"
+    "More columns: attenuation_correction, reference, reference_s (its tracing time; 0 when given),\n"
+    "bucketing_ms and drawing_ms (medians), drawn_ratio; the JSON adds frame_ms, every timed frame.\n";
 
 namespace {
 
@@ -85,8 +88,9 @@ struct SweepOptions {
 SweepOptions parseOptions(const std::vector<std::string>& arguments, Scene& scene) {
     CommandLine line = CommandLine::parse(
         arguments,
-        {"--size", "--slices", "--msaa", "--order", "--attenuation-correction", "--frames", "--warmup", "--reference",
-         "--reference-msaa", "--reference-image", "--step-fraction", "--threads", "--csv", "--json", "--plot", "--images", "--backend"},
+        {"--size", "--slices", "--msaa", "--order", "--attenuation-correction", "--frames", "--warmup",
+         "--reference", "--reference-msaa", "--reference-image", "--step-fraction", "--threads", "--csv", "--json",
+         "--plot", "--images", "--backend"},
         {});
     if (line.positionals.size() != 1) throw UsageError("expected one scene file");
     SweepOptions options;
@@ -114,9 +118,16 @@ SweepOptions parseOptions(const std::vector<std::string>& arguments, Scene& scen
     options.backend = line.value("--backend").value_or("auto");
     if (!options.csv.empty()) requireFolderOf("--csv", options.csv);
     if (!options.json.empty()) requireFolderOf("--json", options.json);
-    if (!options.images.empty()) requireFolderOf("--images", fs::path(options.images).lexically_normal().string());
+    if (!options.images.empty()) {
+        fs::path folder = fs::path(options.images).lexically_normal();
+        if (folder.filename().empty()) folder = folder.parent_path();  // "out/" is the folder out
+        if (fs::exists(folder) && !fs::is_directory(folder))
+            throw UsageError("--images: '" + options.images + "' is not a folder");
+        requireFolderOf("--images", folder.string());
+    }
     if (!options.plot.empty()) {
-        if (fs::path(options.plot).extension() != ".png") throw UsageError("--plot " + options.plot + ": expected a .png file");
+        if (fs::path(options.plot).extension() != ".png")
+            throw UsageError("--plot " + options.plot + ": expected a .png file");
         requireFolderOf("--plot", options.plot);
     }
 

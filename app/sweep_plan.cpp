@@ -105,7 +105,8 @@ SweepPlan SweepPlan::parse(const CommandLine& line, const RenderSettings& scene)
         plan.corrections.clear();
         for (const std::string& word : words) {
             if (word != "on" && word != "off")
-                throw UsageError("--attenuation-correction: expected on or off separated by commas, got '" + word + "'");
+                throw UsageError("--attenuation-correction: expected on or off separated by commas, got '" + word +
+                                 "'");
             plan.corrections.push_back(word == "on");
         }
         refuseRepeats("--attenuation-correction", plan.corrections, words);

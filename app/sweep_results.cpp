@@ -12,11 +12,11 @@ namespace dovetail {
 
 namespace {
 
-const char* const kColumns[] = {"scene",        "width",        "height",     "slices",       "msaa",
-                                "order",        "frames",       "median_ms",  "min_ms",       "max_ms",
-                                "stddev_ms",    "rmse",         "max_error",  "share_over_1", "share_over_4",
-                                "pareto",       "attenuation_correction",     "reference",    "reference_s",  "bucketing_ms",
-                                "drawing_ms",   "drawn_ratio"};
+const char* const kColumns[] = {
+    "scene",     "width",        "height",       "slices", "msaa",   "order",
+    "frames",    "median_ms",    "min_ms",       "max_ms", "stddev_ms", "rmse",
+    "max_error", "share_over_1", "share_over_4", "pareto", "attenuation_correction",
+    "reference", "reference_s",  "bucketing_ms", "drawing_ms", "drawn_ratio"};
 
 // RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
 std::string csvField(const std::string& text) {
@@ -133,15 +133,15 @@ std::string sweepJson(const std::string& scene, const std::string& reference, co
 }
 
 std::string sweepTable(const std::vector<SweepRow>& rows) {
-    std::string text =
-        "size       slices msaa order      corr  median ms   min ms   max ms  sd ms      rmse  max/255  >1/255  >4/255  front\n";
+    std::string text = "size       slices msaa order      corr  median ms   min ms   max ms  sd ms      rmse  max/255"
+                       "  >1/255  >4/255  front\n";
     for (const SweepRow& row : rows) {
         const SweepSetting& s = row.setting;
         char line[256];
         std::string size = std::to_string(s.size.width) + "x" + std::to_string(s.size.height);
-        std::snprintf(line, sizeof(line), "%-10s %6d %4d %-10s %-4s %10.2f %8.2f %8.2f %6.2f %9.3g %8.2f %6.2f%% %6.2f%%  %s\n",
-                      size.c_str(), s.slices, s.msaa, intraSlabOrderName(s.order),
-                      s.attenuationCorrection ? "on" : "off", row.time.median, row.time.min, row.time.max,
+        std::snprintf(line, sizeof(line),
+                      "%-10s %6d %4d %-10s %-4s %10.2f %8.2f %8.2f %6.2f %9.3g %8.2f %6.2f%% %6.2f%%  %s\n", size.c_str(),
+                      s.slices, s.msaa, intraSlabOrderName(s.order), s.attenuationCorrection ? "on" : "off", row.time.median, row.time.min, row.time.max,
                       row.time.stddev, row.error.rmse, row.error.maxAbs * 255.0, row.error.shareOver1 * 100.0,
                       row.error.shareOver4 * 100.0, row.pareto ? "*" : "");
         text += line;
