@@ -140,8 +140,9 @@ std::string sweepTable(const std::vector<SweepRow>& rows) {
         char line[256];
         std::string size = std::to_string(s.size.width) + "x" + std::to_string(s.size.height);
         std::snprintf(line, sizeof(line),
-                      "%-10s %6d %4d %-10s %-4s %10.2f %8.2f %8.2f %6.2f %9.3g %8.2f %6.2f%% %6.2f%%  %s\n", size.c_str(),
-                      s.slices, s.msaa, intraSlabOrderName(s.order), s.attenuationCorrection ? "on" : "off", row.time.median, row.time.min, row.time.max,
+                      "%-10s %6d %4d %-10s %-4s %10.2f %8.2f %8.2f %6.2f %9.3g %8.2f %6.2f%% %6.2f%%  %s\n",
+                      size.c_str(), s.slices, s.msaa, intraSlabOrderName(s.order),
+                      s.attenuationCorrection ? "on" : "off", row.time.median, row.time.min, row.time.max,
                       row.time.stddev, row.error.rmse, row.error.maxAbs * 255.0, row.error.shareOver1 * 100.0,
                       row.error.shareOver4 * 100.0, row.pareto ? "*" : "");
         text += line;
