@@ -316,6 +316,12 @@ int runSweepCommand(const std::vector<std::string>& arguments) {
         for (const SweepSetting& setting : settings) {
             references.referenceFor(setting);  // first, so its cost is printed before the GL rows
             rows.push_back(measure(renderer, scene, setting, options, references));
+            // Progress on stderr: a long sweep shows it is alive, stdout keeps the table.
+            const SweepRow& row = rows.back();
+            std::fprintf(stderr, "[%zu/%zu] %s, %d slices, MSAA %d, %s%s: %.2f ms, RMSE %.3g\n", rows.size(),
+                         settings.size(), sizeName(setting.size).c_str(), setting.slices, setting.msaa,
+                         intraSlabOrderName(setting.order), setting.attenuationCorrection ? "" : ", correction off",
+                         row.time.median, row.error.rmse);
         }
         markParetoFront(rows);
         std::printf("%s", sweepTable(rows).c_str());

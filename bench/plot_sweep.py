@@ -78,8 +78,8 @@ def plot(rows, output, title):
                      s=160, facecolors="none", edgecolors="black", linewidths=1.2, zorder=3, label="Pareto front")
         for level, label in ((1 / 255, "1/255"), (4 / 255, "4/255")):
             axis.axhline(level, color="grey", linestyle=":", linewidth=1)
-            axis.annotate(label, (1, level), xycoords=("axes fraction", "data"), xytext=(-4, 3),
-                          textcoords="offset points", ha="right", fontsize=8, color="grey")
+            axis.annotate(label, (0, level), xycoords=("axes fraction", "data"), xytext=(4, 3),
+                          textcoords="offset points", ha="left", fontsize=8, color="grey")
         axis.set_xscale("log")
         axis.set_yscale("log")
         axis.set_xlabel("median frame time (ms); whiskers: fastest and slowest frame")
