@@ -10,6 +10,8 @@
 #include <optional>
 #include <tuple>
 
+#include <unistd.h>
+
 #include "app/command_line.h"
 #include "app/stats_output.h"
 #include "app/sweep_plan.h"
@@ -313,15 +315,17 @@ int runSweepCommand(const std::vector<std::string>& arguments) {
         SlabRenderer renderer;
         renderer.setScene(scene);
         std::vector<SweepRow> rows;
+        const bool showProgress = ::isatty(STDERR_FILENO);
         for (const SweepSetting& setting : settings) {
             references.referenceFor(setting);  // first, so its cost is printed before the GL rows
             rows.push_back(measure(renderer, scene, setting, options, references));
-            // Progress on stderr: a long sweep shows it is alive, stdout keeps the table.
+            // Progress on a terminal: a long sweep shows it is alive; scripts get the table alone.
             const SweepRow& row = rows.back();
-            std::fprintf(stderr, "[%zu/%zu] %s, %d slices, MSAA %d, %s%s: %.2f ms, RMSE %.3g\n", rows.size(),
-                         settings.size(), sizeName(setting.size).c_str(), setting.slices, setting.msaa,
-                         intraSlabOrderName(setting.order), setting.attenuationCorrection ? "" : ", correction off",
-                         row.time.median, row.error.rmse);
+            if (showProgress)
+                std::fprintf(stderr, "[%zu/%zu] %s, %d slices, MSAA %d, %s%s: %.2f ms, RMSE %.3g\n", rows.size(),
+                             settings.size(), sizeName(setting.size).c_str(), setting.slices, setting.msaa,
+                             intraSlabOrderName(setting.order), setting.attenuationCorrection ? "" : ", correction off",
+                             row.time.median, row.error.rmse);
         }
         markParetoFront(rows);
         std::printf("%s", sweepTable(rows).c_str());

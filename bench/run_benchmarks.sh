@@ -4,7 +4,8 @@
 # nothing scraped from printed text): each setting is run RUNS times (FRAMES
 # timed frames each, after 3 warm-up frames); the table gives the median over
 # runs of each run's median, and the error against the exact reference.
-# SWEEP_FRAMES: timed frames per setting of the speed-against-error sweep.
+# SWEEP_FRAMES, SWEEP_SIZES, SWEEP_SLICES: the speed-against-error sweep's
+# timed frames per setting, image sizes and slice counts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DOVETAIL=build/app/dovetail
@@ -12,12 +13,15 @@ SCENE=sample_data/scenes/bench_paper.json
 RUNS=${RUNS:-5}
 FRAMES=${FRAMES:-20}
 SWEEP_FRAMES=${SWEEP_FRAMES:-10}
+SWEEP_SIZES=${SWEEP_SIZES:-300,512}
+SWEEP_SLICES=${SWEEP_SLICES:-32,64,128,256}
 FIGURE=${FIGURE:-docs/sweep_bench_paper.png}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 stats=$work/stats.json
-"$DOVETAIL" render "$SCENE" --width 300 --height 300 --slices 100 --order bsp --stats "$stats" >/dev/null
+"$DOVETAIL" render "$SCENE" --width 300 --height 300 --slices 100 --order bsp -o "$work/bsp.pfm" --stats "$stats" \
+  >/dev/null
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "renderer: $(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["gl_renderer"])' "$stats")"
 echo
@@ -42,7 +46,7 @@ print(", ".join(f"{name} {stats[name]:.4g}" for name in names))' "$stats")"
 echo
 # Speed against error: every order and MSAA over slice counts at two sizes,
 # one run, the Pareto front marked; the plot is the figure of the section.
-"$DOVETAIL" sweep "$SCENE" --size 300,512 --slices 32,64,128,256 --msaa 1,4 --order none,bsp,adaptive,per-pixel \
+"$DOVETAIL" sweep "$SCENE" --size "$SWEEP_SIZES" --slices "$SWEEP_SLICES" --msaa 1,4 --order none,bsp,adaptive,per-pixel \
   --frames "$SWEEP_FRAMES" --json "$work/sweep.json" --plot "$FIGURE" >/dev/null 2>&1
 python3 bench/sweep_tables.py front "$work/sweep.json"
 echo "plot: $FIGURE"
