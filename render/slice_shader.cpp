@@ -12,7 +12,7 @@ std::string mediumPrelude(const std::vector<int>& pointCounts, bool forSlices) {
     for (int count : pointCounts) points = std::max(points, count);
     std::string text = "#define VOLUME_COUNT " + std::to_string(volumes) + "\n#define POINT_COUNT " +
                        std::to_string(points) + "\n";
-    text += forSlices ? "in vec3 textureCoordinate[VOLUME_COUNT];\n" : "uniform mat4 textureFromEye[VOLUME_COUNT];\n";
+    text += forSlices ? "centroid in vec3 textureCoordinate[VOLUME_COUNT];\n" : "uniform mat4 textureFromEye[VOLUME_COUNT];\n";
     text += R"glsl(
 uniform sampler3D voxels[VOLUME_COUNT];
 uniform vec2 valueToScalar[VOLUME_COUNT];       // scalar = value * x + y

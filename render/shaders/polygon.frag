@@ -7,7 +7,7 @@ in float eyeDepth;
 sample in vec3 eyePosition;
 flat in vec4 trianglePlane;
 flat in vec2 triangleDepthRange;
-in vec3 eyeNormal;
+sample in vec3 eyeNormal;
 flat in vec4 meshColor;
 flat in float lit;
 flat in uint drawIndex;
@@ -137,7 +137,7 @@ void main() {
 #endif
     if (correctAttenuation) {
         if (opaquePass) {
-            depth = -eyePosition.z;
+            depth = sampleDepth();  // per sample: the interpolated eyePosition is off by up to 0.5% under MSAA on llvmpipe
             fragmentColor = correctForSlab(fragmentColor, depth, slabOf(depth));
         } else {
             fragmentColor = correctForSlab(fragmentColor, depth, slabRange);

@@ -30,7 +30,7 @@ sample out vec3 eyePosition;
 // on how clipping cut the triangle (see polygon.frag).
 flat out vec4 trianglePlane;
 flat out vec2 triangleDepthRange;
-out vec3 eyeNormal;
+sample out vec3 eyeNormal;
 flat out vec4 meshColor;
 flat out float lit;
 // The triangle's place in the vertex buffer: meshes in scene order, each

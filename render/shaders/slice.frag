@@ -4,7 +4,7 @@
 // of the ray between two slice planes at this pixel.
 // VOLUME_COUNT, POINT_COUNT (the most transfer points of any volume), the
 // functions accumulate<i> and ACCUMULATE_VOLUMES come from slice_shader.cpp.
-in vec3 eyePosition;
+centroid in vec3 eyePosition;
 uniform float sliceSpacing;
 uniform bool orthographic;
 

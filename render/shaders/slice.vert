@@ -3,9 +3,9 @@
 layout(location = 0) in vec3 position;  // eye coordinates
 uniform mat4 projection;
 uniform mat4 textureFromEye[VOLUME_COUNT];
-out vec3 eyePosition;
+centroid out vec3 eyePosition;
 // Affine in position, so interpolating them across the slice is exact.
-out vec3 textureCoordinate[VOLUME_COUNT];
+centroid out vec3 textureCoordinate[VOLUME_COUNT];
 void main() {
     eyePosition = position;
     for (int i = 0; i < VOLUME_COUNT; ++i)

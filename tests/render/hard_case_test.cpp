@@ -521,25 +521,23 @@ TEST_P(LitHardCases, EveryOrderStaysWithinItsBoundOfTheCorrectedSlabReference) {
 INSTANTIATE_TEST_SUITE_P(Scenes, LitHardCases, ::testing::ValuesIn(kLitCases),
                          [](const auto& info) { return std::string(info.param.name); });
 
-// Cases the GL path fails today, off until it is fixed (render/ is another
-// task's; run them with --gtest_also_run_disabled_tests):
-//  - msaa4_lit_and_opaque_in_gel (measured 2.6/255): with MSAA the opaque
-//    pass takes its slab and correction from -eyePosition.z; on llvmpipe the
-//    sample-qualified eyePosition points along the sample's ray but its
-//    length is up to 0.47% off, 0.69 mm of depth here (the translucent pass's
-//    sampleDepth() is right), so samples beside a slice plane get the other
-//    slab's correction; and eyeNormal is not `sample`-qualified, so lit
-//    silhouettes are shaded from a normal at the pixel centre.
-//  - msaa4_volume_outline (measured 5.8/255): slice.frag is shaded once per
-//    pixel at its centre and discards the whole pixel where the centre lies
-//    outside the volume, so along the volume's outline the covered samples
-//    lose the slice (a `centroid` interpolation keeps them: measured 0.07/255).
+// MSAA along edges inside a volume, each once a GL defect:
+//  - msaa4_lit_and_opaque_in_gel (was 2.6/255): the opaque pass took its slab
+//    and correction from -eyePosition.z, whose per-sample length llvmpipe
+//    gets up to 0.47% wrong (0.69 mm of depth here): samples beside a slice
+//    plane got the other slab's correction; now sampleDepth(). And eyeNormal
+//    was not `sample`-qualified, so lit silhouettes were shaded from the
+//    normal at the pixel centre.
+//  - msaa4_volume_outline (was 5.8/255): slice.frag, shaded once per pixel at
+//    its centre, discarded the whole pixel where the centre lay outside the
+//    volume, so along the outline covered samples lost the slice; its inputs
+//    are now `centroid`.
 const LitCase kGlDefectCases[] = {
     {"msaa4_lit_and_opaque_in_gel", {0, 2}},
     {"msaa4_volume_outline", {1}},
 };
 
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownGlDefects, LitHardCases, ::testing::ValuesIn(kGlDefectCases),
+INSTANTIATE_TEST_SUITE_P(MsaaEdges, LitHardCases, ::testing::ValuesIn(kGlDefectCases),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // The correction's yardstick: in a homogeneous gel the corrected slab
