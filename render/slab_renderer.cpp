@@ -222,7 +222,8 @@ void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
 
 void SlabRenderer::prepareSlices(const Scene& scene) {
     // Only the volumes that contribute set the slices (shown_objects.h).
-    std::vector<size_t> contributing;
+    std::vector<size_t>& contributing = contributingVolumes_;  // a member: a frame allocates nothing
+    contributing.clear();
     for (size_t v = 0; v < scene.volumes.size(); ++v)
         if (contributes(scene.volumes[v])) contributing.push_back(v);
     if (contributing.empty()) {
@@ -499,7 +500,8 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
     slabBounds_.assign(count, 0.0);
     // The scalars the GPU can meet: its texture values 0 to 1, mapped. Read
     // each frame: visibility and opacity scales change without a new upload.
-    std::vector<glm::dvec2> scalarRanges;
+    std::vector<glm::dvec2>& scalarRanges = scalarRanges_;  // a member: a frame allocates nothing
+    scalarRanges.clear();
     for (size_t i = 0; i < scene.volumes.size(); ++i) {
         glm::dvec2 map(volumes_.valueToScalar(i));
         scalarRanges.push_back({std::min(map.y, map.x + map.y), std::max(map.y, map.x + map.y)});

@@ -126,6 +126,8 @@ private:
     FrameStats stats_;
     GLuint currentProgram_ = 0;
     int pointCapacity_ = 1;
+    std::vector<size_t> contributingVolumes_;  // per frame, kept for their capacity
+    std::vector<glm::dvec2> scalarRanges_;
     std::vector<int> pointCounts_;  // each volume's transfer points, as the medium programs were built
 
     struct PolygonUniforms {

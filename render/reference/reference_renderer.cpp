@@ -289,7 +289,7 @@ private:
             bool inside = false;
             sample.scalars[i] = volume.sampleIndex(index, inside);
             glm::dvec4 rgba = volume.transfer.evaluate(sample.scalars[i]);
-            double sigma = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance);
+            double sigma = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance) * extinctionScale(volume);
             sample.sigma += sigma;
             sample.emission += sigma * glm::dvec3(rgba);
         }

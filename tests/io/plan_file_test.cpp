@@ -119,13 +119,16 @@ TEST(PlanFile, DoublesReadBackBitForBit) {
     std::mt19937_64 random(20240611);
     for (Mesh& mesh : scene.meshes) {
         for (int column = 0; column < 4; ++column)
-            for (int row = 0; row < 3; ++row) mesh.transform[column][row] = anyDouble(random, -30, 30);
+            for (int row = 0; row < 3; ++row) mesh.transform[column][row] = anyDouble(random, -30, 8);
         mesh.color = glm::vec4(float(randomDouble(random, 0, 1)), float(randomDouble(random, 0, 1)),
                                float(randomDouble(random, 0, 1)), float(randomDouble(random, 0, 1)));
     }
-    Mesh& pin = scene.meshes[1];  // its triangles are in the plan: any doubles
+    // Any doubles within the scene file's limits (docs/scene-format.md): world
+    // coordinates within 1e12 mm (4 * 2^9 * 2^25 < 1e11), fov 1 to 170 degrees,
+    // up away from the view direction.
+    Mesh& pin = scene.meshes[1];  // its triangles are in the plan
     for (glm::dvec3& p : pin.positions)
-        p = {anyDouble(random, -40, 40), anyDouble(random, -40, 40), 1e5 + randomDouble(random, 0, 1)};
+        p = {anyDouble(random, -40, 24), anyDouble(random, -40, 24), 1e5 + randomDouble(random, 0, 1)};
     pin.normals.clear();
     computeSmoothNormals(pin);  // as reading them computes them
     for (Volume& volume : scene.volumes) {
@@ -140,9 +143,9 @@ TEST(PlanFile, DoublesReadBackBitForBit) {
         volume.transform[3] = glm::dvec4(anyDouble(random, -30, 30), anyDouble(random, -30, 30), 0.1 + 0.2, 1.0);
     }
     scene.camera.eye = {anyDouble(random, -30, 30), -0.0, 5e-324};
-    scene.camera.center = {anyDouble(random, -30, 30), std::numeric_limits<double>::max(), 1e5 + 1e-11};
-    scene.camera.up = {anyDouble(random, -30, 30), anyDouble(random, -30, 30), anyDouble(random, -30, 30)};
-    scene.camera.fovDegrees = randomDouble(random, 1, 179);
+    scene.camera.center = {anyDouble(random, -30, 30), std::nextafter(1e12, 0.0), 1e5 + 1e-11};
+    scene.camera.up = {anyDouble(random, -30, 30), anyDouble(random, -30, -20), anyDouble(random, -30, 30)};
+    scene.camera.fovDegrees = randomDouble(random, 1, 170);
     scene.camera.orthoHeight = std::abs(anyDouble(random, -30, 30));
     scene.background = {randomDouble(random, 0, 1), randomDouble(random, 0, 1), randomDouble(random, 0, 1)};
     scene.render.adaptiveTolerance = std::abs(anyDouble(random, -30, 0));
