@@ -30,6 +30,7 @@ add_library(dovetail_render
   volume_textures.cpp
   mesh_buffers.cpp
   slab_renderer.cpp
+  window_present.cpp
   error_metrics.cpp
   reference/triangle_bvh.cpp
   reference/reference_renderer.cpp)

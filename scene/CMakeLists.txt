@@ -11,6 +11,7 @@ add_library(dovetail_scene
   view_ray.cpp
   voxel_data.cpp
   render_settings.cpp
-  scene_objects.cpp)
+  scene_objects.cpp
+  transfer_presets.cpp)
 target_include_directories(dovetail_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dovetail_scene PUBLIC glm::glm)

@@ -1,13 +1,20 @@
 # The interactive front end: GLFW window and Dear ImGui panels. It edits the
-# scene and asks render/ for frames; it holds no rendering algorithm.
+# scene through the document (edit/) and asks render/ for frames; it holds no
+# rendering algorithm and makes no GL call (render/window_present.h presents).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # The viewer's maths with no window, GL or ImGui, so tests link it alone:
-# pixel rays, frames and poses, handles and their drags, camera moves.
+# pixel rays, frames and poses, handles and their drags, camera moves,
+# transfer-function point edits, histograms and the interactive quality.
 add_library(dovetail_ui_math camera_orbit.cpp standard_views.cpp axis_frames.cpp handle_geometry.cpp
-  handle_drag.cpp)
+  handle_drag.cpp handle_settings.cpp transfer_editing.cpp volume_histogram.cpp interactive_quality.cpp)
 target_link_libraries(dovetail_ui_math PUBLIC dovetail_scene)
 
-add_library(dovetail_ui viewer.cpp scene_panel.cpp)
-target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math
-  PRIVATE dovetail_io dovetail_render PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+# What the window needs beside ImGui: loading off the UI thread, saving, the title.
+add_library(dovetail_ui_support scene_loading.cpp plan_saving.cpp)
+target_link_libraries(dovetail_ui_support PUBLIC dovetail_edit dovetail_io Threads::Threads)
+
+add_library(dovetail_ui viewer.cpp viewer_window.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
+  mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp)
+target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math dovetail_ui_support
+  PRIVATE dovetail_io dovetail_edit dovetail_render PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})

@@ -2,76 +2,59 @@
 
 #include <imgui.h>
 
-#include "scene/transform.h"
+#include "edit/scene_commands.h"
 
 namespace dovetail {
 
-ScenePanel::ScenePanel(const Scene& scene) {
-    for (const Mesh& mesh : scene.meshes) placements_.push_back({mesh.transform});
-}
+void ScenePanel::draw(ViewerContext& context, const FrameStats& stats, const Quality& quality, double targetMs,
+                      int imageWidth, int imageHeight) {
+    if (!ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::Text("%.1f ms per frame (%d x %d)", stats.frameMs(), imageWidth, imageHeight);
+    if (quality.full)
+        ImGui::Text("full quality: %d slices, msaa %d", quality.slices, quality.msaa);
+    else
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "interactive: %d slices, %.0f%% resolution (target %.0f ms)",
+                           quality.slices, 100.0 * quality.resolutionScale, targetMs);
 
-bool ScenePanel::draw(Scene& scene, const FrameStats& stats) {
-    bool changed = false;
-    // A column of its own at the left, so it never covers the image.
-    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(float(kPanelWidth), ImGui::GetIO().DisplaySize.y), ImGuiCond_Always);
-    ImGui::Begin("Dovetail", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::Text("%.1f ms per frame", stats.frameMs());
-    changed |= ImGui::SliderInt("slices", &scene.render.slices, 8, 1024);
-    int msaa = scene.render.msaa;
+    RenderSettings settings = context.document.scene().render;
+    if (ImGui::SliderInt("slices", &settings.slices, 8, 1024))
+        context.execute(std::make_unique<SetRenderSettings>(settings));
+    followItemGesture(context.document);
+    settings = context.document.scene().render;
     const char* sampleNames[] = {"1", "2", "4", "8"};
-    int sampleIndex = msaa >= 8 ? 3 : msaa >= 4 ? 2 : msaa >= 2 ? 1 : 0;
+    int sampleIndex = settings.msaa >= 8 ? 3 : settings.msaa >= 4 ? 2 : settings.msaa >= 2 ? 1 : 0;
     if (ImGui::Combo("msaa", &sampleIndex, sampleNames, 4)) {
-        scene.render.msaa = 1 << sampleIndex;
-        changed = true;
+        settings.msaa = 1 << sampleIndex;
+        // The per-pixel lists are per pixel: they need multisampling off.
+        if (settings.intraSlabOrder == IntraSlabOrder::PerPixel) settings.msaa = 1;
+        context.execute(std::make_unique<SetRenderSettings>(settings));
     }
+    settings = context.document.scene().render;
     const char* orderNames[] = {"none", "bsp", "adaptive", "per-pixel"};
-    int order = static_cast<int>(scene.render.intraSlabOrder);
+    int order = static_cast<int>(settings.intraSlabOrder);
     if (ImGui::Combo("order", &order, orderNames, 4)) {
-        scene.render.intraSlabOrder = static_cast<IntraSlabOrder>(order);
-        changed = true;
+        settings.intraSlabOrder = static_cast<IntraSlabOrder>(order);
+        if (settings.intraSlabOrder == IntraSlabOrder::PerPixel) settings.msaa = 1;
+        context.execute(std::make_unique<SetRenderSettings>(settings));
     }
-    // The per-pixel lists are per pixel: they need multisampling off.
-    if (scene.render.intraSlabOrder == IntraSlabOrder::PerPixel) scene.render.msaa = 1;
+    settings = context.document.scene().render;
+    if (ImGui::Checkbox("slab attenuation correction", &settings.attenuationCorrection))
+        context.execute(std::make_unique<SetRenderSettings>(settings));
+    settings = context.document.scene().render;
+
     if (stats.bspTreesBuilt) {
         lastBuildMs_ = stats.bspBuildMs;
         lastTreesBuilt_ = stats.bspTreesBuilt;
     }
-    if (scene.render.intraSlabOrder == IntraSlabOrder::Bsp || scene.render.intraSlabOrder == IntraSlabOrder::Adaptive) {
+    if (settings.intraSlabOrder == IntraSlabOrder::Bsp || settings.intraSlabOrder == IntraSlabOrder::Adaptive) {
         ImGui::Text("bsp: %d groups, %zu pieces", stats.bspGroups, stats.trianglesAfterSplit);
         ImGui::Text("last build: %d trees, %.1f ms", lastTreesBuilt_, lastBuildMs_);
     }
-    if (scene.render.intraSlabOrder == IntraSlabOrder::Adaptive)
+    if (settings.intraSlabOrder == IntraSlabOrder::Adaptive)
         ImGui::Text("adaptive: %d slabs sorted, bound left %.4f", stats.slabsSorted, stats.largestUnsortedBound);
-    if (scene.render.intraSlabOrder == IntraSlabOrder::PerPixel && stats.fragmentOverflow)
+    if (settings.intraSlabOrder == IntraSlabOrder::PerPixel && stats.fragmentOverflow)
         ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.3f, 1.0f), "per-pixel: %llu fragments over budget",
                            static_cast<unsigned long long>(stats.fragmentOverflow));
-    changed |= ImGui::Checkbox("slab attenuation correction", &scene.render.attenuationCorrection);
-    if (!scene.meshes.empty()) {
-        ImGui::Separator();
-        if (ImGui::BeginCombo("mesh", scene.meshes[selected_].name.c_str())) {
-            for (int i = 0; i < static_cast<int>(scene.meshes.size()); ++i)
-                if (ImGui::Selectable(scene.meshes[i].name.c_str(), i == selected_)) selected_ = i;
-            ImGui::EndCombo();
-        }
-        Mesh& mesh = scene.meshes[selected_];
-        MeshPlacement& placement = placements_[selected_];
-        bool moved = ImGui::DragFloat3("move (mm)", &placement.translate.x, 0.5f);
-        moved |= ImGui::DragFloat3("turn (deg)", &placement.rotateDegrees.x, 0.5f);
-        changed |= ImGui::ColorEdit4("colour", &mesh.color.x);
-        if (moved) {
-            // Turn about the mesh's own origin, then move in world axes.
-            glm::dmat4 edit = composeTransform(glm::dvec3(placement.translate),
-                                               glm::dvec3(placement.rotateDegrees), glm::dvec3(1.0));
-            glm::dvec3 origin(placement.base[3]);
-            glm::dmat4 toOrigin = composeTransform(-origin, glm::dvec3(0.0), glm::dvec3(1.0));
-            glm::dmat4 back = composeTransform(origin, glm::dvec3(0.0), glm::dvec3(1.0));
-            mesh.transform = back * edit * toOrigin * placement.base;
-            changed = true;
-        }
-    }
-    ImGui::End();
-    return changed;
 }
 
 }  // namespace dovetail

@@ -1,30 +1,20 @@
 #pragma once
-#include <vector>
-
-#include <glm/glm.hpp>
-
+// The panel's render section: the frame time and the quality in use, and the
+// plan's render settings (slices, multisampling, intra-slab order, the slab
+// attenuation correction), each change a SetRenderSettings command.
 #include "render/frame_stats.h"
-#include "scene/scene.h"
+#include "ui/interactive_quality.h"
+#include "ui/viewer_context.h"
 
 namespace dovetail {
 
-// The ImGui panel: render settings and, for each mesh, its colour and a
-// translation and rotation on top of the placement the scene file gave.
 class ScenePanel {
 public:
     static constexpr int kPanelWidth = 340;  // pixels left of the image
-    explicit ScenePanel(const Scene& scene);
-    // Draws the panel; returns true when the scene changed.
-    bool draw(Scene& scene, const FrameStats& stats);
+    void draw(ViewerContext& context, const FrameStats& stats, const Quality& quality, double targetMs,
+              int imageWidth, int imageHeight);
 
 private:
-    struct MeshPlacement {
-        glm::dmat4 base;
-        glm::vec3 translate{0.0f};
-        glm::vec3 rotateDegrees{0.0f};
-    };
-    std::vector<MeshPlacement> placements_;
-    int selected_ = 0;
     double lastBuildMs_ = 0.0;  // the bsp build, shown after the frame that paid it
     int lastTreesBuilt_ = 0;
 };

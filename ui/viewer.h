@@ -3,6 +3,7 @@
 #include <vector>
 
 namespace dovetail {
-// `dovetail view SCENE.json [--screenshot OUT.png --frames N]`; returns the exit code.
+extern const char* const kViewUsage;
+// `dovetail view SCENE.json [options]` (kViewUsage); returns the exit code.
 int runViewer(const std::vector<std::string>& arguments);
 }  // namespace dovetail

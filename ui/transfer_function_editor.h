@@ -1,0 +1,32 @@
+#pragma once
+// The transfer-function editor of one volume: the opacity curve (square-root
+// scale, ui/transfer_editing.h) over the volume's histogram, its colours in a
+// strip below; points dragged (one undo step per drag), added by a
+// double-click, deleted by a right-click or a button; the selected point's
+// scalar, opacity and colour typed. Every edit is a SetVolumeTransferFunction.
+#include <map>
+
+#include "ui/viewer_context.h"
+#include "ui/volume_histogram.h"
+
+namespace dovetail {
+
+class TransferFunctionEditor {
+public:
+    void draw(ViewerContext& context, const Volume& volume);
+    // A point is held: the viewer renders at interactive quality.
+    bool dragging() const { return dragging_ >= 0; }
+
+private:
+    const VolumeHistogram& histogram(const Volume& volume);
+    void canvas(ViewerContext& context, const Volume& volume);
+    void selectedPoint(ViewerContext& context, const Volume& volume);
+
+    std::map<ObjectId, VolumeHistogram> histograms_;  // computed once per volume
+    std::map<ObjectId, int> selected_;
+    ObjectId dragVolume_ = kNoObjectId;
+    int dragging_ = -1;
+    double gap_ = 0.0;  // the canvas's smallest scalar step between points
+};
+
+}  // namespace dovetail

@@ -1,0 +1,506 @@
+#include "ui/viewer_window.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <nlohmann/json.hpp>
+
+#include "edit/document.h"
+#include "io/image_file.h"
+#include "io/input_error.h"
+#include "io/scene_values.h"
+#include "io/whole_file.h"
+#include "render/context/glfw_context.h"
+#include "render/slab_renderer.h"
+#include "render/window_present.h"
+#include "scene/scene_objects.h"
+#include "ui/camera_controls.h"
+#include "ui/file_actions.h"
+#include "ui/handles_overlay.h"
+#include "ui/interactive_quality.h"
+#include "ui/mesh_panel.h"
+#include "ui/plan_saving.h"
+#include "ui/scene_loading.h"
+#include "ui/scene_panel.h"
+#include "ui/volume_panel.h"
+
+namespace dovetail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// After the last change the view stays at interactive quality this long, so a
+// held key or a turning wheel does not pay a full frame per step.
+constexpr double kSettleSeconds = 0.25;
+constexpr int kDefaultImageSize = 512;
+constexpr int kSmallestWindowHeight = 240;
+const glm::vec3 kWindowBackground(0.06f, 0.06f, 0.07f);
+
+// Everything that belongs to one loaded scene.
+struct Workspace {
+    Document document;
+    ViewerContext context;
+    std::vector<size_t> uploadedPointCounts;  // per volume, at the last setScene
+    std::vector<bool> uploadedTranslucent;    // per mesh
+    Workspace(Scene scene, ViewerMessages& messages) : document(std::move(scene)), context(document, messages) {
+        if (!document.scene().meshes.empty()) context.selectedMesh = document.scene().meshes.front().id;
+    }
+};
+
+class ViewerWindow {
+public:
+    explicit ViewerWindow(const ViewerOptions& options);
+    ~ViewerWindow();
+    int run();
+
+private:
+    void startLoading(const std::string& path);
+    void finishLoading(LoadedScene loaded);
+    void frame();
+    void keys();
+    void imageInput(const ImageArea& area);
+    void panel();
+    void overlays(const ImageArea& area);
+    void renderScene();
+    void syncRenderer();
+    void renderAt(const Quality& quality);
+    void writeState();
+    bool interacting() const;
+    bool settling() const;
+    ScreenView screenView() const;
+
+    ViewerOptions options_;
+    GlfwWindowContext window_;
+    std::unique_ptr<SlabRenderer> renderer_;
+    ViewerMessages messages_;
+    SceneLoading loading_;
+    std::unique_ptr<Workspace> workspace_;
+    FileActions files_;
+    ScenePanel renderPanel_;
+    VolumePanel volumePanel_;
+    CameraControls camera_;
+    HandlesOverlay handles_;
+    InteractiveQuality quality_;
+
+    int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
+    double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
+    int viewWidth_ = 0, viewHeight_ = 0;       // the image area, framebuffer pixels
+    int panelPixels_ = 0;
+    bool haveFrame_ = false;                   // the renderer holds a frame of this scene
+    int renderedWidth_ = 0, renderedHeight_ = 0, renderedViewWidth_ = 0, renderedViewHeight_ = 0;
+    Quality lastQuality_;
+    bool pendingFull_ = false;
+    Clock::time_point lastChange_ = Clock::now();
+    HandlePart hovered_;
+    ImVec4 markerBox_{0, 0, 0, 0};
+    bool stateRequested_ = false;
+    int statesWritten_ = 0;
+    int framesOfScene_ = 0;
+    bool done_ = false;
+    int exitCode_ = 0;
+};
+
+ViewerWindow::ViewerWindow(const ViewerOptions& options)
+    : options_(options),
+      window_(ScenePanel::kPanelWidth + kDefaultImageSize, kDefaultImageSize, windowTitle(options.scenePath, false),
+              true),
+      files_(options.scenePath),
+      quality_(options.targetMs) {
+    loadFunctionsFor(window_);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui_ImplGlfw_InitForOpenGL(window_.window(), true);
+    ImGui_ImplOpenGL3_Init("#version 450 core");
+    renderer_ = std::make_unique<SlabRenderer>();
+}
+
+ViewerWindow::~ViewerWindow() {
+    renderer_.reset();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+void ViewerWindow::startLoading(const std::string& path) {
+    workspace_.reset();
+    haveFrame_ = false;
+    files_.setPath(path);
+    loading_.start(path);
+}
+
+void ViewerWindow::finishLoading(LoadedScene loaded) {
+    if (!loaded.error.empty()) {
+        messages_.error("Could not open the scene: " + loaded.error);
+        return;
+    }
+    messages_.warnings.clear();
+    for (const std::string& clash : nameClashes(loaded.scene))
+        messages_.warnings.push_back(clash + " (sessions and plans name objects: rename one)");
+    try {
+        auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), messages_);
+        renderer_->setScene(workspace->document.scene());
+        workspace_ = std::move(workspace);
+    } catch (const std::exception& error) {
+        messages_.error("Could not show " + loaded.path + ": " + error.what());
+        return;
+    }
+    const Scene& scene = workspace_->document.scene();
+    for (const Volume& volume : scene.volumes) workspace_->uploadedPointCounts.push_back(volume.transfer.points.size());
+    for (const Mesh& mesh : scene.meshes) workspace_->uploadedTranslucent.push_back(mesh.translucent());
+    // The image area takes the plan's size, so the view is what `dovetail render` gives.
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_.window(), &width, &height);
+    glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width,
+                      std::max(scene.render.height, kSmallestWindowHeight));
+    haveFrame_ = false;
+    framesOfScene_ = 0;
+}
+
+bool ViewerWindow::interacting() const {
+    return handles_.dragging() || camera_.dragging() || volumePanel_.dragging() || ImGui::IsAnyItemActive();
+}
+
+bool ViewerWindow::settling() const {
+    return std::chrono::duration<double>(Clock::now() - lastChange_).count() < kSettleSeconds;
+}
+
+ScreenView ViewerWindow::screenView() const {
+    return ScreenView{workspace_->document.scene().camera, std::max(1, viewWidth_), std::max(1, viewHeight_)};
+}
+
+int ViewerWindow::run() {
+    startLoading(options_.scenePath);
+    while (!done_) {
+        // Redraw only on change: sleep until input unless something is under way.
+        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0;
+        if (busy) glfwPollEvents();
+        else glfwWaitEvents();
+        if (glfwWindowShouldClose(window_.window())) {
+            glfwSetWindowShouldClose(window_.window(), GLFW_FALSE);
+            files_.closeRequested(window_.window(), workspace_ ? &workspace_->document : nullptr);
+        }
+        if (auto loaded = loading_.take()) finishLoading(std::move(*loaded));
+        frame();
+        // ImGui settles hover and focus on the frame after an event: draw a second one (no scene render).
+        if (!busy && !done_) frame();
+        if (files_.quitting()) done_ = true;
+    }
+    return exitCode_;
+}
+
+void ViewerWindow::frame() {
+    glfwGetFramebufferSize(window_.window(), &windowWidth_, &windowHeight_);
+    int logicalWidth = 1, logicalHeight = 1;
+    glfwGetWindowSize(window_.window(), &logicalWidth, &logicalHeight);
+    pixelsPerUnit_ = logicalWidth > 0 ? double(windowWidth_) / logicalWidth : 1.0;
+    panelPixels_ = static_cast<int>(std::lround(ScenePanel::kPanelWidth * pixelsPerUnit_));
+    viewWidth_ = std::max(0, windowWidth_ - panelPixels_);
+    viewHeight_ = windowHeight_;
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ImageArea area;
+    area.origin = ImVec2(float(ScenePanel::kPanelWidth), 0.0f);
+    area.size = ImVec2(float(viewWidth_ / pixelsPerUnit_), float(viewHeight_ / pixelsPerUnit_));
+    area.pixelsPerUnit = pixelsPerUnit_;
+
+    keys();
+    if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area);
+    panel();
+    files_.modals(window_.window(), workspace_ ? &workspace_->document : nullptr, messages_);
+    if (workspace_) {
+        glfwSetWindowTitle(window_.window(), windowTitle(files_.path(), workspace_->document.isModified()).c_str());
+        overlays(area);
+    }
+    ImGui::Render();
+
+    if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) renderScene();
+    clearWindow(windowWidth_, windowHeight_, kWindowBackground);
+    if (haveFrame_)
+        presentFrame(*renderer_, renderedWidth_, renderedHeight_, WindowViewport{panelPixels_, 0, viewWidth_, viewHeight_},
+                     windowHeight_);
+    bindWindowForDrawing();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    if (workspace_ && haveFrame_ && !pendingFull_) {
+        if (stateRequested_) {
+            writeState();
+            stateRequested_ = false;
+        }
+        if (options_.frames > 0 && ++framesOfScene_ >= options_.frames) {
+            if (!options_.screenshot.empty()) writeImage(readWindow(windowWidth_, windowHeight_), options_.screenshot);
+            done_ = true;
+        }
+    } else if (options_.frames > 0 && !loading_.running() && !workspace_) {
+        done_ = true;  // the scene failed to load: nothing to wait for (the error is on stderr below)
+        exitCode_ = 2;
+        for (const std::string& error : messages_.errors) std::cerr << "dovetail view: " << error << "\n";
+    }
+    window_.swapBuffers();
+}
+
+void ViewerWindow::keys() {
+    Document* document = workspace_ ? &workspace_->document : nullptr;
+    files_.keys(document, messages_);
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!options_.stateFile.empty() && ImGui::IsKeyPressed(GLFW_KEY_F12, false)) stateRequested_ = true;
+    if (!workspace_ || io.WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
+    ViewerContext& context = workspace_->context;
+    if (handles_.dragging()) {
+        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) handles_.cancel(context);
+        return;
+    }
+    camera_.keys(context, viewWidth_, viewHeight_);
+    if (io.KeyCtrl) return;
+    const std::pair<int, NudgeKey> nudges[] = {{GLFW_KEY_LEFT, NudgeKey::Left},
+                                               {GLFW_KEY_RIGHT, NudgeKey::Right},
+                                               {GLFW_KEY_UP, NudgeKey::Up},
+                                               {GLFW_KEY_DOWN, NudgeKey::Down}};
+    for (const auto& [key, nudge] : nudges)
+        if (ImGui::IsKeyPressed(key, true)) handles_.nudge(context, nudge);
+}
+
+void ViewerWindow::imageInput(const ImageArea& area) {
+    ViewerContext& context = workspace_->context;
+    const ImGuiIO& io = ImGui::GetIO();
+    const ScreenView view = screenView();
+    const glm::dvec2 pixel = area.toPixel(io.MousePos);
+    hovered_ = HandlePart{};
+    if (handles_.dragging()) {
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) handles_.cancel(context);
+        else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) handles_.move(context, pixel, io.KeyShift);
+        else handles_.release(context);
+        return;
+    }
+    if (camera_.dragging()) {
+        if (ImGui::IsMouseDown(ImGuiMouseButton_Left) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+            camera_.drag(context, io.MousePos, area, viewHeight_);
+        else camera_.stopDrag();
+        return;
+    }
+    if (io.WantCaptureMouse || !area.contains(io.MousePos)) return;
+    HandleLayout layout = handles_.layout(context, view);
+    if (layout.visible) hovered_ = pickHandle(view, layout, pixel).part;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        if (!handles_.press(context, view, pixel))
+            camera_.startDrag(io.KeyShift ? CameraControls::Drag::Pan : CameraControls::Drag::Orbit, io.MousePos);
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+        camera_.startDrag(CameraControls::Drag::Pan, io.MousePos);
+    }
+    if (io.MouseWheel != 0.0f) camera_.zoom(context, io.MouseWheel);
+}
+
+void ViewerWindow::panel() {
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(float(ScenePanel::kPanelWidth), ImGui::GetIO().DisplaySize.y), ImGuiCond_Always);
+    ImGui::Begin("Dovetail", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoTitleBar);
+    Document* document = workspace_ ? &workspace_->document : nullptr;
+    if (ImGui::BeginMenuBar()) {
+        files_.menus(document, messages_);
+        if (workspace_ && ImGui::BeginMenu("View")) {
+            ImGui::MenuItem("Handles", nullptr, &workspace_->context.showHandles);
+            ImGui::MenuItem("Orientation marker", nullptr, &workspace_->context.showMarker);
+            ImGui::EndMenu();
+        }
+        ImGui::EndMenuBar();
+    }
+    if (std::string request = files_.takeOpenRequest(); !request.empty()) {
+        if (workspace_ && workspace_->document.isModified())
+            messages_.error("Save or undo the changes to " + files_.path() + " before opening another scene");
+        else startLoading(request);
+    }
+    if (loading_.running()) {
+        ImGui::TextWrapped("Loading %s ...", loading_.path().c_str());
+        float phase = float(std::fmod(loading_.secondsRunning(), 1.0));
+        ImGui::ProgressBar(phase, ImVec2(-1, 0), (std::to_string(int(loading_.secondsRunning())) + " s").c_str());
+    } else if (!workspace_) {
+        ImGui::TextWrapped("No scene loaded. File: Open to choose one.");
+    }
+    if (!messages_.warnings.empty() &&
+        ImGui::CollapsingHeader(("Warnings (" + std::to_string(messages_.warnings.size()) + ")").c_str(),
+                                ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const std::string& warning : messages_.warnings)
+            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", warning.c_str());
+    }
+    if (workspace_) {
+        ViewerContext& context = workspace_->context;
+        camera_.drawPanel(context, viewWidth_, viewHeight_);
+        drawMeshPanel(context);
+        volumePanel_.draw(context);
+        renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
+    }
+    ImGui::End();
+}
+
+void ViewerWindow::overlays(const ImageArea& area) {
+    ViewerContext& context = workspace_->context;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    draw->PushClipRect(area.origin, ImVec2(area.origin.x + area.size.x, area.origin.y + area.size.y));
+    const ScreenView view = screenView();
+    HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
+    handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
+    markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
+    draw->PopClipRect();
+}
+
+// The one place that brings the renderer up to date with the document (the
+// renderer takes a whole scene; when it updates from a ChangeReport, this is
+// where that call goes).
+void ViewerWindow::syncRenderer() {
+    Workspace& workspace = *workspace_;
+    const Scene& scene = workspace.document.scene();
+    const ChangeReport& changes = workspace.document.changes();
+    bool rebuild = false, transfer = false;
+    for (const auto& [id, change] : changes.objects()) {
+        rebuild |= contains(change, Change::Geometry) || contains(change, Change::Visibility);
+        transfer |= contains(change, Change::TransferFunction);
+    }
+    // The slice shader is generated for each volume's point count, and the
+    // meshes' buffers for which are translucent: a change of either rebuilds.
+    for (size_t i = 0; i < scene.volumes.size(); ++i)
+        rebuild |= scene.volumes[i].transfer.points.size() != workspace.uploadedPointCounts[i];
+    for (size_t i = 0; i < scene.meshes.size(); ++i)
+        rebuild |= scene.meshes[i].translucent() != workspace.uploadedTranslucent[i];
+    if (rebuild) {
+        renderer_->setScene(scene);
+        for (size_t i = 0; i < scene.volumes.size(); ++i)
+            workspace.uploadedPointCounts[i] = scene.volumes[i].transfer.points.size();
+        for (size_t i = 0; i < scene.meshes.size(); ++i) workspace.uploadedTranslucent[i] = scene.meshes[i].translucent();
+    } else if (transfer) {
+        renderer_->updateTransferFunctions(scene);
+    }
+    workspace.document.clearChanges();
+}
+
+void ViewerWindow::renderScene() {
+    const bool changed = !workspace_->document.changes().empty() || !haveFrame_ ||
+                         renderedViewWidth_ != viewWidth_ || renderedViewHeight_ != viewHeight_;
+    if (changed) lastChange_ = Clock::now();
+    const bool lively = interacting() || settling();
+    if (!changed && !(pendingFull_ && !lively)) return;
+    try {
+        syncRenderer();
+        const RenderSettings& plan = workspace_->document.scene().render;
+        Quality quality = quality_.choose(lively && haveFrame_, plan.slices, plan.msaa);
+        renderAt(quality);
+        pendingFull_ = !quality.full;
+    } catch (const std::exception& error) {
+        messages_.error(std::string("Rendering failed: ") + error.what());
+        haveFrame_ = false;
+        pendingFull_ = false;
+    }
+}
+
+void ViewerWindow::renderAt(const Quality& quality) {
+    // The renderer reads the image size and the slice count from the scene.
+    // The view's own (the window's image area, the quality of the moment) are
+    // not edits of the plan: they go into the document's scene for this one
+    // call and come out again, unseen by its history and listeners.
+    Scene& scene = const_cast<Scene&>(workspace_->document.scene());
+    RenderSettings display = scene.render;
+    display.width = std::max(1, static_cast<int>(std::lround(viewWidth_ * quality.resolutionScale)));
+    display.height = std::max(1, static_cast<int>(std::lround(viewHeight_ * quality.resolutionScale)));
+    display.slices = quality.slices;
+    display.msaa = quality.msaa;
+    std::swap(scene.render, display);
+    try {
+        renderer_->render(scene);
+    } catch (...) {
+        std::swap(scene.render, display);
+        throw;
+    }
+    std::swap(scene.render, display);
+    // `display` holds the view's settings again.
+    renderedWidth_ = display.width;
+    renderedHeight_ = display.height;
+    quality_.record(quality, renderer_->stats().frameMs());
+    lastQuality_ = quality;
+    renderedViewWidth_ = viewWidth_;
+    renderedViewHeight_ = viewHeight_;
+    haveFrame_ = true;
+}
+
+// The state the window tests read: what the user would see and edit.
+void ViewerWindow::writeState() {
+    const Scene& scene = workspace_->document.scene();
+    const ViewerContext& context = workspace_->context;
+    nlohmann::json state;
+    state["states_written"] = ++statesWritten_;
+    state["title"] = windowTitle(files_.path(), workspace_->document.isModified());
+    state["path"] = files_.path();
+    state["modified"] = workspace_->document.isModified();
+    state["undo_count"] = workspace_->document.undoCount();
+    state["redo_count"] = workspace_->document.redoCount();
+    state["errors"] = messages_.errors;
+    state["warnings"] = messages_.warnings;
+    state["window"] = {windowWidth_, windowHeight_};
+    state["image"] = {{"x", panelPixels_}, {"y", 0}, {"width", viewWidth_}, {"height", viewHeight_}};
+    state["quality"] = {{"full", lastQuality_.full}, {"slices", lastQuality_.slices}, {"msaa", lastQuality_.msaa},
+                        {"resolution_scale", lastQuality_.resolutionScale}, {"frame_ms", renderer_->stats().frameMs()}};
+    state["camera"] = cameraJson(scene.camera);
+    // Overlays, in window pixels: the parts of the image the panels cover.
+    auto box = [&](const ImVec4& b) {
+        return nlohmann::json::array({b.x * pixelsPerUnit_, b.y * pixelsPerUnit_, b.z * pixelsPerUnit_, b.w * pixelsPerUnit_});
+    };
+    nlohmann::json covered = nlohmann::json::array();
+    if (context.showMarker) covered.push_back(box(markerBox_));
+    const Mesh* mesh = findMesh(scene, context.selectedMesh);
+    if (mesh) {
+        state["selected_mesh"] = mesh->name;
+        state["transform"] = transformJson(mesh->transform);
+        const ScreenView view = screenView();
+        HandleLayout layout = handles_.layout(context, view);
+        auto windowPixel = [&](const glm::dvec3& world) {
+            glm::dvec2 p = view.project(world).pixel;
+            return nlohmann::json::array({p.x + panelPixels_, p.y});
+        };
+        if (layout.visible) {
+            nlohmann::json handles;
+            handles["pivot"] = windowPixel(layout.frame.origin);
+            handles["pivot_world"] = vectorJson(layout.frame.origin);
+            handles["millimetres_per_pixel"] = layout.millimetresPerPixel;
+            for (int axis = 0; axis < 3; ++axis) {
+                const ArrowGeometry& arrow = layout.arrows[axis];
+                handles["arrows"].push_back({{"visible", arrow.visible}, {"start", windowPixel(arrow.start)},
+                                             {"cone_base", windowPixel(arrow.coneBase)}, {"tip", windowPixel(arrow.tip)},
+                                             {"axis", vectorJson(layout.frame.axis(axis))}});
+            }
+            state["handles"] = handles;
+            // The rings' reach bounds everything the handles draw.
+            glm::dvec2 pivot = view.project(layout.frame.origin).pixel;
+            double reach = HandleStyle{}.ringRadiusPixels + 12.0;
+            covered.push_back({pivot.x + panelPixels_ - reach, pivot.y - reach, pivot.x + panelPixels_ + reach,
+                               pivot.y + reach});
+        }
+    }
+    state["covered"] = covered;
+    writeWholeFile(options_.stateFile, state.dump(2), "viewer state");
+    if (!options_.screenshot.empty()) writeImage(readWindow(windowWidth_, windowHeight_), options_.screenshot);
+}
+
+}  // namespace
+
+int runViewerWindow(const ViewerOptions& options) {
+    try {
+        ViewerWindow window(options);
+        return window.run();
+    } catch (const std::exception& error) {
+        std::cerr << "dovetail view: " << error.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace dovetail

@@ -1,0 +1,23 @@
+#pragma once
+// The planning workstation's window: the loop that reads input, lets the
+// panels and handles edit the document, renders at the quality the moment
+// allows, and presents (through render/window_present.h: no GL here).
+#include <string>
+
+namespace dovetail {
+
+struct ViewerOptions {
+    std::string scenePath;
+    std::string screenshot;  // with frames: written after that many frames; with stateFile: on F12
+    int frames = 0;          // > 0: quit after this many frames of the loaded scene
+    double targetMs = 60.0;  // the frame time to hold while the user drags
+    // For the window tests: F12 writes the viewer's state here as JSON (and
+    // the window image to `screenshot` when given), once every pending frame
+    // is drawn at full quality.
+    std::string stateFile;
+};
+
+// Returns the exit code (0; 1 when no window can be opened).
+int runViewerWindow(const ViewerOptions& options);
+
+}  // namespace dovetail

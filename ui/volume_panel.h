@@ -1,0 +1,19 @@
+#pragma once
+// The panel's volume section: per volume, visibility, the opacity scale, the
+// transfer-function presets and editor. Every edit is a document command.
+#include "ui/transfer_function_editor.h"
+#include "ui/viewer_context.h"
+
+namespace dovetail {
+
+class VolumePanel {
+public:
+    void draw(ViewerContext& context);
+    bool dragging() const { return editor_.dragging(); }
+
+private:
+    void presets(ViewerContext& context, const Volume& volume);
+    TransferFunctionEditor editor_;
+};
+
+}  // namespace dovetail
