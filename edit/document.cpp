@@ -34,6 +34,14 @@ bool Document::redo() {
     return true;
 }
 
+bool Document::cancelGesture() {
+    std::unique_ptr<Command> step = history_.cancelGesture(scene_);
+    if (!step) return false;
+    step->reportChanges(changes_);
+    if (!listeners_.empty()) notify(*step->inverse(), CommandOrigin::Undone);
+    return true;
+}
+
 std::string Document::undoName() const {
     const Command* step = history_.nextUndo();
     return step ? step->name(scene_) : std::string();

@@ -67,6 +67,10 @@ public:
     void beginGesture() { history_.beginGesture(); }
     void endGesture() { history_.endGesture(); }
     bool gestureOpen() const { return history_.gestureOpen(); }
+    // Esc during a drag: closes the gesture, undoes what it did and leaves no
+    // redo step for it (listeners hear the inverse, as for an undo). False
+    // when the gesture changed nothing. Throws std::logic_error when none is open.
+    bool cancelGesture();
 
     bool canUndo() const { return history_.undoCount() > 0; }
     bool canRedo() const { return history_.redoCount() > 0; }

@@ -45,4 +45,14 @@ void UndoHistory::endGesture() {
     gestureOpen_ = false;
 }
 
+std::unique_ptr<Command> UndoHistory::cancelGesture(Scene& scene) {
+    endGesture();
+    if (!newestInGesture_) return nullptr;
+    newestInGesture_ = false;
+    std::unique_ptr<Command> step = std::move(steps_[--position_]);
+    steps_.resize(position_);
+    step->revert(scene);
+    return step;
+}
+
 }  // namespace dovetail

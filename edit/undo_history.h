@@ -29,6 +29,9 @@ public:
     // Throw std::logic_error when a gesture is already open (not open).
     void beginGesture();
     void endGesture();
+    // Closes the open gesture (std::logic_error when none is) and, when it
+    // recorded a step, reverts that step and forgets it: returns it, or nullptr.
+    std::unique_ptr<Command> cancelGesture(Scene& scene);
     bool gestureOpen() const { return gestureOpen_; }
 
     // The scene as it is now is the saved one; isClean until a step is

@@ -49,6 +49,15 @@ if(XVFB_RUN)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/viewer_screenshot_test.cmake)
 endif()
 
+# The workstation's window driven by real X input: Xvfb and xdotool (XTEST).
+find_program(XVFB Xvfb)
+find_program(XDOTOOL xdotool)
+if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
+  dovetail_test(window_tests ui/window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json)
+  add_dependencies(window_tests dovetail)
+endif()
+
 # Its own program: it replaces the global operator new to count allocations.
 dovetail_test(allocation_tests render/allocation_test.cpp)
 target_link_libraries(allocation_tests PRIVATE dovetail_render)

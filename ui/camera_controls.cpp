@@ -73,11 +73,10 @@ void CameraControls::drawPanel(ViewerContext& context, int width, int height) {
     ImGui::TextDisabled("left drag: orbit; middle or Shift+left: pan; wheel: zoom");
 }
 
-void CameraControls::keys(ViewerContext& context, int width, int height) {
-    if (ImGui::GetIO().WantTextInput || ImGui::GetIO().KeyCtrl) return;
+void CameraControls::keys(ViewerContext& context, int width, int height, const FrameInput& input) {
     for (int i = 0; i < 6; ++i)
-        if (ImGui::IsKeyPressed(GLFW_KEY_1 + i, false)) standardView(context, kViews[i], width, height);
-    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) reset(context, width, height);
+        if (input.pressed(GLFW_KEY_1 + i)) standardView(context, kViews[i], width, height);
+    if (input.pressed(GLFW_KEY_HOME)) reset(context, width, height);
 }
 
 ImVec4 CameraControls::drawMarker(ImDrawList* draw, const Scene& scene, const ImageArea& area) const {

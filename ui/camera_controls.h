@@ -5,6 +5,7 @@
 // marker (the letters L R A P S I at the image's lower-left corner). Every
 // move is a SetCamera command (not an undo step), so sessions can record it.
 #include "ui/handles_overlay.h"
+#include "ui/input_queue.h"
 #include "ui/standard_views.h"
 
 namespace dovetail {
@@ -25,7 +26,7 @@ public:
     // The panel's buttons.
     void drawPanel(ViewerContext& context, int width, int height);
     // The keys, when no text field has the keyboard.
-    void keys(ViewerContext& context, int width, int height);
+    void keys(ViewerContext& context, int width, int height, const FrameInput& input);
     // Returns the marker's box in ImGui units (for the tests: the overlays' places).
     ImVec4 drawMarker(ImDrawList* draw, const Scene& scene, const ImageArea& area) const;
 

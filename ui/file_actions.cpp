@@ -57,27 +57,23 @@ void FileActions::menus(Document* document, ViewerMessages& messages) {
     }
 }
 
-void FileActions::keys(Document* document, ViewerMessages& messages) {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (!io.KeyCtrl || io.WantTextInput) return;
-    if (ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit(glfwGetCurrentContext(), document);
+void FileActions::keys(Document* document, ViewerMessages& messages, const FrameInput& input) {
+    if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
+    const int ctrl = GLFW_MOD_CONTROL, ctrlShift = GLFW_MOD_CONTROL | GLFW_MOD_SHIFT;
+    if (input.pressed(GLFW_KEY_Q, ctrl)) requestQuit(glfwGetCurrentContext(), document);
     if (!document) return;
     // A drag in progress owns the history until it ends.
     if (document->gestureOpen()) return;
-    if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) save(*document, messages);
-    if (ImGui::IsKeyPressed(GLFW_KEY_Z, true)) {
-        if (io.KeyShift) document->redo();
-        else document->undo();
-    }
-    if (ImGui::IsKeyPressed(GLFW_KEY_Y, true)) document->redo();
+    if (input.pressed(GLFW_KEY_S, ctrl)) save(*document, messages);
+    for (int i = input.presses(GLFW_KEY_Z, ctrl); i > 0; --i) document->undo();
+    for (int i = input.presses(GLFW_KEY_Z, ctrlShift) + input.presses(GLFW_KEY_Y, ctrl); i > 0; --i) document->redo();
 }
 
 void FileActions::closeRequested(GLFWwindow* window, Document* document) { requestQuit(window, document); }
 
 std::string FileActions::takeOpenRequest() { return std::exchange(openRequest_, std::string()); }
 
-void FileActions::modals(GLFWwindow* window, Document* document, ViewerMessages& messages) {
-    (void)window;
+void FileActions::modals(Document* document, ViewerMessages& messages, const FrameInput& input) {
     if (askClose_) ImGui::OpenPopup(kUnsavedTitle);
     if (askSaveAs_) ImGui::OpenPopup(kSaveAsTitle);
     if (askOpen_) ImGui::OpenPopup(kOpenTitle);
@@ -85,10 +81,12 @@ void FileActions::modals(GLFWwindow* window, Document* document, ViewerMessages&
     const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
 
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    asking_ = false;
     if (ImGui::BeginPopupModal(kUnsavedTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        asking_ = true;
         ImGui::Text("%s has unsaved changes.", path_.c_str());
         ImGui::Text("Save them before closing?");
-        if (ImGui::Button("Save", ImVec2(90, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {
+        if (ImGui::Button("Save", ImVec2(90, 0)) || input.pressed(GLFW_KEY_ENTER)) {
             ImGui::CloseCurrentPopup();
             if (document && save(*document, messages)) quit_ = true;
         }
@@ -98,8 +96,7 @@ void FileActions::modals(GLFWwindow* window, Document* document, ViewerMessages&
             quit_ = true;
         }
         ImGui::SameLine();
-        if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false))
-            ImGui::CloseCurrentPopup();
+        if (ImGui::Button("Cancel", ImVec2(90, 0)) || input.pressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
     }
 
@@ -122,8 +119,7 @@ void FileActions::modals(GLFWwindow* window, Document* document, ViewerMessages&
             }
         }
         ImGui::SameLine();
-        if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false))
-            ImGui::CloseCurrentPopup();
+        if (ImGui::Button("Cancel", ImVec2(90, 0)) || input.pressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
     }
 
@@ -135,7 +131,7 @@ void FileActions::modals(GLFWwindow* window, Document* document, ViewerMessages&
             ImGui::TextUnformatted(messages.errors.front().c_str());
             ImGui::PopTextWrapPos();
         }
-        if (ImGui::Button("OK", ImVec2(90, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {
+        if (ImGui::Button("OK", ImVec2(90, 0)) || input.pressed(GLFW_KEY_ENTER)) {
             if (!messages.errors.empty()) messages.errors.erase(messages.errors.begin());
             ImGui::CloseCurrentPopup();
         }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "edit/document.h"
+#include "ui/input_queue.h"
 #include "ui/viewer_context.h"
 
 struct GLFWwindow;
@@ -22,16 +23,18 @@ public:
     // Inside the panel's menu bar. `document` is null while nothing is loaded.
     void menus(Document* document, ViewerMessages& messages);
     // The keys, when no text field has the keyboard.
-    void keys(Document* document, ViewerMessages& messages);
+    void keys(Document* document, ViewerMessages& messages, const FrameInput& input);
     // The window's close button (or Ctrl+Q): closes at once without unsaved
     // edits, otherwise asks (and keeps the window open meanwhile).
     void closeRequested(GLFWwindow* window, Document* document);
     // The modals: unsaved changes, save as, open, errors.
-    void modals(GLFWwindow* window, Document* document, ViewerMessages& messages);
+    void modals(Document* document, ViewerMessages& messages, const FrameInput& input);
 
     // A path the user asked to open (File: Open), taken once.
     std::string takeOpenRequest();
     bool quitting() const { return quit_; }
+    // The unsaved-changes question is on screen.
+    bool asking() const { return asking_; }
 
 private:
     bool save(Document& document, ViewerMessages& messages);
@@ -43,6 +46,7 @@ private:
     bool askSaveAs_ = false, askOpen_ = false, askClose_ = false;
     bool quitAfterSave_ = false;
     bool quit_ = false;
+    bool asking_ = false;
 };
 
 }  // namespace dovetail

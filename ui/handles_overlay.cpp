@@ -29,7 +29,6 @@ bool HandlesOverlay::press(ViewerContext& context, const ScreenView& view, const
     if (hit.part.kind == HandleKind::None) return false;
     drag_.emplace(hit.part, handles.frame, mesh->transform, view, pixel);
     mesh_ = mesh->id;
-    moved_ = false;
     if (!context.document.gestureOpen()) context.document.beginGesture();
     return true;
 }
@@ -38,7 +37,7 @@ void HandlesOverlay::move(ViewerContext& context, const glm::dvec2& pixel, bool 
     if (!drag_) return;
     DragResult result = drag_->update(pixel, context.handles.snapping, freely);
     if (!result.cursorUsable) return;
-    moved_ |= context.execute(std::make_unique<SetMeshPose>(mesh_, result.transform));
+    context.execute(std::make_unique<SetMeshPose>(mesh_, result.transform));
 }
 
 void HandlesOverlay::release(ViewerContext& context) {
@@ -50,10 +49,8 @@ void HandlesOverlay::release(ViewerContext& context) {
 void HandlesOverlay::cancel(ViewerContext& context) {
     if (!drag_) return;
     drag_.reset();
-    if (context.document.gestureOpen()) context.document.endGesture();
-    // The gesture is the newest step only if it executed something.
-    if (moved_) context.document.undo();
-    moved_ = false;
+    // The start pose comes back, and no redo step is left for the cancelled drag.
+    if (context.document.gestureOpen()) context.document.cancelGesture();
 }
 
 void HandlesOverlay::nudge(ViewerContext& context, NudgeKey key) {

@@ -55,7 +55,6 @@ public:
 private:
     std::optional<HandleDrag> drag_;
     ObjectId mesh_ = kNoObjectId;
-    bool moved_ = false;  // the gesture executed something (so cancel undoes it)
 };
 
 }  // namespace dovetail

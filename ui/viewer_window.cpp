@@ -26,6 +26,7 @@
 #include "ui/camera_controls.h"
 #include "ui/file_actions.h"
 #include "ui/handles_overlay.h"
+#include "ui/input_queue.h"
 #include "ui/interactive_quality.h"
 #include "ui/mesh_panel.h"
 #include "ui/plan_saving.h"
@@ -66,8 +67,8 @@ private:
     void startLoading(const std::string& path);
     void finishLoading(LoadedScene loaded);
     void frame();
-    void keys();
-    void imageInput(const ImageArea& area);
+    void keys(const FrameInput& input);
+    void imageInput(const ImageArea& area, const FrameInput& input);
     void panel();
     void overlays(const ImageArea& area);
     void renderScene();
@@ -80,6 +81,7 @@ private:
 
     ViewerOptions options_;
     GlfwWindowContext window_;
+    InputQueue input_;
     std::unique_ptr<SlabRenderer> renderer_;
     ViewerMessages messages_;
     SceneLoading loading_;
@@ -116,6 +118,7 @@ ViewerWindow::ViewerWindow(const ViewerOptions& options)
       files_(options.scenePath),
       quality_(options.targetMs) {
     loadFunctionsFor(window_);
+    input_.install(window_.window());
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
@@ -215,10 +218,11 @@ void ViewerWindow::frame() {
     area.size = ImVec2(float(viewWidth_ / pixelsPerUnit_), float(viewHeight_ / pixelsPerUnit_));
     area.pixelsPerUnit = pixelsPerUnit_;
 
-    keys();
-    if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area);
+    const FrameInput input = input_.take();
+    keys(input);
+    if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
     panel();
-    files_.modals(window_.window(), workspace_ ? &workspace_->document : nullptr, messages_);
+    files_.modals(workspace_ ? &workspace_->document : nullptr, messages_, input);
     if (workspace_) {
         glfwSetWindowTitle(window_.window(), windowTitle(files_.path(), workspace_->document.isModified()).c_str());
         overlays(area);
@@ -250,54 +254,73 @@ void ViewerWindow::frame() {
     window_.swapBuffers();
 }
 
-void ViewerWindow::keys() {
+void ViewerWindow::keys(const FrameInput& input) {
     Document* document = workspace_ ? &workspace_->document : nullptr;
-    files_.keys(document, messages_);
-    const ImGuiIO& io = ImGui::GetIO();
-    if (!options_.stateFile.empty() && ImGui::IsKeyPressed(GLFW_KEY_F12, false)) stateRequested_ = true;
-    if (!workspace_ || io.WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
+    files_.keys(document, messages_, input);
+    if (!options_.stateFile.empty() && input.pressed(GLFW_KEY_F12)) stateRequested_ = true;
+    if (!workspace_ || ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
     ViewerContext& context = workspace_->context;
     if (handles_.dragging()) {
-        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) handles_.cancel(context);
+        if (input.pressed(GLFW_KEY_ESCAPE)) handles_.cancel(context);
         return;
     }
-    camera_.keys(context, viewWidth_, viewHeight_);
-    if (io.KeyCtrl) return;
+    camera_.keys(context, viewWidth_, viewHeight_, input);
     const std::pair<int, NudgeKey> nudges[] = {{GLFW_KEY_LEFT, NudgeKey::Left},
                                                {GLFW_KEY_RIGHT, NudgeKey::Right},
                                                {GLFW_KEY_UP, NudgeKey::Up},
                                                {GLFW_KEY_DOWN, NudgeKey::Down}};
     for (const auto& [key, nudge] : nudges)
-        if (ImGui::IsKeyPressed(key, true)) handles_.nudge(context, nudge);
+        for (int i = input.presses(key); i > 0; --i) handles_.nudge(context, nudge);
 }
 
-void ViewerWindow::imageInput(const ImageArea& area) {
+void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
     ViewerContext& context = workspace_->context;
     const ImGuiIO& io = ImGui::GetIO();
     const ScreenView view = screenView();
+    const bool popupOpen = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
+    // Presses and releases in the order they came, each where the cursor was then.
+    for (const MouseButtonEvent& event : input.buttons) {
+        const ImVec2 at(float(event.position.x), float(event.position.y));
+        const glm::dvec2 pixel = area.toPixel(at);
+        const bool shift = event.mods & GLFW_MOD_SHIFT;
+        if (handles_.dragging()) {
+            if (event.pressed && event.button == GLFW_MOUSE_BUTTON_RIGHT) {
+                handles_.cancel(context);
+            } else if (!event.pressed && event.button == GLFW_MOUSE_BUTTON_LEFT) {
+                handles_.move(context, pixel, shift);
+                handles_.release(context);
+            }
+            continue;
+        }
+        if (camera_.dragging()) {
+            if (!event.pressed) {
+                camera_.drag(context, at, area, viewHeight_);
+                camera_.stopDrag();
+            }
+            continue;
+        }
+        if (!event.pressed || popupOpen || !area.contains(at)) continue;
+        if (event.button == GLFW_MOUSE_BUTTON_LEFT) {
+            if (!handles_.press(context, view, pixel))
+                camera_.startDrag(shift ? CameraControls::Drag::Pan : CameraControls::Drag::Orbit, at);
+        } else if (event.button == GLFW_MOUSE_BUTTON_MIDDLE) {
+            camera_.startDrag(CameraControls::Drag::Pan, at);
+        }
+    }
+    // A drag still held follows the cursor.
     const glm::dvec2 pixel = area.toPixel(io.MousePos);
     hovered_ = HandlePart{};
     if (handles_.dragging()) {
-        if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) handles_.cancel(context);
-        else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) handles_.move(context, pixel, io.KeyShift);
-        else handles_.release(context);
+        handles_.move(context, pixel, io.KeyShift);
         return;
     }
     if (camera_.dragging()) {
-        if (ImGui::IsMouseDown(ImGuiMouseButton_Left) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
-            camera_.drag(context, io.MousePos, area, viewHeight_);
-        else camera_.stopDrag();
+        camera_.drag(context, io.MousePos, area, viewHeight_);
         return;
     }
-    if (io.WantCaptureMouse || !area.contains(io.MousePos)) return;
+    if (io.WantCaptureMouse || popupOpen || !area.contains(io.MousePos)) return;
     HandleLayout layout = handles_.layout(context, view);
     if (layout.visible) hovered_ = pickHandle(view, layout, pixel).part;
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-        if (!handles_.press(context, view, pixel))
-            camera_.startDrag(io.KeyShift ? CameraControls::Drag::Pan : CameraControls::Drag::Orbit, io.MousePos);
-    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-        camera_.startDrag(CameraControls::Drag::Pan, io.MousePos);
-    }
     if (io.MouseWheel != 0.0f) camera_.zoom(context, io.MouseWheel);
 }
 
@@ -442,6 +465,7 @@ void ViewerWindow::writeState() {
     state["title"] = windowTitle(files_.path(), workspace_->document.isModified());
     state["path"] = files_.path();
     state["modified"] = workspace_->document.isModified();
+    state["asking_to_save"] = files_.asking();
     state["undo_count"] = workspace_->document.undoCount();
     state["redo_count"] = workspace_->document.redoCount();
     state["errors"] = messages_.errors;

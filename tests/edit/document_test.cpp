@@ -167,6 +167,37 @@ TEST(Document, MergingIntoTheSavedStepLeavesTheDocumentModified) {
     EXPECT_TRUE(document.isModified());  // x = 0, not the saved x = 1
 }
 
+// Esc during a drag: the gesture is undone and forgotten, so no redo step
+// brings the cancelled drag back and what was redoable before stays dropped.
+TEST(Document, ACancelledGestureLeavesNoStep) {
+    Document document(editTestScene());
+    document.execute(move(kPlate, 1));
+    document.markSaved();
+    document.beginGesture();
+    document.execute(move(kPlate, 2));
+    document.execute(move(kPlate, 3));
+    std::vector<std::string> heard;
+    document.addListener([&](const Command& command, CommandOrigin origin) {
+        heard.push_back(command.toJson(document.scene()).dump() + (origin == CommandOrigin::Undone ? " undone" : ""));
+    });
+    document.clearChanges();
+    EXPECT_TRUE(document.cancelGesture());
+    EXPECT_FALSE(document.gestureOpen());
+    EXPECT_EQ(xOf(document, 0), 1.0);
+    EXPECT_EQ(document.undoCount(), 1u);
+    EXPECT_EQ(document.redoCount(), 0u);
+    EXPECT_FALSE(document.isModified());
+    EXPECT_EQ(document.changes().object(kPlate), Change::Placement);
+    ASSERT_EQ(heard.size(), 1u);
+    EXPECT_NE(heard[0].find(" undone"), std::string::npos);
+    // A gesture that executed nothing cancels nothing: the step before it stays.
+    document.beginGesture();
+    EXPECT_FALSE(document.cancelGesture());
+    EXPECT_EQ(document.undoCount(), 1u);
+    EXPECT_EQ(xOf(document, 0), 1.0);
+    EXPECT_THROW(document.cancelGesture(), std::logic_error);
+}
+
 TEST(Document, GesturesMustPair) {
     Document document(editTestScene());
     EXPECT_THROW(document.endGesture(), std::logic_error);

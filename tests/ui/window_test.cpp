@@ -1,0 +1,219 @@
+// The workstation's window as a user drives it: `dovetail view` in a virtual
+// X server, real pointer and key events from xdotool (XTEST), the state the
+// viewer writes on F12, the plan it saves, and its image against `dovetail render`.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "io/image_file.h"
+#include "io/scene_file.h"
+#include "tests/ui/window_driver.h"
+
+namespace dovetail {
+namespace {
+
+using test::ViewerProcess;
+using test::VirtualDisplay;
+
+// The plate faces a camera on +z, 200 mm away, looking at the origin: world x
+// runs to the image's right along row 200, y up, z towards the viewer.
+const char* const kPlanScene = R"({
+  "volumes": [{"name": "gel", "procedural": {"kind": "box", "dims": [16, 16, 16], "spacing": [4, 4, 4], "value": 1},
+               "transform": {"translate": [-32, -32, -32]},
+               "transfer_function": {"points": [[0, 0.2, 0.5, 1.0, 0.01], [1, 0.2, 0.5, 1.0, 0.01]]}}],
+  "meshes": [{"name": "plate", "procedural": {"kind": "box", "size": [30, 20, 4]},
+              "transform": {"translate": [5, 0, 0]}, "color": [1.0, 0.7, 0.2, 0.6]}],
+  "camera": {"eye": [0, 0, 200], "center": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 30},
+  "render": {"width": 400, "height": 400, "slices": 32, "msaa": 1}
+})";
+constexpr double kStartX = 5.0;
+// At the pivot's depth d = 200 mm one pixel spans 2 d tan(fov / 2) / height
+// (scene/view_ray.h): 2 * 200 * tan(15 deg) / 400 = tan(15 deg) mm.
+const double kMillimetresPerPixel = std::tan(15.0 * std::numbers::pi / 180.0);
+constexpr double kDragPixels = 60.0;
+
+std::string writeScene(const std::string& folder, const char* text) {
+    std::string path = folder + "/plan.json";
+    std::ofstream(path) << text;
+    return path;
+}
+
+glm::dvec3 translation(const nlohmann::json& state) {
+    const nlohmann::json& m = state.at("transform");  // row-major
+    return {m[3].get<double>(), m[7].get<double>(), m[11].get<double>()};
+}
+
+struct Pixel {
+    double x, y;
+};
+Pixel pixelOf(const nlohmann::json& point) { return {point[0].get<double>(), point[1].get<double>()}; }
+
+// Where to grab the x arrow: on its shaft, between the squares (up to 40
+// pixels out) and the cone (from 60), along its direction on screen.
+Pixel arrowGrip(const nlohmann::json& state) {
+    const nlohmann::json& arrow = state["handles"]["arrows"][0];
+    Pixel start = pixelOf(arrow["start"]), tip = pixelOf(arrow["tip"]);
+    double length = std::hypot(tip.x - start.x, tip.y - start.y);
+    Pixel pivot = pixelOf(state["handles"]["pivot"]);
+    return {pivot.x + 50.0 * (tip.x - start.x) / length, pivot.y + 50.0 * (tip.y - start.y) / length};
+}
+
+class WindowTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(display.ok()) << "no Xvfb";
+        folder = test::makeTemporaryFolder("dovetail-window");
+        ASSERT_FALSE(folder.empty());
+    }
+    void TearDown() override { std::filesystem::remove_all(folder); }
+    VirtualDisplay display;
+    std::string folder;
+};
+
+TEST_F(WindowTest, DragUndoRedoSaveAskAndReload) {
+    const std::string plan = writeScene(folder, kPlanScene);
+    ViewerProcess viewer(plan, folder + "/state.json");
+    ASSERT_FALSE(viewer.window().empty()) << viewer.log();
+    nlohmann::json opened = viewer.state();
+    ASSERT_FALSE(opened.empty()) << viewer.log();
+    EXPECT_EQ(opened["title"], "Dovetail - " + plan);
+    EXPECT_FALSE(opened["modified"]);
+    EXPECT_EQ(opened["image"]["width"], 400);
+    EXPECT_EQ(opened["image"]["height"], 400);
+    ASSERT_EQ(opened["selected_mesh"], "plate");
+    EXPECT_DOUBLE_EQ(translation(opened).x, kStartX);
+    // The x arrow points to the image's right (world x is the camera's right).
+    const nlohmann::json& arrow = opened["handles"]["arrows"][0];
+    EXPECT_GT(arrow["tip"][0].get<double>() - arrow["start"][0].get<double>(), 70.0);
+    EXPECT_NEAR(arrow["tip"][1].get<double>(), arrow["start"][1].get<double>(), 1e-6);
+
+    // A snapped drag of 60 pixels: 60 tan(15 deg) = 16.08 mm, snapped to 1 mm.
+    Pixel grip = arrowGrip(opened);
+    viewer.drag(grip.x, grip.y, grip.x + kDragPixels, grip.y);
+    nlohmann::json snapped = viewer.state();
+    ASSERT_FALSE(snapped.empty()) << viewer.log();
+    EXPECT_DOUBLE_EQ(translation(snapped).x, kStartX + 16.0);
+    EXPECT_DOUBLE_EQ(translation(snapped).y, 0.0);
+    EXPECT_DOUBLE_EQ(translation(snapped).z, 0.0);
+    EXPECT_EQ(snapped["undo_count"], 1) << "a drag is one undo step";
+    EXPECT_TRUE(snapped["modified"]);
+    EXPECT_EQ(snapped["title"], "Dovetail - " + plan + "*");
+
+    // Shift suspends snapping: exactly 60 pixels' worth. The cursor's rays
+    // cross the axis itself (row 200 is the axis's image), so the closed form
+    // is exact up to rounding (1e-9 mm over 16 mm).
+    grip = arrowGrip(snapped);
+    viewer.drag(grip.x, grip.y, grip.x + kDragPixels, grip.y, "shift");
+    nlohmann::json unsnapped = viewer.state();
+    const double unsnappedX = kStartX + 16.0 + kDragPixels * kMillimetresPerPixel;
+    EXPECT_NEAR(translation(unsnapped).x, unsnappedX, 1e-9);
+    EXPECT_EQ(unsnapped["undo_count"], 2);
+
+    // Esc during a drag puts the start pose back and records nothing.
+    grip = arrowGrip(unsnapped);
+    viewer.moveTo(grip.x, grip.y);
+    viewer.xdotool("mousedown 1");
+    viewer.moveTo(grip.x + 15, grip.y);
+    viewer.moveTo(grip.x + 30, grip.y);
+    viewer.key("Escape");
+    viewer.xdotool("mouseup 1");
+    nlohmann::json cancelled = viewer.state();
+    EXPECT_DOUBLE_EQ(translation(cancelled).x, translation(unsnapped).x);
+    EXPECT_EQ(cancelled["undo_count"], 2);
+
+    viewer.key("ctrl+z");
+    nlohmann::json undone = viewer.state();
+    EXPECT_DOUBLE_EQ(translation(undone).x, kStartX + 16.0);
+    EXPECT_EQ(undone["redo_count"], 1);
+    viewer.key("ctrl+shift+z");
+    EXPECT_DOUBLE_EQ(translation(viewer.state()).x, translation(unsnapped).x);
+    viewer.key("ctrl+z");
+    EXPECT_DOUBLE_EQ(translation(viewer.state()).x, kStartX + 16.0);
+
+    viewer.key("ctrl+s");
+    nlohmann::json saved = viewer.state();
+    EXPECT_FALSE(saved["modified"]);
+    EXPECT_EQ(saved["title"], "Dovetail - " + plan);
+    Scene reread = loadSceneFile(plan);
+    ASSERT_EQ(reread.meshes.size(), 1u);
+    EXPECT_EQ(reread.meshes[0].transform[3][0], kStartX + 16.0);
+
+    // An arrow key nudges by the snapping step along the axis nearest the image's right.
+    viewer.key("Right");
+    nlohmann::json nudged = viewer.state();
+    EXPECT_DOUBLE_EQ(translation(nudged).x, kStartX + 17.0);
+    EXPECT_TRUE(nudged["modified"]);
+
+    // Quitting with an unsaved edit asks; Esc cancels and the window stays.
+    viewer.key("ctrl+q");
+    EXPECT_TRUE(viewer.state()["asking_to_save"]);
+    viewer.key("Escape");
+    nlohmann::json stayed = viewer.state();
+    EXPECT_FALSE(stayed["asking_to_save"]);
+    EXPECT_TRUE(viewer.running());
+    // Asked again, Enter saves and quits.
+    viewer.key("ctrl+q");
+    EXPECT_TRUE(viewer.state()["asking_to_save"]);
+    viewer.key("Return");
+    EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
+    reread = loadSceneFile(plan);
+    EXPECT_EQ(reread.meshes[0].transform[3][0], kStartX + 17.0);
+
+    // Reopened, the plan is as saved and unmodified; quitting does not ask.
+    ViewerProcess again(plan, folder + "/state2.json");
+    nlohmann::json reopened = again.state();
+    ASSERT_FALSE(reopened.empty()) << again.log();
+    EXPECT_DOUBLE_EQ(translation(reopened).x, kStartX + 17.0);
+    EXPECT_FALSE(reopened["modified"]);
+    again.key("ctrl+q");
+    EXPECT_EQ(again.waitForExit(), 0) << again.log();
+}
+
+// The viewer's image region is `dovetail render` of the same scene at the same
+// size, within 1/255 (the window's 8-bit framebuffer rounds each channel),
+// wherever no handle or marker covers it.
+TEST_F(WindowTest, ImageEqualsRenderCommand) {
+    const std::string scene = std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/quad_in_gel.json";
+    const std::string shot = folder + "/window.pfm", reference = folder + "/render.pfm";
+    ViewerProcess viewer(scene, folder + "/state.json", shot);
+    nlohmann::json state = viewer.state();
+    ASSERT_FALSE(state.empty()) << viewer.log();
+    ASSERT_TRUE(state["quality"]["full"]);
+    ASSERT_EQ(std::system((std::string(DOVETAIL_BINARY) + " render " + scene + " -o " + reference + " >/dev/null").c_str()), 0);
+    Image window = readImage(shot), rendered = readImage(reference);
+    const int left = state["image"]["x"], top = state["image"]["y"];
+    ASSERT_EQ(state["image"]["width"], rendered.width);
+    ASSERT_EQ(state["image"]["height"], rendered.height);
+    auto covered = [&](int x, int y) {
+        for (const nlohmann::json& box : state["covered"])
+            if (x + 0.5 >= box[0].get<double>() && x + 0.5 < box[2].get<double>() && y + 0.5 >= box[1].get<double>() &&
+                y + 0.5 < box[3].get<double>())
+                return true;
+        return false;
+    };
+    size_t compared = 0, over = 0;
+    double worst = 0.0, darkest = 1.0, brightest = 0.0;
+    for (int y = 0; y < rendered.height; ++y)
+        for (int x = 0; x < rendered.width; ++x) {
+            if (covered(left + x, top + y)) continue;
+            ++compared;
+            const glm::vec4 a = window.at(left + x, top + y), b = rendered.at(x, y);
+            for (int c = 0; c < 3; ++c) {
+                double error = std::abs(double(a[c]) - std::clamp(double(b[c]), 0.0, 1.0));
+                worst = std::max(worst, error);
+                over += error > 1.0 / 255.0 + 1e-6;
+            }
+            darkest = std::min(darkest, double(b.g));
+            brightest = std::max(brightest, double(b.g));
+        }
+    EXPECT_GT(compared, size_t(rendered.width * rendered.height / 2)) << "the overlays cover most of the image";
+    EXPECT_GT(brightest - darkest, 0.2) << "a flat image proves nothing";
+    EXPECT_EQ(over, 0u) << "worst channel error " << worst * 255.0 << "/255";
+}
+
+}  // namespace
+}  // namespace dovetail
