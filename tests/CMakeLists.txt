@@ -10,7 +10,8 @@ function(dovetail_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp scene/scene_objects_test.cpp)
+dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp scene/scene_objects_test.cpp
+  scene/transfer_presets_test.cpp)
 
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp
   io/plan_file_test.cpp)
@@ -47,6 +48,13 @@ if(XVFB_RUN)
             -DSCENE=${PROJECT_SOURCE_DIR}/sample_data/scenes/quad_in_gel.json
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png
             -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/viewer_screenshot_test.cmake)
+endif()
+
+# The workstation's logic without a window: transfer-function edits, the
+# histogram, the interactive quality, saving, the title, loading.
+if(TARGET dovetail_ui_support)
+  dovetail_test(ui_logic_tests ui/transfer_editing_test.cpp ui/interactive_quality_test.cpp ui/viewer_logic_test.cpp)
+  target_link_libraries(ui_logic_tests PRIVATE dovetail_ui_math dovetail_ui_support dovetail_edit dovetail_io)
 endif()
 
 # The workstation's window driven by real X input: Xvfb and xdotool (XTEST).
