@@ -18,6 +18,11 @@ Quality InteractiveQuality::choose(bool interacting, int fullSlices, int fullMsa
     quality.slices = std::min(fullSlices, minimumSlices);
     double scale = std::sqrt(targetMs_ / (msPerSlicePixelShare_ * quality.slices));
     quality.resolutionScale = std::clamp(scale, lowestScale, 1.0);
+    if (scale < lowestScale) {
+        // Still too slow at the lowest resolution: fewer slices again, down to the floor.
+        double slicesAtLowest = targetMs_ / (msPerSlicePixelShare_ * lowestScale * lowestScale);
+        quality.slices = std::min(fullSlices, std::max(fewestSlices, static_cast<int>(slicesAtLowest)));
+    }
     return quality;
 }
 

@@ -10,7 +10,8 @@
 // (the last frame's time over its slices x pixel share) and picks the most
 // slices that meet the target at full resolution; below `minimumSlices` it
 // keeps those and lowers the resolution instead (down to `lowestScale` of
-// each side), presented scaled up.
+// each side), presented scaled up; at that resolution, slices drop again
+// (down to `fewestSlices`).
 namespace dovetail {
 
 struct Quality {
@@ -31,8 +32,9 @@ public:
     void record(const Quality& quality, double frameMs);
 
     double targetMs() const { return targetMs_; }
-    static constexpr int minimumSlices = 24;
+    static constexpr int minimumSlices = 24;   // kept while the resolution can drop instead
     static constexpr double lowestScale = 0.25;
+    static constexpr int fewestSlices = 8;     // below the lowest resolution, slices drop to this
 
 private:
     double targetMs_;

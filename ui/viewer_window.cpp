@@ -46,6 +46,14 @@ constexpr int kDefaultImageSize = 512;
 constexpr int kSmallestWindowHeight = 240;
 const glm::vec3 kWindowBackground(0.06f, 0.06f, 0.07f);
 
+// The readers' warnings (a slice missing, a spacing assumed), kept in
+// Scene::warnings by the scene reader where it has them; none otherwise.
+template <typename LoadedScene>
+std::vector<std::string> readerWarnings(const LoadedScene& scene) {
+    if constexpr (requires { scene.warnings; }) return scene.warnings;
+    else return {};
+}
+
 // Everything that belongs to one loaded scene.
 struct Workspace {
     Document document;
@@ -100,6 +108,8 @@ private:
     bool haveFrame_ = false;                   // the renderer holds a frame of this scene
     int renderedWidth_ = 0, renderedHeight_ = 0, renderedViewWidth_ = 0, renderedViewHeight_ = 0;
     Quality lastQuality_;
+    Quality lastInteractive_{false, 0, 1, 1.0};  // the last frame drawn while the user dragged
+    double lastInteractiveMs_ = 0.0;
     bool pendingFull_ = false;
     Clock::time_point lastChange_ = Clock::now();
     HandlePart hovered_;
@@ -146,7 +156,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
         messages_.error("Could not open the scene: " + loaded.error);
         return;
     }
-    messages_.warnings.clear();
+    messages_.warnings = readerWarnings(loaded.scene);
     for (const std::string& clash : nameClashes(loaded.scene))
         messages_.warnings.push_back(clash + " (sessions and plans name objects: rename one)");
     try {
@@ -364,6 +374,9 @@ void ViewerWindow::panel() {
         drawMeshPanel(context);
         volumePanel_.draw(context);
         renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
+        if (lastInteractiveMs_ > 0.0)
+            ImGui::TextDisabled("last drag: %.0f ms a frame, %d slices, %.0f%% resolution", lastInteractiveMs_,
+                                lastInteractive_.slices, 100.0 * lastInteractive_.resolutionScale);
     }
     ImGui::End();
 }
@@ -451,6 +464,10 @@ void ViewerWindow::renderAt(const Quality& quality) {
     renderedHeight_ = display.height;
     quality_.record(quality, renderer_->stats().frameMs());
     lastQuality_ = quality;
+    if (!quality.full) {
+        lastInteractive_ = quality;
+        lastInteractiveMs_ = renderer_->stats().frameMs();
+    }
     renderedViewWidth_ = viewWidth_;
     renderedViewHeight_ = viewHeight_;
     haveFrame_ = true;
@@ -474,6 +491,8 @@ void ViewerWindow::writeState() {
     state["image"] = {{"x", panelPixels_}, {"y", 0}, {"width", viewWidth_}, {"height", viewHeight_}};
     state["quality"] = {{"full", lastQuality_.full}, {"slices", lastQuality_.slices}, {"msaa", lastQuality_.msaa},
                         {"resolution_scale", lastQuality_.resolutionScale}, {"frame_ms", renderer_->stats().frameMs()}};
+    state["last_interactive"] = {{"slices", lastInteractive_.slices}, {"resolution_scale", lastInteractive_.resolutionScale},
+                                 {"frame_ms", lastInteractiveMs_}};
     state["camera"] = cameraJson(scene.camera);
     // Overlays, in window pixels: the parts of the image the panels cover.
     auto box = [&](const ImVec4& b) {

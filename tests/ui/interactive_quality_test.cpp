@@ -43,9 +43,21 @@ TEST(InteractiveQuality, BelowTheFewestSlicesTheResolutionDrops) {
     EXPECT_EQ(dragging.slices, InteractiveQuality::minimumSlices);
     EXPECT_NEAR(dragging.resolutionScale, 0.5, 1e-12);  // 240 ms x scale^2 = 60 ms
     EXPECT_NEAR(frameMs(dragging, perSlice), 60.0, 1e-9);
-    // And no lower than a quarter of each side.
-    quality.record(dragging, frameMs(dragging, 1000.0));
-    EXPECT_EQ(quality.choose(true, 320, 1).resolutionScale, InteractiveQuality::lowestScale);
+}
+
+TEST(InteractiveQuality, AtTheLowestResolutionSlicesDropAgain) {
+    InteractiveQuality quality(60.0);
+    // 100 ms a slice at full size: 24 slices would need a scale of 0.16, below the lowest.
+    Quality seen{false, 24, 1, InteractiveQuality::lowestScale};
+    quality.record(seen, frameMs(seen, 100.0));
+    Quality next = quality.choose(true, 320, 1);
+    EXPECT_EQ(next.resolutionScale, InteractiveQuality::lowestScale);
+    EXPECT_EQ(next.slices, 9);  // 60 ms / (100 ms x 0.25^2) = 9.6
+    EXPECT_LE(frameMs(next, 100.0), 60.0);
+    // Dearer still: never fewer than the floor.
+    InteractiveQuality dear(60.0);
+    dear.record(seen, frameMs(seen, 1000.0));
+    EXPECT_EQ(dear.choose(true, 320, 1).slices, InteractiveQuality::fewestSlices);
 }
 
 TEST(InteractiveQuality, FollowsAChangeOfCost) {
