@@ -48,6 +48,7 @@ void TransferFunctionEditor::canvas(ViewerContext& context, const Volume& volume
     canvas.origin = {low.x, low.y};
     canvas.size = {size.x, size.y};
     gap_ = canvas.minimumGap();
+    canvases_[volume.id] = canvas;
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(low, high, IM_COL32(20, 20, 24, 255));
 

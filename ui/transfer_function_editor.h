@@ -6,6 +6,7 @@
 // scalar, opacity and colour typed. Every edit is a SetVolumeTransferFunction.
 #include <map>
 
+#include "ui/transfer_editing.h"
 #include "ui/viewer_context.h"
 #include "ui/volume_histogram.h"
 
@@ -16,6 +17,9 @@ public:
     void draw(ViewerContext& context, const Volume& volume);
     // A point is held: the viewer renders at interactive quality.
     bool dragging() const { return dragging_ >= 0; }
+    // The canvases drawn this frame, by volume (ImGui units), for the window tests.
+    const std::map<ObjectId, TransferCanvas>& canvases() const { return canvases_; }
+    void clearCanvases() { canvases_.clear(); }
 
 private:
     const VolumeHistogram& histogram(const Volume& volume);
@@ -24,6 +28,7 @@ private:
 
     std::map<ObjectId, VolumeHistogram> histograms_;  // computed once per volume
     std::map<ObjectId, int> selected_;
+    std::map<ObjectId, TransferCanvas> canvases_;
     ObjectId dragVolume_ = kNoObjectId;
     int dragging_ = -1;
     double gap_ = 0.0;  // the canvas's smallest scalar step between points

@@ -530,6 +530,23 @@ void ViewerWindow::writeState() {
         }
     }
     state["covered"] = covered;
+    // Each volume's transfer function and, where its editor is on screen, the
+    // canvas and its points in window pixels.
+    for (const Volume& volume : scene.volumes) {
+        nlohmann::json entry = {{"name", volume.name}, {"transfer_function", transferFunctionJson(volume.transfer)}};
+        auto canvas = volumePanel_.editor().canvases().find(volume.id);
+        if (canvas != volumePanel_.editor().canvases().end()) {
+            const TransferCanvas& drawn = canvas->second;
+            entry["canvas"] = {{"origin", {drawn.origin.x * pixelsPerUnit_, drawn.origin.y * pixelsPerUnit_}},
+                               {"size", {drawn.size.x * pixelsPerUnit_, drawn.size.y * pixelsPerUnit_}},
+                               {"scalar_low", drawn.scalarLow}, {"scalar_high", drawn.scalarHigh}};
+            for (const TransferPoint& point : volume.transfer.points) {
+                glm::dvec2 at = drawn.toPixel(point.scalar, point.rgba.a) * pixelsPerUnit_;
+                entry["points"].push_back({at.x, at.y});
+            }
+        }
+        state["volumes"].push_back(entry);
+    }
     writeWholeFile(options_.stateFile, state.dump(2), "viewer state");
     if (!options_.screenshot.empty()) writeImage(readWindow(windowWidth_, windowHeight_), options_.screenshot);
 }

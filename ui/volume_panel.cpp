@@ -33,6 +33,7 @@ void VolumePanel::presets(ViewerContext& context, const Volume& volume) {
 }
 
 void VolumePanel::draw(ViewerContext& context) {
+    editor_.clearCanvases();
     const Scene& scene = context.document.scene();
     if (scene.volumes.empty()) return;
     if (!ImGui::CollapsingHeader("Volumes", ImGuiTreeNodeFlags_DefaultOpen)) return;

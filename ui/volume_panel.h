@@ -10,6 +10,7 @@ class VolumePanel {
 public:
     void draw(ViewerContext& context);
     bool dragging() const { return editor_.dragging(); }
+    const TransferFunctionEditor& editor() const { return editor_; }
 
 private:
     void presets(ViewerContext& context, const Volume& volume);

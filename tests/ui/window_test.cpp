@@ -217,3 +217,87 @@ TEST_F(WindowTest, ImageEqualsRenderCommand) {
 
 }  // namespace
 }  // namespace dovetail
+
+namespace dovetail {
+namespace {
+
+// A volume alone, so its transfer-function editor sits high in the panel.
+const char* const kVolumeScene = R"({
+  "volumes": [{"name": "gel", "procedural": {"kind": "box", "dims": [16, 16, 16], "spacing": [4, 4, 4], "value": 1},
+               "transform": {"translate": [-32, -32, -32]},
+               "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 0.8, 0.6, 0.4, 0.04], [1, 1, 1, 1, 0.36]]}}],
+  "camera": {"eye": [0, 0, 200], "center": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 30},
+  "render": {"width": 400, "height": 600, "slices": 32, "msaa": 1}
+})";
+
+nlohmann::json points(const nlohmann::json& state) { return state["volumes"][0]["transfer_function"]["points"]; }
+
+// The editor's canvas as the state gives it: scalar across, sqrt(opacity) up
+// (ui/transfer_editing.h), so a cursor pixel maps back in closed form.
+struct Canvas {
+    double x, y, width, height, low, high;
+    explicit Canvas(const nlohmann::json& volume) {
+        const nlohmann::json& c = volume.at("canvas");
+        x = c["origin"][0], y = c["origin"][1], width = c["size"][0], height = c["size"][1];
+        low = c["scalar_low"], high = c["scalar_high"];
+    }
+    double scalarAt(double px) const { return low + (px - x) / width * (high - low); }
+    double opacityAt(double py) const {
+        double up = std::clamp(1.0 - (py - y) / height, 0.0, 1.0);
+        return up * up;
+    }
+};
+
+TEST_F(WindowTest, TransferFunctionPointsDraggedAddedDeletedAndUndone) {
+    const std::string plan = folder + "/volume.json";
+    std::ofstream(plan) << kVolumeScene;
+    ViewerProcess viewer(plan, folder + "/state.json");
+    nlohmann::json opened = viewer.state();
+    ASSERT_FALSE(opened.empty()) << viewer.log();
+    ASSERT_TRUE(opened["volumes"][0].contains("canvas")) << "the editor is not on screen";
+    const nlohmann::json original = points(opened);
+    const Canvas canvas(opened["volumes"][0]);
+    EXPECT_EQ(canvas.low, 0.0);  // the histogram is one value: the points set the span
+    EXPECT_EQ(canvas.high, 1.0);
+
+    // Drag the middle point up 40 pixels: its opacity is the canvas's at the cursor.
+    const double px = std::round(opened["volumes"][0]["points"][1][0].get<double>());
+    const double py = std::round(opened["volumes"][0]["points"][1][1].get<double>());
+    viewer.drag(px, py, px, py - 40);
+    nlohmann::json dragged = viewer.state();
+    ASSERT_EQ(points(dragged).size(), 3u);
+    // ImGui keeps positions in float: 1e-6 of the canvas's span.
+    EXPECT_NEAR(points(dragged)[1][0].get<double>(), canvas.scalarAt(px), 1e-6);
+    EXPECT_NEAR(points(dragged)[1][4].get<double>(), canvas.opacityAt(py - 40), 1e-6);
+    EXPECT_GT(points(dragged)[1][4].get<double>(), 0.04 + 0.05) << "up is more opaque";
+    EXPECT_EQ(dragged["undo_count"], 1) << "a point drag is one undo step";
+
+    // A double-click on the curve's empty stretch adds a point there, the curve unchanged.
+    const double addX = std::round(canvas.x + 0.75 * canvas.width), addY = std::round(canvas.y + canvas.height - 5);
+    viewer.moveTo(addX, addY);
+    // One xdotool run, so the two clicks fall within ImGui's 0.3 s double-click time.
+    viewer.xdotool("mousedown 1 sleep 0.05 mouseup 1 sleep 0.05 mousedown 1 sleep 0.05 mouseup 1");
+    nlohmann::json added = viewer.state();
+    ASSERT_EQ(points(added).size(), 4u);
+    EXPECT_NEAR(points(added)[2][0].get<double>(), canvas.scalarAt(addX), 1e-6);
+    EXPECT_EQ(added["undo_count"], 2);
+
+    // A right-click on it deletes it.
+    viewer.moveTo(added["volumes"][0]["points"][2][0].get<double>(), added["volumes"][0]["points"][2][1].get<double>());
+    viewer.xdotool("mousedown 3");
+    viewer.xdotool("sleep 0.15");
+    viewer.xdotool("mouseup 3");
+    nlohmann::json deleted = viewer.state();
+    EXPECT_EQ(points(deleted), points(dragged));
+    EXPECT_EQ(deleted["undo_count"], 3);
+
+    for (int i = 0; i < 3; ++i) viewer.key("ctrl+z");
+    nlohmann::json undone = viewer.state();
+    EXPECT_EQ(points(undone), original);
+    EXPECT_FALSE(undone["modified"]);
+    viewer.key("ctrl+q");
+    EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
+}
+
+}  // namespace
+}  // namespace dovetail
