@@ -256,7 +256,14 @@ void ViewerWindow::frame() {
             if (!options_.screenshot.empty()) writeImage(readWindow(windowWidth_, windowHeight_), options_.screenshot);
             done_ = true;
         }
-    } else if (options_.frames > 0 && !loading_.running() && !workspace_) {
+    } else if (!workspace_ && !loading_.running()) {
+        // Nothing loaded (the scene failed): the state says so, with the error shown.
+        if (stateRequested_) {
+            writeState();
+            stateRequested_ = false;
+        }
+    }
+    if (options_.frames > 0 && !loading_.running() && !workspace_) {
         done_ = true;  // the scene failed to load: nothing to wait for (the error is on stderr below)
         exitCode_ = 2;
         for (const std::string& error : messages_.errors) std::cerr << "dovetail view: " << error << "\n";
@@ -475,17 +482,22 @@ void ViewerWindow::renderAt(const Quality& quality) {
 
 // The state the window tests read: what the user would see and edit.
 void ViewerWindow::writeState() {
-    const Scene& scene = workspace_->document.scene();
-    const ViewerContext& context = workspace_->context;
     nlohmann::json state;
     state["states_written"] = ++statesWritten_;
-    state["title"] = windowTitle(files_.path(), workspace_->document.isModified());
+    state["loaded"] = workspace_ != nullptr;
+    state["errors"] = messages_.errors;
     state["path"] = files_.path();
+    if (!workspace_) {
+        writeWholeFile(options_.stateFile, state.dump(2), "viewer state");
+        return;
+    }
+    const Scene& scene = workspace_->document.scene();
+    const ViewerContext& context = workspace_->context;
+    state["title"] = windowTitle(files_.path(), workspace_->document.isModified());
     state["modified"] = workspace_->document.isModified();
     state["asking_to_save"] = files_.asking();
     state["undo_count"] = workspace_->document.undoCount();
     state["redo_count"] = workspace_->document.redoCount();
-    state["errors"] = messages_.errors;
     state["warnings"] = messages_.warnings;
     state["window"] = {windowWidth_, windowHeight_};
     state["image"] = {{"x", panelPixels_}, {"y", 0}, {"width", viewWidth_}, {"height", viewHeight_}};

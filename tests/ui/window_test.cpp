@@ -301,3 +301,31 @@ TEST_F(WindowTest, TransferFunctionPointsDraggedAddedDeletedAndUndone) {
 
 }  // namespace
 }  // namespace dovetail
+
+namespace dovetail {
+namespace {
+
+// A scene that cannot be read: the window stays open and says why, naming the
+// file and the field; the program goes on until the user quits.
+TEST_F(WindowTest, ABadSceneIsReportedInTheWindow) {
+    const std::string bad = folder + "/bad.json";
+    std::ofstream(bad) << R"({"meshes": [{"name": "plate", "procedural": {"kind": "teapot"}}]})";
+    ViewerProcess viewer(bad, folder + "/state.json");
+    ASSERT_FALSE(viewer.window().empty()) << viewer.log();
+    nlohmann::json state = viewer.state();
+    ASSERT_FALSE(state.empty()) << viewer.log();
+    EXPECT_FALSE(state["loaded"]);
+    ASSERT_EQ(state["errors"].size(), 1u);
+    const std::string error = state["errors"][0];
+    EXPECT_NE(error.find("bad.json"), std::string::npos) << error;
+    EXPECT_NE(error.find("kind"), std::string::npos) << error;
+    EXPECT_NE(error.find("teapot"), std::string::npos) << error;
+    EXPECT_TRUE(viewer.running());
+    viewer.key("Return");  // OK
+    EXPECT_TRUE(viewer.state()["errors"].empty());
+    viewer.key("ctrl+q");
+    EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
+}
+
+}  // namespace
+}  // namespace dovetail
