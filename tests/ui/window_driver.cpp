@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include <X11/Xlib.h>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -168,6 +169,22 @@ void ViewerProcess::drag(double fromX, double fromY, double toX, double toY, con
 
 void ViewerProcess::key(const std::string& keys) const {
     xdotool("key " + keys);
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+}
+
+void ViewerProcess::closeButton() const {
+    Display* display = XOpenDisplay(nullptr);
+    if (!display) return;
+    XEvent event{};
+    event.xclient.type = ClientMessage;
+    event.xclient.window = static_cast<Window>(std::stoul(window_));
+    event.xclient.message_type = XInternAtom(display, "WM_PROTOCOLS", False);
+    event.xclient.format = 32;
+    event.xclient.data.l[0] = static_cast<long>(XInternAtom(display, "WM_DELETE_WINDOW", False));
+    event.xclient.data.l[1] = CurrentTime;
+    XSendEvent(display, event.xclient.window, False, NoEventMask, &event);
+    XFlush(display);
+    XCloseDisplay(display);
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
 }
 

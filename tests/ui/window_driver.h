@@ -41,6 +41,9 @@ public:
     // A press at `from`, motion in steps to `to`, a release.
     void drag(double fromX, double fromY, double toX, double toY, const std::string& heldKey = "") const;
     void key(const std::string& keys) const;
+    // The window's close button, as a window manager reports it: a
+    // WM_DELETE_WINDOW message (Xvfb runs no window manager to draw the button).
+    void closeButton() const;
     // Waits for the viewer to exit; its exit code, or -1 on timeout.
     int waitForExit(double timeoutSeconds = 30.0);
     bool running();

@@ -148,14 +148,14 @@ TEST_F(WindowTest, DragUndoRedoSaveAskAndReload) {
     EXPECT_DOUBLE_EQ(translation(nudged).x, kStartX + 17.0);
     EXPECT_TRUE(nudged["modified"]);
 
-    // Quitting with an unsaved edit asks; Esc cancels and the window stays.
-    viewer.key("ctrl+q");
+    // Closing the window with an unsaved edit asks; Esc cancels and the window stays.
+    viewer.closeButton();
     EXPECT_TRUE(viewer.state()["asking_to_save"]);
     viewer.key("Escape");
     nlohmann::json stayed = viewer.state();
     EXPECT_FALSE(stayed["asking_to_save"]);
     EXPECT_TRUE(viewer.running());
-    // Asked again, Enter saves and quits.
+    // Ctrl+Q asks the same; Enter saves and quits.
     viewer.key("ctrl+q");
     EXPECT_TRUE(viewer.state()["asking_to_save"]);
     viewer.key("Return");
