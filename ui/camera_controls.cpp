@@ -79,10 +79,12 @@ void CameraControls::keys(ViewerContext& context, int width, int height, const F
     if (input.pressed(GLFW_KEY_HOME)) reset(context, width, height);
 }
 
-ImVec4 CameraControls::drawMarker(ImDrawList* draw, const Scene& scene, const ImageArea& area) const {
+ImVec4 CameraControls::drawMarker(ImDrawList* draw, const Scene& scene, const ImageArea& area) {
     const float radius = 34.0f, margin = 14.0f;
     ImVec2 centre(area.origin.x + margin + radius, area.origin.y + area.size.y - margin - radius);
     draw->AddCircleFilled(centre, radius + 10.0f, IM_COL32(0, 0, 0, 110));
+    markerCentre_ = centre;
+    markerLetters_.clear();
     auto letters = orientationMarker(scene.camera, scenePatientFrame(scene));
     // Behind-the-screen letters first, so the ones towards the viewer sit on top.
     std::sort(letters.begin(), letters.end(),
@@ -90,6 +92,7 @@ ImVec4 CameraControls::drawMarker(ImDrawList* draw, const Scene& scene, const Im
     for (const OrientationLetter& letter : letters) {
         ImVec2 tip(centre.x + float(letter.screen.x) * radius, centre.y + float(letter.screen.y) * radius);
         bool front = letter.towardViewer >= 0.0;
+        markerLetters_.push_back({letter.letter, tip, front});
         ImU32 color = front ? IM_COL32(255, 255, 255, 255) : IM_COL32(150, 150, 150, 200);
         draw->AddLine(centre, tip, color, 1.0f);
         char text[2] = {letter.letter, 0};

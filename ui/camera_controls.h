@@ -4,6 +4,8 @@
 // views (buttons and the keys 1 to 6, Home for reset), and the orientation
 // marker (the letters L R A P S I at the image's lower-left corner). Every
 // move is a SetCamera command (not an undo step), so sessions can record it.
+#include <vector>
+
 #include "ui/handles_overlay.h"
 #include "ui/input_queue.h"
 #include "ui/standard_views.h"
@@ -28,11 +30,21 @@ public:
     // The keys, when no text field has the keyboard.
     void keys(ViewerContext& context, int width, int height, const FrameInput& input);
     // Returns the marker's box in ImGui units (for the tests: the overlays' places).
-    ImVec4 drawMarker(ImDrawList* draw, const Scene& scene, const ImageArea& area) const;
+    ImVec4 drawMarker(ImDrawList* draw, const Scene& scene, const ImageArea& area);
+    // Where the marker's centre and letters were drawn (ImGui units), for the window tests.
+    struct DrawnLetter {
+        char letter;
+        ImVec2 at;
+        bool front;
+    };
+    ImVec2 markerCentre() const { return markerCentre_; }
+    const std::vector<DrawnLetter>& markerLetters() const { return markerLetters_; }
 
 private:
     Drag drag_ = Drag::None;
     ImVec2 last_{0, 0};
+    ImVec2 markerCentre_{0, 0};
+    std::vector<DrawnLetter> markerLetters_;
 };
 
 }  // namespace dovetail

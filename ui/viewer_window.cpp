@@ -511,7 +511,14 @@ void ViewerWindow::writeState() {
         return nlohmann::json::array({b.x * pixelsPerUnit_, b.y * pixelsPerUnit_, b.z * pixelsPerUnit_, b.w * pixelsPerUnit_});
     };
     nlohmann::json covered = nlohmann::json::array();
-    if (context.showMarker) covered.push_back(box(markerBox_));
+    if (context.showMarker) {
+        covered.push_back(box(markerBox_));
+        ImVec2 centre = camera_.markerCentre();
+        state["marker"]["centre"] = {centre.x * pixelsPerUnit_, centre.y * pixelsPerUnit_};
+        for (const CameraControls::DrawnLetter& letter : camera_.markerLetters())
+            state["marker"]["letters"][std::string(1, letter.letter)] = {
+                {"at", {letter.at.x * pixelsPerUnit_, letter.at.y * pixelsPerUnit_}}, {"toward_viewer", letter.front}};
+    }
     const Mesh* mesh = findMesh(scene, context.selectedMesh);
     if (mesh) {
         state["selected_mesh"] = mesh->name;

@@ -329,3 +329,49 @@ TEST_F(WindowTest, ABadSceneIsReportedInTheWindow) {
 
 }  // namespace
 }  // namespace dovetail
+
+namespace dovetail {
+namespace {
+
+// The standard views from the keys and the marker's letters, on the patient
+// frame of a volume placed as read (LPS: +x the patient's left, +y
+// posterior, +z superior; the volume's transform is the identity here).
+TEST_F(WindowTest, StandardViewKeysAndTheOrientationMarker) {
+    const std::string scene = folder + "/head.json";
+    std::ofstream(scene) << R"({
+      "volumes": [{"name": "head", "procedural": {"kind": "sphere", "dims": [16, 16, 16], "spacing": [4, 4, 4], "value": 1},
+                   "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 0.05]]}}],
+      "camera": {"eye": [30, 200, 30], "center": [30, 30, 30], "up": [0, 0, 1], "fov_deg": 30},
+      "render": {"width": 400, "height": 400, "slices": 32, "msaa": 1}})";
+    ViewerProcess viewer(scene, folder + "/state.json");
+    ASSERT_FALSE(viewer.state().empty()) << viewer.log();
+    auto letter = [](const nlohmann::json& state, const char* name) {
+        const nlohmann::json& at = state["marker"]["letters"][name]["at"];
+        return Pixel{at[0].get<double>() - state["marker"]["centre"][0].get<double>(),
+                     at[1].get<double>() - state["marker"]["centre"][1].get<double>()};
+    };
+    // 1: anterior. The camera stands in front of the face (-y) looking +y, superior up,
+    // and the patient's left is on the image's right, as radiology shows a coronal image.
+    viewer.key("1");
+    nlohmann::json anterior = viewer.state();
+    const nlohmann::json& eye = anterior["camera"]["eye"];
+    const nlohmann::json& centre = anterior["camera"]["center"];
+    EXPECT_LT(eye[1].get<double>(), centre[1].get<double>());
+    EXPECT_GT(letter(anterior, "L").x, 30.0);
+    EXPECT_LT(letter(anterior, "R").x, -30.0);
+    EXPECT_LT(letter(anterior, "S").y, -30.0);  // up on screen
+    EXPECT_TRUE(anterior["marker"]["letters"]["A"]["toward_viewer"]);
+    EXPECT_FALSE(anterior["modified"]) << "a view is not an edit of the plan";
+    // 5: superior. From above the head, anterior up, the patient's left on the image's left.
+    viewer.key("5");
+    nlohmann::json superior = viewer.state();
+    EXPECT_GT(superior["camera"]["eye"][2].get<double>(), superior["camera"]["center"][2].get<double>());
+    EXPECT_LT(letter(superior, "A").y, -30.0);
+    EXPECT_LT(letter(superior, "L").x, -30.0);
+    EXPECT_TRUE(superior["marker"]["letters"]["S"]["toward_viewer"]);
+    viewer.key("ctrl+q");
+    EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
+}
+
+}  // namespace
+}  // namespace dovetail
