@@ -347,6 +347,8 @@ void ViewerWindow::panel() {
     ImGui::Begin("Dovetail", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoTitleBar);
+    // Fields leave room for their labels at the right.
+    ImGui::PushItemWidth(-110.0f);
     Document* document = workspace_ ? &workspace_->document : nullptr;
     if (ImGui::BeginMenuBar()) {
         files_.menus(document, messages_);
@@ -385,6 +387,7 @@ void ViewerWindow::panel() {
             ImGui::TextDisabled("last drag: %.0f ms a frame, %d slices, %.0f%% resolution", lastInteractiveMs_,
                                 lastInteractive_.slices, 100.0 * lastInteractive_.resolutionScale);
     }
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 
