@@ -9,7 +9,7 @@
 #include "app/render_command.h"
 #include "app/sweep_command.h"
 #ifdef DOVETAIL_HAS_UI
-#include "app/view_command.h"
+#include "ui/viewer.h"
 #endif
 
 namespace {
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
             std::cout << dovetail::kViewUsage;
             return 0;
         }
-        return dovetail::runViewCommand(rest);
+        return dovetail::runViewer(rest);
     }
 #endif
     std::cerr << "dovetail: unknown command '" << command << "'\n\n" << kUsage;

@@ -34,6 +34,7 @@ add_library(dovetail_render
   volume_textures.cpp
   mesh_buffers.cpp
   slab_renderer.cpp
+  window_present.cpp
   error_metrics.cpp
   reference/watertight_ray.cpp
   reference/triangle_bvh.cpp
