@@ -16,6 +16,7 @@ target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json
 # sweep --plot finds bench/plot_sweep.py in the source tree it was built from.
 target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(DOVETAIL_BUILD_UI)
+  target_sources(dovetail PRIVATE view_command.cpp)
   target_link_libraries(dovetail PRIVATE dovetail_ui)
   target_compile_definitions(dovetail PRIVATE DOVETAIL_HAS_UI)
 endif()

@@ -9,6 +9,7 @@
 #include "app/render_command.h"
 #include "app/sweep_command.h"
 #ifdef DOVETAIL_HAS_UI
+#include "app/view_command.h"
 #include "ui/viewer.h"
 #endif
 
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
             std::cout << dovetail::kViewUsage;
             return 0;
         }
-        return dovetail::runViewer(rest);
+        return dovetail::runViewCommand(rest);
     }
 #endif
     std::cerr << "dovetail: unknown command '" << command << "'\n\n" << kUsage;

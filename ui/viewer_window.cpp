@@ -196,8 +196,12 @@ int ViewerWindow::run() {
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
         const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0;
-        if (busy) glfwPollEvents();
-        else glfwWaitEvents();
+        if (busy) {
+            glfwPollEvents();
+        } else {
+            if (options_.verbose) std::cerr << "dovetail view: waiting for input" << std::endl;
+            glfwWaitEvents();
+        }
         if (glfwWindowShouldClose(window_.window())) {
             glfwSetWindowShouldClose(window_.window(), GLFW_FALSE);
             files_.closeRequested(window_.window(), workspace_ ? &workspace_->document : nullptr);
@@ -464,6 +468,8 @@ void ViewerWindow::renderAt(const Quality& quality) {
     std::swap(scene.render, display);
     try {
         renderer_->render(scene);
+        if (options_.verbose)
+            std::cerr << "dovetail view: rendered " << scene.render.width << "x" << scene.render.height << std::endl;
     } catch (...) {
         std::swap(scene.render, display);
         throw;

@@ -15,6 +15,7 @@ struct ViewerOptions {
     // the window image to `screenshot` when given), once every pending frame
     // is drawn at full quality.
     std::string stateFile;
+    bool verbose = false;  // say on stderr when a frame is rendered, and when it then waits for input
 };
 
 // Returns the exit code (0; 1 when no window can be opened).

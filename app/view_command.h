@@ -1,0 +1,9 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace dovetail {
+extern const char* const kViewUsage;  // ui/viewer.cpp
+// `dovetail view SCENE.json [--screenshot OUT.png --frames N] [--verbose]`; returns the exit code.
+int runViewCommand(const std::vector<std::string>& arguments);
+}  // namespace dovetail
