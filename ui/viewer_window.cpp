@@ -119,6 +119,7 @@ private:
     int framesOfScene_ = 0;
     bool done_ = false;
     int exitCode_ = 0;
+    std::string shownTitle_;  // the title last given to the window
 };
 
 ViewerWindow::ViewerWindow(const ViewerOptions& options)
@@ -238,7 +239,13 @@ void ViewerWindow::frame() {
     panel();
     files_.modals(workspace_ ? &workspace_->document : nullptr, messages_, input);
     if (workspace_) {
-        glfwSetWindowTitle(window_.window(), windowTitle(files_.path(), workspace_->document.isModified()).c_str());
+        // Only when it changes: on X11 a new title is a property event, which
+        // would wake glfwWaitEvents at once and keep the idle loop spinning.
+        std::string title = windowTitle(files_.path(), workspace_->document.isModified());
+        if (title != shownTitle_) {
+            glfwSetWindowTitle(window_.window(), title.c_str());
+            shownTitle_ = title;
+        }
         overlays(area);
     }
     ImGui::Render();
