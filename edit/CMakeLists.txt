@@ -5,5 +5,7 @@ add_library(dovetail_edit
   command_registry.cpp
   scene_commands.cpp
   undo_history.cpp
-  document.cpp)
+  document.cpp
+  session_recorder.cpp
+  session_player.cpp)
 target_link_libraries(dovetail_edit PUBLIC dovetail_scene dovetail_io nlohmann_json::nlohmann_json)

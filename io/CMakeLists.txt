@@ -5,6 +5,7 @@ add_library(dovetail_io
   scene_file.cpp
   scene_values.cpp
   plan_file.cpp
+  session_file.cpp
   mesh_file.cpp
   text_mesh_files.cpp
   stl_file.cpp
@@ -20,7 +21,7 @@ add_library(dovetail_io
   image_stack.cpp
   invesalius_project.cpp)
 target_link_libraries(dovetail_io PUBLIC dovetail_scene nlohmann_json::nlohmann_json
-  PRIVATE TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
+  PRIVATE OpenSSL::Crypto TinyGLTF::TinyGLTF ${OpenCV_LIBS} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m
           gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(dovetail_io PRIVATE ${GDCM_INCLUDE_DIRS} ${NIFTI_INCLUDE_DIR})
 target_include_directories(dovetail_io PRIVATE ${OpenCV_INCLUDE_DIRS})

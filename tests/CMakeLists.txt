@@ -16,7 +16,8 @@ dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_f
   io/plan_file_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io dovetail_edit ${OpenCV_LIBS})
 
-dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp)
+dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/session_file_test.cpp
+  edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp)

@@ -1,0 +1,90 @@
+#include "edit/session_recorder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include "edit/scene_commands.h"
+#include "io/input_error.h"
+#include "io/session_file.h"
+#include "scene/scene_objects.h"
+
+namespace dovetail {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The scene as the session's folder reaches it.
+std::string sceneFromSession(const std::string& sessionPath, const std::string& scenePath) {
+    fs::path folder = fs::absolute(fs::path(sessionPath)).parent_path();
+    return fs::absolute(fs::path(scenePath)).lexically_normal().lexically_relative(folder.lexically_normal()).string();
+}
+
+// Commands that set every recordable property to its current value.
+std::vector<std::unique_ptr<Command>> currentState(const Scene& scene) {
+    std::vector<std::unique_ptr<Command>> commands;
+    commands.push_back(std::make_unique<SetRenderSettings>(scene.render));
+    commands.push_back(std::make_unique<SetCamera>(scene.camera));
+    for (const Volume& volume : scene.volumes) {
+        commands.push_back(std::make_unique<SetVolumeTransferFunction>(volume.id, volume.transfer));
+        commands.push_back(std::make_unique<SetVolumeOpacityScale>(volume.id, volume.opacityScale));
+        commands.push_back(std::make_unique<SetVolumeVisibility>(volume.id, volume.visible));
+    }
+    for (const Mesh& mesh : scene.meshes) {
+        commands.push_back(std::make_unique<SetMeshPose>(mesh.id, mesh.transform));
+        commands.push_back(std::make_unique<SetMeshAppearance>(mesh.id, MeshAppearance{mesh.color, mesh.lit}));
+        commands.push_back(std::make_unique<SetMeshVisibility>(mesh.id, mesh.visible));
+    }
+    return commands;
+}
+
+}  // namespace
+
+SessionRecorder::Clock SessionRecorder::steadyClock() {
+    auto start = std::chrono::steady_clock::now();
+    return [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+}
+
+SessionRecorder::SessionRecorder(Document& document, const std::string& sessionPath, const std::string& scenePath,
+                                 Clock clock, bool writeCurrentState)
+    : document_(document), path_(sessionPath), clock_(std::move(clock)) {
+    std::vector<std::string> clashes = nameClashes(document.scene());
+    if (!clashes.empty()) {
+        std::string message;
+        for (const std::string& clash : clashes) message += (message.empty() ? "" : "; ") + clash;
+        throw InputError(scenePath, "name", message + ": sessions name objects, so names must be unique to record");
+    }
+    SessionHeader header;
+    header.scene = sceneFromSession(sessionPath, scenePath);
+    header.sceneSha256 = fileSha256(scenePath);
+    header.recorded = isoTimeNow();
+    file_ = std::fopen(sessionPath.c_str(), "wb");
+    if (!file_) throw InputError(sessionPath, "", "cannot write the session file");
+    writeLine(sessionHeaderLine(header));
+    if (writeCurrentState)
+        for (const auto& command : currentState(document.scene())) write(0.0, *command);
+    listener_ = document_.addListener([this](const Command& command, CommandOrigin) {
+        // A clock that steps back (a test's, a changed one) must not break the file's order.
+        write(std::max(lastTime_, clock_()), command);
+    });
+}
+
+SessionRecorder::~SessionRecorder() {
+    if (listener_) document_.removeListener(listener_);
+    if (file_) std::fclose(file_);
+}
+
+void SessionRecorder::write(double t, const Command& command) {
+    lastTime_ = t;
+    writeLine(sessionEventLine(t, command.toJson(document_.scene())));
+    ++events_;
+}
+
+void SessionRecorder::writeLine(const std::string& line) {
+    // One write and a flush per line: what reaches the file is whole lines,
+    // but for the one being written when the process dies.
+    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
+        throw InputError(path_, "", "cannot append to the session file");
+}
+
+}  // namespace dovetail
