@@ -23,7 +23,7 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc videoio)
 find_package(TinyGLTF REQUIRED)
 find_package(GDCM REQUIRED)
 # Debian's NIFTIConfig.cmake points at /usr/lib/libznz.so, which it does not

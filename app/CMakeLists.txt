@@ -6,8 +6,15 @@ add_executable(dovetail
   compare_command.cpp
   info_command.cpp
   make_samples_command.cpp
-  stats_output.cpp)
-target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json::nlohmann_json)
+  stats_output.cpp
+  replay_command.cpp
+  renderer_update.cpp
+  session_plot.cpp
+  session_video.cpp)
+target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render nlohmann_json::nlohmann_json
+  opencv_videoio)
+# replay --plot finds bench/plot_session.py in the source tree it was built from.
+target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(DOVETAIL_BUILD_UI)
   target_link_libraries(dovetail PRIVATE dovetail_ui)
   target_compile_definitions(dovetail PRIVATE DOVETAIL_HAS_UI)

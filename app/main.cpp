@@ -7,6 +7,7 @@
 #include "app/info_command.h"
 #include "app/make_samples_command.h"
 #include "app/render_command.h"
+#include "app/replay_command.h"
 #ifdef DOVETAIL_HAS_UI
 #include "ui/viewer.h"
 #endif
@@ -18,6 +19,7 @@ const char* const kUsage =
     "  render SCENE.json -o OUT.png   render a scene offscreen (see dovetail render --help)\n"
     "  info PATH                      what a volume file, DICOM folder or mesh file holds, as JSON\n"
     "  make-samples [FOLDER] [--mri M] write the sample scenes' synthetic meshes (and vessels for M)\n"
+    "  replay S.jsonl -o DIR          render a recorded session's frames headless (see dovetail replay --help)\n"
     "  compare A B                    error metrics between two images (see dovetail compare --help)\n"
     "  view SCENE.json                open the interactive viewer\n";
 }
@@ -44,6 +46,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         return dovetail::runInfoCommand(rest);
+    }
+    if (command == "replay") {
+        if (wantsHelp) {
+            std::cout << dovetail::kReplayUsage;
+            return 0;
+        }
+        return dovetail::runReplayCommand(rest);
     }
     if (command == "make-samples") return dovetail::runMakeSamplesCommand(rest);
     if (command == "compare") {

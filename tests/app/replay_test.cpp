@@ -1,0 +1,249 @@
+// `dovetail replay` as a user meets it: frames bit-identical run after run and
+// equal to `dovetail render` of the plan saved at each frame's state; a
+// cut-short last line skipped with a warning; bad lines, unknown objects and
+// a changed scene refused with exit 2 and nothing written; the video, the
+// per-frame CSV and the plot.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
+
+#include "io/session_file.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+    int code;
+    std::string output;
+};
+
+Result run(const std::string& arguments) {
+    std::string command = std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string output;
+    char buffer[512];
+    while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
+    int status = pclose(pipe);
+    return {WEXITSTATUS(status), output};
+}
+
+std::string readBytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+void writeText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// A sphere of gel and two translucent meshes, 32 x 32 pixels, 16 slices.
+const char* kScene = R"({
+  "volumes": [{"name": "gel", "procedural": {"kind": "sphere", "dims": [16, 16, 16], "value": 1},
+               "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 0.5, 0.2, 0.2]]}}],
+  "meshes": [{"name": "plate", "triangles": [[0, 0, 8], [16, 0, 8], [16, 16, 8]], "color": [0, 1, 0, 0.5]},
+             {"name": "pin", "procedural": {"kind": "box", "size": [3, 3, 12]}, "color": [1, 0.8, 0.2, 0.6],
+              "transform": [1, 0, 0, 8, 0, 1, 0, 8, 0, 0, 1, 8, 0, 0, 0, 1]}],
+  "camera": {"eye": [8, 8, 60], "center": [8, 8, 8], "fov_deg": 30},
+  "render": {"width": 32, "height": 32, "slices": 16}
+})";
+
+// One event of every kind the renderer must hear of: the camera, a pose, a
+// colour, a transfer function with as many points (new uniforms) and with
+// more (new shaders), a volume's opacity, a mesh hidden, the slice count.
+const std::vector<std::string> kEvents = {
+    R"({"t": 0.1, "camera": {"eye": [30, 12, 52], "center": [8, 8, 8], "fov_deg": 30}})",
+    R"({"t": 0.2, "mesh": "pin", "transform": [0.8, -0.6, 0, 9, 0.6, 0.8, 0, 7, 0, 0, 1, 6, 0, 0, 0, 1]})",
+    R"({"t": 0.2, "mesh": "plate", "color": [0.2, 0.4, 1, 0.7]})",
+    R"({"t": 0.35, "volume": "gel", "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 0.2, 1, 0.5, 0.4]]}})",
+    R"({"t": 0.5, "volume": "gel", "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 1, 0.1, 0.1, 0.05], [1, 0.2, 1, 0.5, 0.4]]}})",
+    R"({"t": 0.6, "volume": "gel", "opacity_scale": 0.5})",
+    R"({"t": 0.7, "mesh": "plate", "visible": false})",
+    R"({"t": 0.8, "render": {"slices": 24}})",
+};
+
+class Replay : public ::testing::Test {
+protected:
+    void SetUp() override {
+        folder_ = fs::temp_directory_path() / ("dovetail_replay_" + std::to_string(::getpid()) + "_" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(folder_);
+        fs::create_directories(folder_ / "scenes");
+        fs::create_directories(folder_ / "sessions");
+        writeText(folder_ / "scenes" / "scene.json", kScene);
+    }
+    void TearDown() override {
+        if (!HasFailure()) fs::remove_all(folder_);
+    }
+    // The session file, its scene named relative to it.
+    fs::path session(const std::vector<std::string>& events, const std::string& tail = "") {
+        std::string text = dovetail::sessionHeaderLine(
+            {"../scenes/scene.json", dovetail::fileSha256((folder_ / "scenes" / "scene.json").string()), ""});
+        for (const std::string& event : events) text += event + "\n";
+        fs::path path = folder_ / "sessions" / "s.jsonl";
+        writeText(path, text + tail);
+        return path;
+    }
+    std::vector<fs::path> framesIn(const fs::path& folder) {
+        std::vector<fs::path> frames;
+        for (const auto& entry : fs::directory_iterator(folder)) frames.push_back(entry.path());
+        std::sort(frames.begin(), frames.end());
+        return frames;
+    }
+    // Nothing but the inputs: no output folder, no temporary, no file beside them.
+    void expectNothingWritten() {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(folder_)) names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        EXPECT_EQ(names, (std::vector<std::string>{"scenes", "sessions"}));
+        EXPECT_EQ(std::distance(fs::directory_iterator(folder_ / "sessions"), fs::directory_iterator()), 1);
+    }
+    fs::path folder_;
+};
+
+TEST_F(Replay, FramesAreBitIdenticalRunAfterRun) {
+    fs::path s = session(kEvents);
+    ASSERT_EQ(run("replay " + s.string() + " -o " + (folder_ / "a").string() + " --fps 10").code, 0);
+    Result second = run("replay " + s.string() + " -o " + (folder_ / "b").string() + " --fps 10");
+    ASSERT_EQ(second.code, 0) << second.output;
+    std::vector<fs::path> a = framesIn(folder_ / "a"), b = framesIn(folder_ / "b");
+    // Samples at 0, 0.1, ..., 0.8: the first at or after the last event (0.8).
+    ASSERT_EQ(a.size(), 9u);
+    ASSERT_EQ(b.size(), a.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].filename(), b[i].filename());
+        EXPECT_TRUE(readBytes(a[i]) == readBytes(b[i])) << a[i].filename();
+    }
+    EXPECT_EQ(a[0].filename(), "frame_000000.png");
+}
+
+TEST_F(Replay, EachFrameEqualsRenderOfThePlanSavedAtItsState) {
+    fs::path s = session(kEvents);
+    Result all = run("replay " + s.string() + " -o " + (folder_ / "all").string() + " --every-event");
+    ASSERT_EQ(all.code, 0) << all.output;
+    std::vector<fs::path> frames = framesIn(folder_ / "all");
+    ASSERT_EQ(frames.size(), kEvents.size());
+    // Frame k shows events 0..k; events 1 and 2 share t = 0.2, so a cut at 0.2 is frame 2. The cuts
+    // after each way the renderer is updated: per frame (camera, pose, colour), new uniforms (a
+    // transfer function), new shaders (one with more points), and the end (opacity, visibility, slices).
+    const std::vector<std::pair<std::string, size_t>> cuts = {{"0.2", 2}, {"0.35", 3}, {"0.5", 4}, {"0.8", 7}};
+    for (const auto& [until, frame] : cuts) {
+        fs::path cut = folder_ / ("cut_" + until), plan = folder_ / ("plan_" + until + ".json");
+        Result replayed = run("replay " + s.string() + " -o " + cut.string() + " --every-event --until " + until +
+                              " --save-plan " + plan.string());
+        ASSERT_EQ(replayed.code, 0) << replayed.output;
+        fs::path rendered = folder_ / ("render_" + until + ".png");
+        Result render = run("render " + plan.string() + " -o " + rendered.string());
+        ASSERT_EQ(render.code, 0) << render.output;
+        EXPECT_TRUE(readBytes(rendered) == readBytes(frames[frame])) << "the state at t = " << until;
+        EXPECT_TRUE(readBytes(framesIn(cut).back()) == readBytes(frames[frame])) << "the cut at t = " << until;
+    }
+    // Not vacuous: the camera, the pose, the colour and both transfer functions show.
+    for (size_t frame : {1u, 2u, 3u, 4u})
+        EXPECT_FALSE(readBytes(frames[frame]) == readBytes(frames[frame - 1])) << "frame " << frame;
+}
+
+TEST_F(Replay, ACutShortLastLineIsSkippedWithAWarning) {
+    fs::path s = session({kEvents[0], kEvents[1]}, R"({"t": 0.9, "mesh": "pin", "vis)");
+    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --every-event");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("warning: " + s.string() + ": line 4: the last line is cut short"), std::string::npos)
+        << r.output;
+    EXPECT_EQ(framesIn(folder_ / "out").size(), 2u);
+}
+
+TEST_F(Replay, AMalformedLineExitsTwoNamingItAndWritesNothing) {
+    fs::path s = session({kEvents[0], R"({"t": 0.2, "mesh": "pin", "vis)", kEvents[3]});
+    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --video " +
+                   (folder_ / "v.mp4").string() + " --stats " + (folder_ / "f.csv").string() + " --save-plan " +
+                   (folder_ / "p.json").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.output.find(s.string() + ": line 3: not a JSON object"), std::string::npos) << r.output;
+    expectNothingWritten();
+}
+
+TEST_F(Replay, AnUnknownObjectExitsTwoNamingItsLine) {
+    fs::path s = session({kEvents[0], kEvents[1], R"({"t": 0.4, "mesh": "scalpel", "visible": false})"});
+    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --save-plan " +
+                   (folder_ / "p.json").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.output.find(s.string() + ": line 4: mesh: no mesh named 'scalpel' (the scene has 'plate', 'pin')"),
+              std::string::npos)
+        << r.output;
+    expectNothingWritten();
+}
+
+TEST_F(Replay, AChangedSceneIsRefusedUnlessForced) {
+    fs::path s = session({kEvents[0]});
+    std::string changed = kScene;
+    changed.replace(changed.find("\"slices\": 16"), 12, "\"slices\": 17");
+    writeText(folder_ / "scenes" / "scene.json", changed);
+    Result refused = run("replay " + s.string() + " -o " + (folder_ / "out").string());
+    EXPECT_EQ(refused.code, 2);
+    EXPECT_NE(refused.output.find(s.string() + ": line 1: scene_sha256: the scene file"), std::string::npos)
+        << refused.output;
+    EXPECT_NE(refused.output.find("is not the one recorded"), std::string::npos) << refused.output;
+    expectNothingWritten();
+    Result forced = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --force");
+    EXPECT_EQ(forced.code, 0) << forced.output;
+    EXPECT_NE(forced.output.find("warning:"), std::string::npos) << forced.output;
+    EXPECT_TRUE(fs::exists(folder_ / "out" / "frame_000000.png"));
+}
+
+TEST_F(Replay, AnExistingOutputFolderWithFilesIsRefused) {
+    fs::path s = session({kEvents[0]});
+    fs::create_directories(folder_ / "out");
+    writeText(folder_ / "out" / "keep.txt", "mine");
+    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.output.find("already exists"), std::string::npos) << r.output;
+    EXPECT_EQ(readBytes(folder_ / "out" / "keep.txt"), "mine");
+}
+
+TEST_F(Replay, WritesAVideoOpenCvReadsBackWithEveryFrame) {
+    fs::path s = session(kEvents);
+    fs::path video = folder_ / "replay.mp4";
+    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --fps 10 --video " + video.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    cv::VideoCapture capture(video.string());
+    ASSERT_TRUE(capture.isOpened());
+    EXPECT_EQ(capture.get(cv::CAP_PROP_FRAME_WIDTH), 32);
+    EXPECT_EQ(capture.get(cv::CAP_PROP_FRAME_HEIGHT), 32);
+    int frames = 0;
+    cv::Mat frame;
+    while (capture.read(frame)) ++frames;
+    EXPECT_EQ(frames, 9);
+}
+
+TEST_F(Replay, StatsHaveARowPerFrameAndTheErrorEveryNFrames) {
+    fs::path s = session(kEvents);
+    fs::path csv = folder_ / "frames.csv", plot = folder_ / "frames.png";
+    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() +
+                   " --every-event --error-vs slab --error-every 3 --stats " + csv.string() + " --plot " + plot.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream in(csv);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header,
+              "frame,t,frame_ms,bucketing_ms,upload_ms,drawing_ms,triangles_drawn,drawn_ratio,bsp_trees_built,"
+              "bsp_build_ms,slabs_sorted,largest_unsorted_bound,fragment_overflow,rmse,max_abs,share_over_1");
+    std::vector<std::string> rows;
+    for (std::string row; std::getline(in, row);) rows.push_back(row);
+    ASSERT_EQ(rows.size(), kEvents.size());
+    for (size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(rows[i].substr(0, rows[i].find(',')), std::to_string(i));
+        bool measured = rows[i].substr(rows[i].size() - 2) != ",,";
+        EXPECT_EQ(measured, i % 3 == 0) << rows[i];
+    }
+    EXPECT_NE(rows[3].find(",0.35,"), std::string::npos) << rows[3];
+    // The plot: a PNG file (its 8-byte signature, ISO/IEC 15948 5.2).
+    EXPECT_EQ(readBytes(plot).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+}  // namespace
