@@ -11,3 +11,7 @@ target_include_directories(volume_load_benchmark PRIVATE ${PROJECT_SOURCE_DIR} $
 add_executable(order_benchmark order_benchmark.cpp)
 target_link_libraries(order_benchmark PRIVATE dovetail_render benchmark::benchmark)
 target_include_directories(order_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(session_recording_benchmark session_recording_benchmark.cpp)
+target_link_libraries(session_recording_benchmark PRIVATE dovetail_edit benchmark::benchmark)
+target_include_directories(session_recording_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

@@ -43,7 +43,7 @@ add_dependencies(cli_tests dovetail)
 # dovetail replay through the executable; OpenCV reads its video back.
 dovetail_test(replay_tests app/replay_test.cpp)
 add_dependencies(replay_tests dovetail)
-target_link_libraries(replay_tests PRIVATE dovetail_io opencv_videoio opencv_core)
+target_link_libraries(replay_tests PRIVATE dovetail_io dovetail_edit opencv_videoio opencv_core)
 
 # The window under a virtual X server, as a user would open it.
 find_program(XVFB_RUN xvfb-run)

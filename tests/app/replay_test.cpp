@@ -15,7 +15,13 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include "edit/document.h"
+#include "edit/scene_commands.h"
+#include "edit/session_recorder.h"
+#include "io/plan_file.h"
+#include "io/scene_file.h"
 #include "io/session_file.h"
+#include "scene/transform.h"
 
 namespace fs = std::filesystem;
 
@@ -244,6 +250,50 @@ TEST_F(Replay, StatsHaveARowPerFrameAndTheErrorEveryNFrames) {
     EXPECT_NE(rows[3].find(",0.35,"), std::string::npos) << rows[3];
     // The plot: a PNG file (its 8-byte signature, ISO/IEC 15948 5.2).
     EXPECT_EQ(readBytes(plot).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(Replay, ARecordedInteractionReplaysToTheFramesOfTheEditedScene) {
+    // Recorded through the edit model with a clock stepped by hand, as the viewer records.
+    std::string scenePath = (folder_ / "scenes" / "scene.json").string();
+    fs::path sessionPath = folder_ / "sessions" / "recorded.jsonl";
+    dovetail::Document document(dovetail::loadSceneFile(scenePath));
+    const dovetail::Scene& scene = document.scene();
+    double now = 0.0;
+    {
+        dovetail::SessionRecorder recorder(document, sessionPath.string(), scenePath, [&now] { return now; });
+        document.beginGesture();
+        for (int step = 1; step <= 4; ++step) {
+            now = 0.25 * step;
+            document.execute(std::make_unique<dovetail::SetMeshPose>(
+                scene.meshes[1].id, dovetail::composeTransform({8 + step / 3.0, 8, 8 - step}, {0, 0, 9.0 * step}, {1, 1, 1})));
+        }
+        document.endGesture();
+        now = 1.5;
+        dovetail::Camera camera = scene.camera;
+        camera.eye = {-20, 15, 50};
+        document.execute(std::make_unique<dovetail::SetCamera>(camera));
+        now = 1.75;
+        document.undo();  // the drag: the pin back where it was
+        now = 2.0;
+        document.redo();
+        now = 2.25;
+        document.execute(std::make_unique<dovetail::SetMeshAppearance>(
+            scene.meshes[0].id, dovetail::MeshAppearance{{0.9f, 0.2f, 0.6f, 0.45f}, true}));
+    }
+    fs::path plan = folder_ / "edited.json", replayPlan = folder_ / "replayed.json";
+    dovetail::savePlanFile(document.scene(), plan.string());
+    Result replayed = run("replay " + sessionPath.string() + " -o " + (folder_ / "out").string() +
+                          " --every-event --save-plan " + replayPlan.string());
+    ASSERT_EQ(replayed.code, 0) << replayed.output;
+    // The final state equal (as written: every saved field, doubles exact) and its frame equal.
+    EXPECT_EQ(readBytes(replayPlan), readBytes(plan));
+    Result render = run("render " + plan.string() + " -o " + (folder_ / "edited.png").string());
+    ASSERT_EQ(render.code, 0) << render.output;
+    std::vector<fs::path> frames = framesIn(folder_ / "out");
+    ASSERT_EQ(frames.size(), 8u);  // 4 moves, camera, undo, redo, colour
+    EXPECT_TRUE(readBytes(frames.back()) == readBytes(folder_ / "edited.png"));
+    // The undo shows: frame 5 has the pin back at its start, frame 4 has it dragged.
+    EXPECT_FALSE(readBytes(frames[5]) == readBytes(frames[4]));
 }
 
 }  // namespace
