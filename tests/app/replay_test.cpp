@@ -252,6 +252,26 @@ TEST_F(Replay, StatsHaveARowPerFrameAndTheErrorEveryNFrames) {
     EXPECT_EQ(readBytes(plot).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
+// The committed sessions name their scenes by the current hash and every event
+// reads against them (run sample_data/sessions/make_sessions.py after editing a
+// scene). Those on the real studies need sample_data/generated (./run test makes it).
+TEST_F(Replay, TheSampleSessionsMatchTheirScenes) {
+    fs::path sessions = fs::path(DOVETAIL_SOURCE) / "sample_data" / "sessions";
+    int checked = 0;
+    for (const auto& entry : fs::directory_iterator(sessions)) {
+        if (entry.path().extension() != ".jsonl") continue;
+        bool realData = entry.path().filename() != "liquid_in_glass.jsonl";
+        if (realData && !fs::exists(fs::path(DOVETAIL_SOURCE) / "sample_data" / "generated" / "cranial_plate.stl")) continue;
+        fs::path out = folder_ / entry.path().stem();
+        Result r = run("replay " + entry.path().string() + " -o " + out.string() +
+                       " --until 0 --width 8 --height 8 --slices 4 --msaa 1");
+        EXPECT_EQ(r.code, 0) << entry.path() << ": " << r.output;
+        EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+        ++checked;
+    }
+    EXPECT_GE(checked, 1);
+}
+
 TEST_F(Replay, ARecordedInteractionReplaysToTheFramesOfTheEditedScene) {
     // Recorded through the edit model with a clock stepped by hand, as the viewer records.
     std::string scenePath = (folder_ / "scenes" / "scene.json").string();
