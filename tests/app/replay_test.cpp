@@ -62,7 +62,8 @@ const char* kScene = R"({
 
 // One event of every kind the renderer must hear of: the camera, a pose, a
 // colour, a transfer function with as many points (new uniforms) and with
-// more (new shaders), a volume's opacity, a mesh hidden, the slice count.
+// more (new shaders), a volume's opacity, a mesh hidden, a mesh made opaque
+// (drawn in another pass), the slice count.
 const std::vector<std::string> kEvents = {
     R"({"t": 0.1, "camera": {"eye": [30, 12, 52], "center": [8, 8, 8], "fov_deg": 30}})",
     R"({"t": 0.2, "mesh": "pin", "transform": [0.8, -0.6, 0, 9, 0.6, 0.8, 0, 7, 0, 0, 1, 6, 0, 0, 0, 1]})",
@@ -71,6 +72,7 @@ const std::vector<std::string> kEvents = {
     R"({"t": 0.5, "volume": "gel", "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 1, 0.1, 0.1, 0.05], [1, 0.2, 1, 0.5, 0.4]]}})",
     R"({"t": 0.6, "volume": "gel", "opacity_scale": 0.5})",
     R"({"t": 0.7, "mesh": "plate", "visible": false})",
+    R"({"t": 0.75, "mesh": "pin", "color": [1, 0.8, 0.2, 1]})",
     R"({"t": 0.8, "render": {"slices": 24}})",
 };
 
@@ -137,8 +139,9 @@ TEST_F(Replay, EachFrameEqualsRenderOfThePlanSavedAtItsState) {
     ASSERT_EQ(frames.size(), kEvents.size());
     // Frame k shows events 0..k; events 1 and 2 share t = 0.2, so a cut at 0.2 is frame 2. The cuts
     // after each way the renderer is updated: per frame (camera, pose, colour), new uniforms (a
-    // transfer function), new shaders (one with more points), and the end (opacity, visibility, slices).
-    const std::vector<std::pair<std::string, size_t>> cuts = {{"0.2", 2}, {"0.35", 3}, {"0.5", 4}, {"0.8", 7}};
+    // transfer function), new shaders (one with more points), a mesh turned opaque, and the end.
+    const std::vector<std::pair<std::string, size_t>> cuts = {{"0.2", 2}, {"0.35", 3}, {"0.5", 4}, {"0.75", 7},
+                                                               {"0.8", 8}};
     for (const auto& [until, frame] : cuts) {
         fs::path cut = folder_ / ("cut_" + until), plan = folder_ / ("plan_" + until + ".json");
         Result replayed = run("replay " + s.string() + " -o " + cut.string() + " --every-event --until " + until +
@@ -150,8 +153,8 @@ TEST_F(Replay, EachFrameEqualsRenderOfThePlanSavedAtItsState) {
         EXPECT_TRUE(readBytes(rendered) == readBytes(frames[frame])) << "the state at t = " << until;
         EXPECT_TRUE(readBytes(framesIn(cut).back()) == readBytes(frames[frame])) << "the cut at t = " << until;
     }
-    // Not vacuous: the camera, the pose, the colour and both transfer functions show.
-    for (size_t frame : {1u, 2u, 3u, 4u})
+    // Not vacuous: the camera, the pose, the colour, both transfer functions and the opaque pin show.
+    for (size_t frame : {1u, 2u, 3u, 4u, 7u})
         EXPECT_FALSE(readBytes(frames[frame]) == readBytes(frames[frame - 1])) << "frame " << frame;
 }
 
