@@ -23,7 +23,7 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc videoio)
 find_package(TinyGLTF REQUIRED)
 find_package(GDCM REQUIRED)
 # Debian's NIFTIConfig.cmake points at /usr/lib/libznz.so, which it does not
@@ -33,6 +33,8 @@ find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
 find_library(ZNZ_LIBRARY znz REQUIRED)
 find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
 find_package(ZLIB REQUIRED)
+# Session files name their scene by its SHA-256.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

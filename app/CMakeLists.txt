@@ -11,9 +11,14 @@ add_executable(dovetail
   sweep_command.cpp
   sweep_plan.cpp
   sweep_plot.cpp
-  sweep_results.cpp)
-target_link_libraries(dovetail PRIVATE dovetail_io dovetail_render nlohmann_json::nlohmann_json)
-# sweep --plot finds bench/plot_sweep.py in the source tree it was built from.
+  sweep_results.cpp
+  replay_command.cpp
+  renderer_update.cpp
+  session_plot.cpp
+  session_video.cpp)
+target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render nlohmann_json::nlohmann_json
+  opencv_videoio)
+# sweep --plot and replay --plot find their bench/ scripts in the source tree it was built from.
 target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(DOVETAIL_BUILD_UI)
   target_sources(dovetail PRIVATE view_command.cpp)

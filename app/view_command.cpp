@@ -14,12 +14,13 @@ int runViewCommand(const std::vector<std::string>& arguments) {
     ViewerOptions options;
     try {
         CommandLine line =
-            CommandLine::parse(arguments, {"--screenshot", "--frames", "--target-ms", "--state-file"}, {"--verbose"});
+            CommandLine::parse(arguments, {"--screenshot", "--frames", "--target-ms", "--state-file", "--record"}, {"--verbose"});
         if (line.positionals.size() != 1) throw UsageError("expected one scene file");
         options.scenePath = line.positionals[0];
         options.frames = line.integer("--frames", 1, 1000000).value_or(0);
         options.screenshot = line.outputPath("--screenshot", {".png", ".pfm"}).value_or("");
         options.stateFile = line.value("--state-file").value_or("");
+        options.recordPath = line.value("--record").value_or("");
         if (!options.screenshot.empty() && options.frames == 0 && options.stateFile.empty())
             throw UsageError("--screenshot needs --frames N");
         options.targetMs = line.number("--target-ms").value_or(60.0);

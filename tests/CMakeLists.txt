@@ -18,7 +18,8 @@ dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_f
 target_link_libraries(io_tests PRIVATE dovetail_io dovetail_edit ${OpenCV_LIBS} gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 
-dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp)
+dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/session_file_test.cpp
+  edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
@@ -56,6 +57,10 @@ add_dependencies(cli_tests dovetail)
 dovetail_test(sweep_tests app/sweep_test.cpp)
 target_link_libraries(sweep_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(sweep_tests dovetail)
+# dovetail replay through the executable; OpenCV reads its video back.
+dovetail_test(replay_tests app/replay_test.cpp)
+add_dependencies(replay_tests dovetail)
+target_link_libraries(replay_tests PRIVATE dovetail_io dovetail_edit opencv_videoio opencv_core)
 
 # The window under a virtual X server, as a user would open it.
 find_program(XVFB_RUN xvfb-run)

@@ -9,10 +9,12 @@ namespace dovetail {
 
 const char* const kViewUsage =
     "usage: dovetail view SCENE.json [--target-ms MS] [--screenshot OUT.png|pfm --frames N]\n"
-    "                                [--state-file STATE.json [--screenshot OUT.png|pfm]]\n"
+    "                                [--state-file STATE.json [--screenshot OUT.png|pfm]] [--record S.jsonl]\n"
     "  --target-ms MS      frame time to hold while dragging (default 60)\n"
     "  --frames N          quit after N frames of the scene, writing --screenshot\n"
-    "  --state-file PATH   for tests: F12 writes the viewer's state (and --screenshot)\n";
+    "  --state-file PATH   for tests: F12 writes the viewer's state (and --screenshot)\n"
+    "  --record S.jsonl    record every edit of the scene, the camera included, as a session\n"
+    "                      (docs/session-format.md; dovetail replay renders it)\n";
 
 int runViewer(const std::vector<std::string>& arguments) {
     ViewerOptions options;
@@ -25,6 +27,7 @@ int runViewer(const std::vector<std::string>& arguments) {
         const bool hasValue = i + 1 < arguments.size();
         if (word == "--screenshot" && hasValue) options.screenshot = arguments[++i];
         else if (word == "--state-file" && hasValue) options.stateFile = arguments[++i];
+        else if (word == "--record" && hasValue) options.recordPath = arguments[++i];
         else if (word == "--frames" && hasValue) {
             char* end = nullptr;
             long frames = std::strtol(arguments[++i].c_str(), &end, 10);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "edit/document.h"
+#include "edit/session_recorder.h"
 #include "io/image_file.h"
 #include "io/input_error.h"
 #include "io/scene_values.h"
@@ -60,6 +61,7 @@ struct Workspace {
     ViewerContext context;
     std::vector<size_t> uploadedPointCounts;  // per volume, at the last setScene
     std::vector<bool> uploadedTranslucent;    // per mesh
+    std::unique_ptr<SessionRecorder> recorder;  // last: stops listening before the document goes
     Workspace(Scene scene, ViewerMessages& messages) : document(std::move(scene)), context(document, messages) {
         if (!document.scene().meshes.empty()) context.selectedMesh = document.scene().meshes.front().id;
     }
@@ -118,6 +120,7 @@ private:
     int statesWritten_ = 0;
     int framesOfScene_ = 0;
     bool done_ = false;
+    bool recordingStarted_ = false;
     int exitCode_ = 0;
     std::string shownTitle_;  // the title last given to the window
 };
@@ -167,6 +170,14 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     } catch (const std::exception& error) {
         messages_.error("Could not show " + loaded.path + ": " + error.what());
         return;
+    }
+    if (!options_.recordPath.empty() && !recordingStarted_) {
+        recordingStarted_ = true;  // a session names one scene: another opened later is not recorded
+        try {
+            workspace_->recorder = std::make_unique<SessionRecorder>(workspace_->document, options_.recordPath, loaded.path);
+        } catch (const std::exception& error) {
+            messages_.error(std::string("Cannot record the session: ") + error.what());
+        }
     }
     const Scene& scene = workspace_->document.scene();
     for (const Volume& volume : scene.volumes) workspace_->uploadedPointCounts.push_back(volume.transfer.points.size());

@@ -16,6 +16,8 @@ struct ViewerOptions {
     // is drawn at full quality.
     std::string stateFile;
     bool verbose = false;  // say on stderr when a frame is rendered, and when it then waits for input
+    // Records the first scene opened as a session (edit/session_recorder.h).
+    std::string recordPath;
 };
 
 // Returns the exit code (0; 1 when no window can be opened).

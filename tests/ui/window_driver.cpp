@@ -95,13 +95,15 @@ VirtualDisplay::VirtualDisplay() {
 
 VirtualDisplay::~VirtualDisplay() { stop(pid_); }
 
-ViewerProcess::ViewerProcess(const std::string& scene, const std::string& stateFile, const std::string& screenshot)
+ViewerProcess::ViewerProcess(const std::string& scene, const std::string& stateFile, const std::string& screenshot,
+                             const std::vector<std::string>& extra)
     : stateFile_(stateFile), logFile_(stateFile + ".log") {
     std::vector<std::string> words = {DOVETAIL_BINARY, "view", scene, "--state-file", stateFile};
     if (!screenshot.empty()) {
         words.push_back("--screenshot");
         words.push_back(screenshot);
     }
+    words.insert(words.end(), extra.begin(), extra.end());
     pid_ = spawn(words, logFile_);
     // The window is mapped at once (the scene loads behind it).
     for (int i = 0; i < 100 && window_.empty(); ++i) {

@@ -3,6 +3,7 @@
 // XTEST events, as a mouse and keyboard make them), and reads the state the
 // viewer writes on F12 (--state-file). For tests/ui/window_test.cpp.
 #include <string>
+#include <vector>
 #include <sys/types.h>
 
 #include <nlohmann/json.hpp>
@@ -25,8 +26,9 @@ private:
 
 class ViewerProcess {
 public:
-    // Starts `dovetail view SCENE --state-file STATE [--screenshot SHOT]`.
-    ViewerProcess(const std::string& scene, const std::string& stateFile, const std::string& screenshot = "");
+    // Starts `dovetail view SCENE --state-file STATE [--screenshot SHOT] [EXTRA...]`.
+    ViewerProcess(const std::string& scene, const std::string& stateFile, const std::string& screenshot = "",
+                  const std::vector<std::string>& extra = {});
     ~ViewerProcess();
 
     // The window's X id once it is mapped (empty when it never was).

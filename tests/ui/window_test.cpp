@@ -11,6 +11,7 @@
 
 #include "io/image_file.h"
 #include "io/scene_file.h"
+#include "io/scene_values.h"
 #include "tests/ui/window_driver.h"
 
 namespace dovetail {
@@ -307,6 +308,47 @@ namespace {
 
 // A scene that cannot be read: the window stays open and says why, naming the
 // file and the field; the program goes on until the user quits.
+// `view --record`: what the user does in the window (a drag, a standard view)
+// is a session that `dovetail replay` brings to the window's final state.
+TEST_F(WindowTest, RecordedWindowSessionReplaysToTheWindowsState) {
+    const std::string plan = writeScene(folder, kPlanScene);
+    const std::string session = folder + "/recorded.jsonl";
+    ViewerProcess viewer(plan, folder + "/state.json", "", {"--record", session});
+    ASSERT_FALSE(viewer.window().empty()) << viewer.log();
+    nlohmann::json opened = viewer.state();
+    ASSERT_FALSE(opened.empty()) << viewer.log();
+    Pixel grip = arrowGrip(opened);
+    viewer.drag(grip.x, grip.y, grip.x + kDragPixels, grip.y);
+    viewer.key("3");  // a standard view: a camera event
+    nlohmann::json final = viewer.state();
+    ASSERT_FALSE(final.empty()) << viewer.log();
+    EXPECT_DOUBLE_EQ(translation(final).x, kStartX + 16.0);
+    EXPECT_NE(final["camera"], opened["camera"]) << "the key changed no view";
+
+    // Each line is flushed as it happens: readable while the viewer runs.
+    std::ifstream in(session);
+    std::vector<nlohmann::json> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+    ASSERT_GE(lines.size(), 3u);
+    EXPECT_EQ(lines[0]["dovetail_session"], 1);
+    EXPECT_EQ(lines[0]["scene"], "plan.json");
+    bool moved = false, viewed = false;
+    for (size_t i = 1; i < lines.size(); ++i) {
+        moved |= lines[i].value("mesh", "") == "plate" && lines[i].contains("transform");
+        viewed |= lines[i].contains("camera");
+    }
+    EXPECT_TRUE(moved && viewed);
+
+    const std::string replayedPlan = folder + "/replayed.json";
+    std::string command = std::string(DOVETAIL_BINARY) + " replay " + session + " -o " + folder +
+                          "/frames --every-event --width 64 --height 64 --save-plan " + replayedPlan + " 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    Scene replayed = loadSceneFile(replayedPlan);
+    ASSERT_EQ(replayed.meshes.size(), 1u);
+    EXPECT_EQ(transformJson(replayed.meshes[0].transform), final["transform"]);
+    EXPECT_EQ(cameraJson(replayed.camera), final["camera"]);
+}
+
 TEST_F(WindowTest, ABadSceneIsReportedInTheWindow) {
     const std::string bad = folder + "/bad.json";
     std::ofstream(bad) << R"({"meshes": [{"name": "plate", "procedural": {"kind": "teapot"}}]})";
