@@ -59,8 +59,6 @@ std::vector<std::string> readerWarnings(const LoadedScene& scene) {
 struct Workspace {
     Document document;
     ViewerContext context;
-    std::vector<size_t> uploadedPointCounts;  // per volume, at the last setScene
-    std::vector<bool> uploadedTranslucent;    // per mesh
     std::unique_ptr<SessionRecorder> recorder;  // last: stops listening before the document goes
     Workspace(Scene scene, ViewerMessages& messages) : document(std::move(scene)), context(document, messages) {
         if (!document.scene().meshes.empty()) context.selectedMesh = document.scene().meshes.front().id;
@@ -180,8 +178,6 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
         }
     }
     const Scene& scene = workspace_->document.scene();
-    for (const Volume& volume : scene.volumes) workspace_->uploadedPointCounts.push_back(volume.transfer.points.size());
-    for (const Mesh& mesh : scene.meshes) workspace_->uploadedTranslucent.push_back(mesh.translucent());
     // The image area takes the plan's size, so the view is what `dovetail render` gives.
     int width = 0, height = 0;
     glfwGetWindowSize(window_.window(), &width, &height);
@@ -424,33 +420,14 @@ void ViewerWindow::overlays(const ImageArea& area) {
     draw->PopClipRect();
 }
 
-// The one place that brings the renderer up to date with the document (the
-// renderer takes a whole scene; when it updates from a ChangeReport, this is
-// where that call goes).
+// The one place that brings the renderer up to date with the document: it
+// redoes only what the change report asks for (a transfer function's
+// uniforms, a mesh's triangles); poses, colours, visibility and the camera it
+// reads each frame.
 void ViewerWindow::syncRenderer() {
-    Workspace& workspace = *workspace_;
-    const Scene& scene = workspace.document.scene();
-    const ChangeReport& changes = workspace.document.changes();
-    bool rebuild = false, transfer = false;
-    for (const auto& [id, change] : changes.objects()) {
-        rebuild |= contains(change, Change::Geometry) || contains(change, Change::Visibility);
-        transfer |= contains(change, Change::TransferFunction);
-    }
-    // The slice shader is generated for each volume's point count, and the
-    // meshes' buffers for which are translucent: a change of either rebuilds.
-    for (size_t i = 0; i < scene.volumes.size(); ++i)
-        rebuild |= scene.volumes[i].transfer.points.size() != workspace.uploadedPointCounts[i];
-    for (size_t i = 0; i < scene.meshes.size(); ++i)
-        rebuild |= scene.meshes[i].translucent() != workspace.uploadedTranslucent[i];
-    if (rebuild) {
-        renderer_->setScene(scene);
-        for (size_t i = 0; i < scene.volumes.size(); ++i)
-            workspace.uploadedPointCounts[i] = scene.volumes[i].transfer.points.size();
-        for (size_t i = 0; i < scene.meshes.size(); ++i) workspace.uploadedTranslucent[i] = scene.meshes[i].translucent();
-    } else if (transfer) {
-        renderer_->updateTransferFunctions(scene);
-    }
-    workspace.document.clearChanges();
+    Document& document = workspace_->document;
+    renderer_->update(document.scene(), document.changes());
+    document.clearChanges();
 }
 
 void ViewerWindow::renderScene() {

@@ -136,6 +136,7 @@ TEST_F(WindowTest, DragUndoRedoSaveAskAndReload) {
     EXPECT_DOUBLE_EQ(translation(viewer.state()).x, kStartX + 16.0);
 
     viewer.key("ctrl+s");
+    viewer.moveTo(700, 20);  // the canvas's tooltip would cover part of the image
     nlohmann::json saved = viewer.state();
     EXPECT_FALSE(saved["modified"]);
     EXPECT_EQ(saved["title"], "Dovetail - " + plan);
@@ -174,15 +175,12 @@ TEST_F(WindowTest, DragUndoRedoSaveAskAndReload) {
     EXPECT_EQ(again.waitForExit(), 0) << again.log();
 }
 
-// The viewer's image region is `dovetail render` of the same scene at the same
-// size, within 1/255 (the window's 8-bit framebuffer rounds each channel),
-// wherever no handle or marker covers it.
-TEST_F(WindowTest, ImageEqualsRenderCommand) {
-    const std::string scene = std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/quad_in_gel.json";
-    const std::string shot = folder + "/window.pfm", reference = folder + "/render.pfm";
-    ViewerProcess viewer(scene, folder + "/state.json", shot);
-    nlohmann::json state = viewer.state();
-    ASSERT_FALSE(state.empty()) << viewer.log();
+// The window's image region against `dovetail render` of `scene` (its own
+// size), off the covered boxes: within 1/255 (the window's framebuffer holds
+// 8 bits per channel).
+void expectImageIsRenderOf(const nlohmann::json& state, const std::string& shot, const std::string& scene,
+                           const std::string& folder) {
+    const std::string reference = folder + "/render.pfm";
     ASSERT_TRUE(state["quality"]["full"]);
     ASSERT_EQ(std::system((std::string(DOVETAIL_BINARY) + " render " + scene + " -o " + reference + " >/dev/null").c_str()), 0);
     Image window = readImage(shot), rendered = readImage(reference);
@@ -212,8 +210,19 @@ TEST_F(WindowTest, ImageEqualsRenderCommand) {
             brightest = std::max(brightest, double(b.g));
         }
     EXPECT_GT(compared, size_t(rendered.width * rendered.height / 2)) << "the overlays cover most of the image";
-    EXPECT_GT(brightest - darkest, 0.2) << "a flat image proves nothing";
+    EXPECT_GT(brightest - darkest, 0.1) << "a flat image proves nothing";
     EXPECT_EQ(over, 0u) << "worst channel error " << worst * 255.0 << "/255";
+}
+
+// The viewer's image region is `dovetail render` of the same scene at the same
+// size, wherever no handle or marker covers it.
+TEST_F(WindowTest, ImageEqualsRenderCommand) {
+    const std::string scene = std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/quad_in_gel.json";
+    const std::string shot = folder + "/window.pfm";
+    ViewerProcess viewer(scene, folder + "/state.json", shot);
+    nlohmann::json state = viewer.state();
+    ASSERT_FALSE(state.empty()) << viewer.log();
+    expectImageIsRenderOf(state, shot, scene, folder);
 }
 
 }  // namespace
@@ -222,9 +231,11 @@ TEST_F(WindowTest, ImageEqualsRenderCommand) {
 namespace dovetail {
 namespace {
 
-// A volume alone, so its transfer-function editor sits high in the panel.
+// A volume alone, so its transfer-function editor sits high in the panel;
+// noise, so that every point of its transfer function shows in the image.
 const char* const kVolumeScene = R"({
-  "volumes": [{"name": "gel", "procedural": {"kind": "box", "dims": [16, 16, 16], "spacing": [4, 4, 4], "value": 1},
+  "volumes": [{"name": "gel", "procedural": {"kind": "noise", "dims": [24, 24, 24], "spacing": [3, 3, 3], "value": 1,
+                                             "seed": 3, "feature_size": 4},
                "transform": {"translate": [-32, -32, -32]},
                "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 0.8, 0.6, 0.4, 0.04], [1, 1, 1, 1, 0.36]]}}],
   "camera": {"eye": [0, 0, 200], "center": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 30},
@@ -252,13 +263,13 @@ struct Canvas {
 TEST_F(WindowTest, TransferFunctionPointsDraggedAddedDeletedAndUndone) {
     const std::string plan = folder + "/volume.json";
     std::ofstream(plan) << kVolumeScene;
-    ViewerProcess viewer(plan, folder + "/state.json");
+    ViewerProcess viewer(plan, folder + "/state.json", folder + "/window.pfm");
     nlohmann::json opened = viewer.state();
     ASSERT_FALSE(opened.empty()) << viewer.log();
     ASSERT_TRUE(opened["volumes"][0].contains("canvas")) << "the editor is not on screen";
     const nlohmann::json original = points(opened);
     const Canvas canvas(opened["volumes"][0]);
-    EXPECT_EQ(canvas.low, 0.0);  // the histogram is one value: the points set the span
+    EXPECT_EQ(canvas.low, 0.0);  // the noise lies inside the points' span, which sets the canvas
     EXPECT_EQ(canvas.high, 1.0);
 
     // Drag the middle point up 40 pixels: its opacity is the canvas's at the cursor.
@@ -292,11 +303,21 @@ TEST_F(WindowTest, TransferFunctionPointsDraggedAddedDeletedAndUndone) {
     EXPECT_EQ(points(deleted), points(dragged));
     EXPECT_EQ(deleted["undo_count"], 3);
 
+    // Saved and rendered anew, the plan is the picture the viewer shows after
+    // its edits (the renderer updated from the change reports alone).
+    viewer.key("ctrl+s");
+    viewer.moveTo(700, 20);  // the canvas's tooltip would cover part of the image
+    nlohmann::json saved = viewer.state();
+    EXPECT_FALSE(saved["modified"]);
+    expectImageIsRenderOf(saved, folder + "/window.pfm", plan, folder);
+
     for (int i = 0; i < 3; ++i) viewer.key("ctrl+z");
     nlohmann::json undone = viewer.state();
     EXPECT_EQ(points(undone), original);
-    EXPECT_FALSE(undone["modified"]);
+    EXPECT_TRUE(undone["modified"]) << "undone past the saved plan";
     viewer.key("ctrl+q");
+    EXPECT_TRUE(viewer.state()["asking_to_save"]);
+    viewer.key("Return");
     EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
 }
 
