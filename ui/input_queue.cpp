@@ -42,7 +42,7 @@ void InputQueue::key(GLFWwindow* window, int key, int, int action, int mods) {
 void InputQueue::mouseButton(GLFWwindow* window, int button, int action, int mods) {
     double x = 0, y = 0;
     glfwGetCursorPos(window, &x, &y);
-    queueOf(window)->pending_.buttons.push_back({button, action == GLFW_PRESS, {x, y}, mods});
+    queueOf(window)->pending_.buttons.push_back({button, action == GLFW_PRESS, {x, y}, mods, glfwGetTime()});
 }
 
 }  // namespace dovetail

@@ -23,6 +23,7 @@ struct MouseButtonEvent {
     bool pressed;
     glm::dvec2 position;  // window coordinates (ImGui's units)
     int mods;
+    double seconds;       // glfwGetTime when GLFW delivered it
 };
 
 struct FrameInput {

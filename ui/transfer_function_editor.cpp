@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include "edit/scene_commands.h"
@@ -15,6 +17,8 @@ constexpr float kCanvasHeight = 140.0f;
 constexpr float kStripHeight = 10.0f;
 constexpr double kPointRadius = 5.0;
 constexpr double kGrabRadius = 8.0;
+constexpr double kDoubleClickSeconds = 0.4;
+constexpr double kDoubleClickPixels = 6.0;
 
 ImU32 colorOf(const glm::dvec4& rgba, float alpha = 1.0f) {
     return ImGui::GetColorU32(ImVec4(float(rgba.r), float(rgba.g), float(rgba.b), alpha));
@@ -30,14 +34,14 @@ const VolumeHistogram& TransferFunctionEditor::histogram(const Volume& volume) {
     return found->second;
 }
 
-void TransferFunctionEditor::draw(ViewerContext& context, const Volume& volume) {
-    canvas(context, volume);
+void TransferFunctionEditor::draw(ViewerContext& context, const Volume& volume, const FrameInput& input) {
+    canvas(context, volume, input);
     // The canvas may have changed the function: read the volume anew.
     const Volume* current = findVolume(context.document.scene(), volume.id);
     if (current) selectedPoint(context, *current);
 }
 
-void TransferFunctionEditor::canvas(ViewerContext& context, const Volume& volume) {
+void TransferFunctionEditor::canvas(ViewerContext& context, const Volume& volume, const FrameInput& input) {
     const VolumeHistogram& counts = histogram(volume);
     const TransferFunction& function = volume.transfer;
     ImVec2 size(std::max(ImGui::GetContentRegionAvail().x, 100.0f), kCanvasHeight);
@@ -90,40 +94,60 @@ void TransferFunctionEditor::canvas(ViewerContext& context, const Volume& volume
     }
 
     Document& document = context.document;
-    glm::dvec2 cursor(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
-    std::optional<size_t> near = pointNear(function, canvas, cursor, kGrabRadius);
-    if (dragging_ >= 0 && dragVolume_ == volume.id) {
-        if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-            glm::dvec2 value = canvas.fromPixel(cursor);
-            context.execute(std::make_unique<SetVolumeTransferFunction>(
-                volume.id, withPointMoved(function, size_t(dragging_), value.x, value.y, canvas.minimumGap())));
-        } else {
-            dragging_ = -1;
-            if (document.gestureOpen()) document.endGesture();
+    auto current = [&]() -> const TransferFunction& { return findVolume(document.scene(), volume.id)->transfer; };
+    auto inside = [&](const glm::dvec2& p) { return p.x >= low.x && p.y >= low.y && p.x < high.x && p.y < high.y; };
+    auto moveTo = [&](const glm::dvec2& p) {
+        glm::dvec2 value = canvas.fromPixel(p);
+        context.execute(std::make_unique<SetVolumeTransferFunction>(
+            volume.id, withPointMoved(current(), size_t(dragging_), value.x, value.y, canvas.minimumGap())));
+    };
+    const bool popupOpen = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId);
+    for (const MouseButtonEvent& event : input.buttons) {
+        if (dragging_ >= 0 && dragVolume_ == volume.id) {
+            if (!event.pressed && event.button == GLFW_MOUSE_BUTTON_LEFT) {
+                moveTo(event.position);
+                dragging_ = -1;
+                if (document.gestureOpen()) document.endGesture();
+            }
+            continue;
         }
+        if (!event.pressed || popupOpen || !inside(event.position)) continue;
+        std::optional<size_t> near = pointNear(current(), canvas, event.position, kGrabRadius);
+        if (event.button == GLFW_MOUSE_BUTTON_LEFT) {
+            const bool second = event.seconds - lastPressSeconds_ < kDoubleClickSeconds &&
+                                glm::length(event.position - lastPressAt_) < kDoubleClickPixels;
+            lastPressSeconds_ = second ? -1.0 : event.seconds;
+            lastPressAt_ = event.position;
+            if (near) {
+                selected = static_cast<int>(*near);
+                dragging_ = selected;
+                dragVolume_ = volume.id;
+                if (!document.gestureOpen()) document.beginGesture();
+            } else if (second) {
+                double scalar = canvas.fromPixel(event.position).x;
+                if (auto added = withPointAdded(current(), scalar)) {
+                    context.execute(std::make_unique<SetVolumeTransferFunction>(volume.id, *added));
+                    for (size_t i = 0; i < added->points.size(); ++i)
+                        if (added->points[i].scalar == scalar) selected = static_cast<int>(i);
+                }
+            }
+        } else if (event.button == GLFW_MOUSE_BUTTON_RIGHT && near) {
+            if (auto removed = withPointRemoved(current(), *near))
+                context.execute(std::make_unique<SetVolumeTransferFunction>(volume.id, *removed));
+        }
+    }
+    // A point still held follows the cursor.
+    glm::dvec2 cursor(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
+    if (dragging_ >= 0 && dragVolume_ == volume.id) {
+        moveTo(cursor);
         return;
     }
     if (!hovered) return;
-    if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !near) {
-        double scalar = canvas.fromPixel(cursor).x;
-        if (auto added = withPointAdded(function, scalar)) {
-            context.execute(std::make_unique<SetVolumeTransferFunction>(volume.id, *added));
-            for (size_t i = 0; i < added->points.size(); ++i)
-                if (added->points[i].scalar == scalar) selected = static_cast<int>(i);
-        }
-    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && near) {
-        selected = static_cast<int>(*near);
-        dragging_ = selected;
-        dragVolume_ = volume.id;
-        if (!document.gestureOpen()) document.beginGesture();
-    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) && near) {
-        if (auto removed = withPointRemoved(function, *near))
-            context.execute(std::make_unique<SetVolumeTransferFunction>(volume.id, *removed));
-    }
-    if (near) {
-        const TransferPoint& point = function.points[*near];
+    const TransferFunction& now = current();
+    if (std::optional<size_t> near = pointNear(now, canvas, cursor, kGrabRadius)) {
+        const TransferPoint& point = now.points[*near];
         ImGui::SetTooltip("%.6g: opacity %.4g per %.3g mm\n(drag; right-click deletes)", point.scalar, point.rgba.a,
-                          function.unitDistance);
+                          now.unitDistance);
     } else {
         ImGui::SetTooltip("%.6g (double-click adds a point)", canvas.fromPixel(cursor).x);
     }

@@ -6,6 +6,7 @@
 // scalar, opacity and colour typed. Every edit is a SetVolumeTransferFunction.
 #include <map>
 
+#include "ui/input_queue.h"
 #include "ui/transfer_editing.h"
 #include "ui/viewer_context.h"
 #include "ui/volume_histogram.h"
@@ -14,7 +15,9 @@ namespace dovetail {
 
 class TransferFunctionEditor {
 public:
-    void draw(ViewerContext& context, const Volume& volume);
+    // Presses, releases and double-clicks come from `input` (every event, in
+    // order: ImGui 1.86 would miss a click that starts and ends between frames).
+    void draw(ViewerContext& context, const Volume& volume, const FrameInput& input);
     // A point is held: the viewer renders at interactive quality.
     bool dragging() const { return dragging_ >= 0; }
     // The canvases drawn this frame, by volume (ImGui units), for the window tests.
@@ -23,7 +26,7 @@ public:
 
 private:
     const VolumeHistogram& histogram(const Volume& volume);
-    void canvas(ViewerContext& context, const Volume& volume);
+    void canvas(ViewerContext& context, const Volume& volume, const FrameInput& input);
     void selectedPoint(ViewerContext& context, const Volume& volume);
 
     std::map<ObjectId, VolumeHistogram> histograms_;  // computed once per volume
@@ -31,7 +34,9 @@ private:
     std::map<ObjectId, TransferCanvas> canvases_;
     ObjectId dragVolume_ = kNoObjectId;
     int dragging_ = -1;
-    double gap_ = 0.0;  // the canvas's smallest scalar step between points
+    double gap_ = 0.0;
+    double lastPressSeconds_ = -1.0;  // the last left press on a canvas, for double-clicks
+    glm::dvec2 lastPressAt_{0.0};  // the canvas's smallest scalar step between points
 };
 
 }  // namespace dovetail

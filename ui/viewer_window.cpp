@@ -77,7 +77,7 @@ private:
     void frame();
     void keys(const FrameInput& input);
     void imageInput(const ImageArea& area, const FrameInput& input);
-    void panel();
+    void panel(const FrameInput& input);
     void overlays(const ImageArea& area);
     void renderScene();
     void syncRenderer();
@@ -243,7 +243,7 @@ void ViewerWindow::frame() {
     const FrameInput input = input_.take();
     keys(input);
     if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
-    panel();
+    panel(input);
     files_.modals(workspace_ ? &workspace_->document : nullptr, messages_, input);
     if (workspace_) {
         // Only when it changes: on X11 a new title is a property event, which
@@ -359,7 +359,7 @@ void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
     if (io.MouseWheel != 0.0f) camera_.zoom(context, io.MouseWheel);
 }
 
-void ViewerWindow::panel() {
+void ViewerWindow::panel(const FrameInput& input) {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(float(ScenePanel::kPanelWidth), ImGui::GetIO().DisplaySize.y), ImGuiCond_Always);
     ImGui::Begin("Dovetail", nullptr,
@@ -399,7 +399,7 @@ void ViewerWindow::panel() {
         ViewerContext& context = workspace_->context;
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
-        volumePanel_.draw(context);
+        volumePanel_.draw(context, input);
         renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
         if (lastInteractiveMs_ > 0.0)
             ImGui::TextDisabled("last drag: %.0f ms a frame, %d slices, %.0f%% resolution", lastInteractiveMs_,

@@ -32,7 +32,7 @@ void VolumePanel::presets(ViewerContext& context, const Volume& volume) {
     ImGui::EndCombo();
 }
 
-void VolumePanel::draw(ViewerContext& context) {
+void VolumePanel::draw(ViewerContext& context, const FrameInput& input) {
     editor_.clearCanvases();
     const Scene& scene = context.document.scene();
     if (scene.volumes.empty()) return;
@@ -50,7 +50,7 @@ void VolumePanel::draw(ViewerContext& context) {
                 context.execute(std::make_unique<SetVolumeOpacityScale>(volume.id, scale));
             followItemGesture(context.document);
             presets(context, *findVolume(context.document.scene(), volume.id));
-            editor_.draw(context, *findVolume(context.document.scene(), volume.id));
+            editor_.draw(context, *findVolume(context.document.scene(), volume.id), input);
             ImGui::TreePop();
         }
         ImGui::PopID();

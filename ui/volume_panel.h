@@ -1,6 +1,7 @@
 #pragma once
 // The panel's volume section: per volume, visibility, the opacity scale, the
 // transfer-function presets and editor. Every edit is a document command.
+#include "ui/input_queue.h"
 #include "ui/transfer_function_editor.h"
 #include "ui/viewer_context.h"
 
@@ -8,7 +9,7 @@ namespace dovetail {
 
 class VolumePanel {
 public:
-    void draw(ViewerContext& context);
+    void draw(ViewerContext& context, const FrameInput& input);
     bool dragging() const { return editor_.dragging(); }
     const TransferFunctionEditor& editor() const { return editor_; }
 
