@@ -35,12 +35,16 @@ find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
 find_package(ZLIB REQUIRED)
 # Session files name their scene by its SHA-256.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# Planning tools: rigid and similarity fits by SVD (Eigen), half-edge meshes (OpenMesh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
+add_subdirectory(geometry)
 add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(edit)

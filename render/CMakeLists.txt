@@ -36,9 +36,7 @@ add_library(dovetail_render
   slab_renderer.cpp
   window_present.cpp
   error_metrics.cpp
-  reference/watertight_ray.cpp
-  reference/triangle_bvh.cpp
   reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(dovetail_render PUBLIC dovetail_scene
+target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW Threads::Threads)

@@ -10,7 +10,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "render/frame_view.h"
-#include "render/reference/triangle_bvh.h"
+#include "geometry/triangle_bvh.h"
 #include "render/shown_objects.h"
 #include "scene/view_ray.h"
 

@@ -1,6 +1,6 @@
-#include "render/reference/triangle_bvh.h"
+#include "geometry/triangle_bvh.h"
 
-#include "render/reference/watertight_ray.h"
+#include "geometry/watertight_ray.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/reference/watertight_ray.h"
+#include "geometry/watertight_ray.h"
 
 #include <cfloat>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "render/reference/triangle_bvh.h"
+#include "geometry/triangle_bvh.h"
 #include "scene/procedural.h"
 
 using namespace dovetail;

@@ -1,0 +1,7 @@
+# Geometry with no scene semantics, no files and no OpenGL: ray queries over
+# triangles (the reference renderer's and the planning tools' picking).
+add_library(dovetail_geometry
+  watertight_ray.cpp
+  triangle_bvh.cpp)
+target_include_directories(dovetail_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dovetail_geometry PUBLIC glm::glm)
