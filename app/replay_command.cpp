@@ -11,7 +11,7 @@
 
 #include "app/command_line.h"
 #include "app/renderer_update.h"
-#include "app/session_plot.h"
+#include "app/plot_script.h"
 #include "app/session_video.h"
 #include "app/stats_output.h"
 #include "edit/document.h"
@@ -215,8 +215,8 @@ struct TemporaryFolder {
 };
 
 int replay(const Options& options, Document& document, SessionPlayer& player) {
-    std::optional<SessionPlotTool> plotTool;
-    if (!options.plot.empty()) plotTool = findSessionPlotTool();
+    std::optional<PlotScript> plotTool;
+    if (!options.plot.empty()) plotTool = findPlotScript("plot_session.py");
     std::unique_ptr<GLContext> context = createContext(options.backend);
     SlabRenderer renderer;
     RendererUpdate update;
@@ -264,7 +264,7 @@ int replay(const Options& options, Document& document, SessionPlayer& player) {
         statsPath = temporaryStats->string();
     }
     if (!statsPath.empty()) writeTextFile(statsPath, csv);
-    if (plotTool) plotSession(*plotTool, statsPath, options.plot, fs::path(options.session).filename().string());
+    if (plotTool) runPlotScript(*plotTool, statsPath, options.plot, fs::path(options.session).filename().string());
     if (temporaryStats) fs::remove(*temporaryStats);
     if (video) video->finish();
     if (!options.plan.empty()) savePlanFile(document.scene(), options.plan);

@@ -15,7 +15,7 @@
 #include "app/command_line.h"
 #include "app/stats_output.h"
 #include "app/sweep_plan.h"
-#include "app/sweep_plot.h"
+#include "app/plot_script.h"
 #include "app/sweep_results.h"
 #include "io/image_file.h"
 #include "io/input_error.h"
@@ -84,7 +84,7 @@ struct SweepOptions {
     bool referenceMatchesMsaa = false;     // --reference-msaa same
     std::optional<Image> givenReference;  // --reference-image
     std::string csv, json, plot, images, backend = "auto";
-    std::optional<PlotTool> plotTool;
+    std::optional<PlotScript> plotTool;
 };
 
 SweepOptions parseOptions(const std::vector<std::string>& arguments, Scene& scene) {
@@ -148,7 +148,7 @@ SweepOptions parseOptions(const std::vector<std::string>& arguments, Scene& scen
                              ", none of the sweep's sizes (--size)");
     }
     // Last, as it starts programs: a missing matplotlib is found before any work.
-    if (!options.plot.empty()) options.plotTool = findPlotTool();
+    if (!options.plot.empty()) options.plotTool = findPlotScript("plot_sweep.py");
     return options;
 }
 
@@ -266,7 +266,7 @@ void writeOutputs(const SweepOptions& options, const std::vector<SweepRow>& rows
         csvPath = scratch.string();
     }
     try {
-        runPlot(*options.plotTool, csvPath, options.plot, scene + ", error against " + reference);
+        runPlotScript(*options.plotTool, csvPath, options.plot, scene + ", error against " + reference);
     } catch (...) {
         std::error_code ignored;
         if (!scratch.empty()) fs::remove(scratch, ignored);

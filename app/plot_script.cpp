@@ -1,4 +1,4 @@
-#include "app/sweep_plot.h"
+#include "app/plot_script.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -41,32 +41,28 @@ int runProgram(const std::vector<std::string>& arguments, bool quiet) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-bool importsMatplotlib(const std::string& python) {
-    return runProgram({python, "-c", "import matplotlib"}, true) == 0;
-}
-
-std::string findScript() {
+std::string findScript(const std::string& scriptName) {
     std::error_code error;
     fs::path executable = fs::read_symlink("/proc/self/exe", error);
-    if (!error && fs::exists(executable.parent_path() / "plot_sweep.py"))
-        return (executable.parent_path() / "plot_sweep.py").string();
-    fs::path source = fs::path(DOVETAIL_SOURCE_DIR) / "bench" / "plot_sweep.py";
+    if (!error && fs::exists(executable.parent_path() / scriptName))
+        return (executable.parent_path() / scriptName).string();
+    fs::path source = fs::path(DOVETAIL_SOURCE_DIR) / "bench" / scriptName;
     if (fs::exists(source)) return source.string();
-    throw UsageError("--plot: bench/plot_sweep.py is neither next to the executable nor in its source tree (" +
+    throw UsageError("--plot: bench/" + scriptName + " is neither next to the executable nor in its source tree (" +
                      source.string() + ")");
 }
 
 }  // namespace
 
-PlotTool findPlotTool() {
-    PlotTool tool;
-    tool.script = findScript();
+PlotScript findPlotScript(const std::string& scriptName) {
+    PlotScript plot;
+    plot.script = findScript(scriptName);
     std::vector<std::string> candidates = {"python3", "/usr/bin/python3"};
     if (const char* chosen = std::getenv("DOVETAIL_PYTHON")) candidates = {chosen};
     for (const std::string& python : candidates)
-        if (importsMatplotlib(python)) {
-            tool.python = python;
-            return tool;
+        if (runProgram({python, "-c", "import matplotlib"}, true) == 0) {
+            plot.python = python;
+            return plot;
         }
     std::string tried;
     for (const std::string& python : candidates) tried += (tried.empty() ? "" : ", ") + python;
@@ -74,14 +70,15 @@ PlotTool findPlotTool() {
                      " imports it");
 }
 
-void runPlot(const PlotTool& tool, const std::string& csv, const std::string& image, const std::string& title) {
+void runPlotScript(const PlotScript& plot, const std::string& csv, const std::string& image,
+                   const std::string& title) {
     fs::path target(image);
     fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".partial.png");
-    int status = runProgram({tool.python, tool.script, csv, temporary.string(), "--title", title}, false);
+    int status = runProgram({plot.python, plot.script, csv, temporary.string(), "--title", title}, false);
     std::error_code ignored;
     if (status != 0) {
         fs::remove(temporary, ignored);
-        throw std::runtime_error("--plot: " + tool.script + " failed (exit status " + std::to_string(status) + ")");
+        throw std::runtime_error("--plot: " + plot.script + " failed (exit status " + std::to_string(status) + ")");
     }
     fs::rename(temporary, target);
 }
