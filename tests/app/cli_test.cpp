@@ -10,24 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/run_dovetail.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int code;
-    std::string output;
-};
-
-Result run(const std::string& arguments) {
-    std::string command = std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    char buffer[512];
-    while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-    int status = pclose(pipe);
-    return {WEXITSTATUS(status), output};
-}
+using Result = dovetail::test::CommandResult;
+using dovetail::test::runDovetail;
 
 fs::path temporaryFolder() {
     fs::path folder = fs::temp_directory_path() / ("dovetail_cli_" + std::to_string(::getpid()));
@@ -54,7 +44,7 @@ const char* kGoodScene = R"({
 TEST(Cli, RendersAPngAndStats) {
     fs::path folder = temporaryFolder();
     fs::path scene = writeScene(folder, "good.json", kGoodScene);
-    Result r = run("render " + scene.string() + " -o " + (folder / "out.png").string() + " --stats " +
+    Result r = runDovetail("render " + scene.string() + " -o " + (folder / "out.png").string() + " --stats " +
                    (folder / "stats.json").string());
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_TRUE(fs::exists(folder / "out.png"));
@@ -71,7 +61,7 @@ TEST(Cli, BadFieldNamesItsJsonPathAndLeavesNoImage) {
     text.replace(text.find("[0, 1, 0, 0.5]"), 14, "[0, 1, 0]");
     fs::path scene = writeScene(folder, "bad_color.json", text);
     fs::path out = folder / "bad.png";
-    Result r = run("render " + scene.string() + " -o " + out.string());
+    Result r = runDovetail("render " + scene.string() + " -o " + out.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("bad_color.json: meshes[0].color: expected 4 numbers"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
@@ -81,7 +71,7 @@ TEST(Cli, UnknownKeyIsAnError) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;
     text.replace(text.find("\"slices\""), 8, "\"slises\"");
-    Result r = run("render " + writeScene(folder, "typo.json", text).string() + " -o " + (folder / "t.png").string());
+    Result r = runDovetail("render " + writeScene(folder, "typo.json", text).string() + " -o " + (folder / "t.png").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("render.slises: unknown key"), std::string::npos) << r.output;
 }
@@ -91,7 +81,7 @@ TEST(Cli, NonFiniteVertexNamesMeshAndTriangle) {
     // JSON has no NaN or Inf: an overflowing literal is a JSON error...
     std::string text = kGoodScene;
     text.replace(text.find("[16, 16, 8]"), 11, "[16, 1e999, 8]");
-    Result r = run("render " + writeScene(folder, "inf.json", text).string() + " -o " + (folder / "i.png").string());
+    Result r = runDovetail("render " + writeScene(folder, "inf.json", text).string() + " -o " + (folder / "i.png").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("inf.json: not valid JSON"), std::string::npos) << r.output;
     // ...a transform that overflows a vertex names the mesh and triangle...
@@ -100,7 +90,7 @@ TEST(Cli, NonFiniteVertexNamesMeshAndTriangle) {
     text.replace(text.find(color), color.size(),
                  "\"color\": [0, 1, 0, 0.5], \"transform\": {\"scale\": [1e300, 1e300, 1e300]}");
     text.replace(text.find("[16, 16, 8]"), 11, "[16, 1e300, 8]");
-    r = run("render " + writeScene(folder, "huge.json", text).string() + " -o " + (folder / "h.png").string());
+    r = runDovetail("render " + writeScene(folder, "huge.json", text).string() + " -o " + (folder / "h.png").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("meshes[0]: triangle 0 of mesh 'plate' has a non-finite vertex"), std::string::npos)
         << r.output;
@@ -110,7 +100,7 @@ TEST(Cli, NonFiniteVertexNamesMeshAndTriangle) {
     text = kGoodScene;
     size_t begin = text.find("\"triangles\"");
     text.replace(begin, text.find("]],", begin) + 2 - begin, "\"file\": \"nan.stl\"");
-    r = run("render " + writeScene(folder, "nan.json", text).string() + " -o " + (folder / "n.png").string());
+    r = runDovetail("render " + writeScene(folder, "nan.json", text).string() + " -o " + (folder / "n.png").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("nan.stl: triangle 0: non-finite vertex"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(folder / "n.png"));
@@ -157,7 +147,7 @@ TEST(Cli, AbsurdValuesAreRefusedAndLeaveNoImage) {
         fs::path scene = writeScene(folder, "absurd.json", c.scene);
         fs::path out = folder / "absurd.png";
         fs::remove(out);
-        Result r = run("render " + scene.string() + " -o " + out.string() + " " + c.arguments);
+        Result r = runDovetail("render " + scene.string() + " -o " + out.string() + " " + c.arguments);
         EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
         EXPECT_FALSE(fs::exists(out)) << c.arguments;
@@ -170,14 +160,14 @@ TEST(Cli, MsaaBeyondTheContextIsRefusedBeforeRendering) {
     fs::path folder = temporaryFolder();
     fs::path scene = writeScene(folder, "good.json", kGoodScene);
     fs::path out = folder / "msaa.png";
-    Result r = run("render " + scene.string() + " -o " + out.string() + " --msaa 16 --verbose");
+    Result r = runDovetail("render " + scene.string() + " -o " + out.string() + " --msaa 16 --verbose");
     if (r.output.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not llvmpipe: " << r.output;
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("dovetail render: msaa 16: the GL context (llvmpipe"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("samples per pixel"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
     // What it does give renders.
-    r = run("render " + scene.string() + " -o " + out.string() + " --msaa 4");
+    r = runDovetail("render " + scene.string() + " -o " + out.string() + " --msaa 4");
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_TRUE(fs::exists(out));
 }
@@ -207,7 +197,7 @@ TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
     for (const Case& c : cases) {
         fs::remove(image);
         fs::remove(stats);
-        Result r = run("render " + scene.string() + " " + c.arguments);
+        Result r = runDovetail("render " + scene.string() + " " + c.arguments);
         EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
         EXPECT_FALSE(fs::exists(image)) << c.arguments;
@@ -218,7 +208,7 @@ TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
     fs::create_directories(locked);
     fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
     if (::access(locked.c_str(), W_OK) != 0) {
-        Result r = run("render " + scene.string() + " -o " + image + " --stats " + (locked / "s.json").string());
+        Result r = runDovetail("render " + scene.string() + " -o " + image + " --stats " + (locked / "s.json").string());
         EXPECT_EQ(r.code, 2) << r.output;
         EXPECT_NE(r.output.find("cannot write in " + locked.string()), std::string::npos) << r.output;
         EXPECT_FALSE(fs::exists(image));
@@ -226,17 +216,17 @@ TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
     fs::permissions(locked, fs::perms::owner_all);
     // Linux's /proc takes no new file, from root either: the probe, not the permission bits, tells.
     if (fs::is_directory("/proc/self")) {
-        Result r = run("render " + scene.string() + " -o /proc/dovetail.png --stats " + stats);
+        Result r = runDovetail("render " + scene.string() + " -o /proc/dovetail.png --stats " + stats);
         EXPECT_EQ(r.code, 2) << r.output;
         EXPECT_NE(r.output.find("-o /proc/dovetail.png: cannot write in /proc"), std::string::npos) << r.output;
         EXPECT_FALSE(fs::exists(stats));
     }
     // A capital extension is the same format.
-    Result r = run("render " + scene.string() + " -o " + (folder / "UPPER.PNG").string());
+    Result r = runDovetail("render " + scene.string() + " -o " + (folder / "UPPER.PNG").string());
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_TRUE(fs::exists(folder / "UPPER.PNG"));
     // compare's heatmap likewise.
-    r = run("compare " + (folder / "UPPER.PNG").string() + " " + (folder / "UPPER.PNG").string() + " --heatmap " +
+    r = runDovetail("compare " + (folder / "UPPER.PNG").string() + " " + (folder / "UPPER.PNG").string() + " --heatmap " +
             missing + "/h.png");
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("--heatmap " + missing + "/h.png: the folder " + missing + " does not exist"),
@@ -266,14 +256,14 @@ TEST(Cli, ViewRefusesBadOptionsBeforeOpeningAWindow) {
         {"--frame 3", "unknown option --frame"},
     };
     for (const Case& c : cases) {
-        Result r = run("view " + scene.string() + " " + c.arguments);
+        Result r = runDovetail("view " + scene.string() + " " + c.arguments);
         EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
         EXPECT_NE(r.output.find("dovetail view: " + c.message), std::string::npos) << c.arguments << "\n" << r.output;
         EXPECT_FALSE(fs::exists(shot)) << c.arguments;
     }
     // The render command's integers likewise: no sign but '-', no spaces, nothing after.
     for (const char* width : {"+64", "' 64'", "64px", "0x40", "6.4e1"}) {
-        Result r = run("render " + scene.string() + " -o " + (folder / "w.png").string() + " --width " + width);
+        Result r = runDovetail("render " + scene.string() + " -o " + (folder / "w.png").string() + " --width " + width);
         EXPECT_EQ(r.code, 2) << width << "\n" << r.output;
         EXPECT_NE(r.output.find("--width: expected an integer from 1 to 16384"), std::string::npos) << r.output;
     }
@@ -285,9 +275,9 @@ TEST(Cli, InfoSpacingIsParsedStrictly) {
     std::ofstream(folder / "v.raw", std::ios::binary) << std::string(8, '\1');
     std::ofstream(folder / "v.json") << R"({"raw": "v.raw", "dims": [2, 2, 2], "type": "uint8"})";
     const std::string volume = (folder / "v.json").string();
-    EXPECT_EQ(run("info " + volume + " --spacing 1,2,3").code, 0);
+    EXPECT_EQ(runDovetail("info " + volume + " --spacing 1,2,3").code, 0);
     for (const char* spacing : {"1,2,3abc", "1,2", "1,2,3,4", "1,,2,3", "1,-2,3", "1,nan,3", "' 1,2,3'"}) {
-        Result r = run("info " + volume + " --spacing " + spacing);
+        Result r = runDovetail("info " + volume + " --spacing " + spacing);
         EXPECT_EQ(r.code, 2) << spacing << "\n" << r.output;
         EXPECT_NE(r.output.find("--spacing: expected three positive numbers, SX,SY,SZ"), std::string::npos)
             << spacing << "\n" << r.output;
@@ -298,14 +288,14 @@ TEST(Cli, InfoSpacingIsParsedStrictly) {
 TEST(Cli, MakeSamplesChecksItsInputsFirst) {
     fs::path folder = temporaryFolder();
     std::ofstream(folder / "plain.txt") << "not a folder";
-    Result r = run("make-samples " + (folder / "plain.txt/samples").string());
+    Result r = runDovetail("make-samples " + (folder / "plain.txt/samples").string());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("dovetail make-samples: " + (folder / "plain.txt/samples").string() +
                             ": cannot create the folder"),
               std::string::npos)
         << r.output;
     fs::path samples = folder / "samples";
-    r = run("make-samples " + samples.string() + " --mri " + (folder / "no_such.nii.gz").string());
+    r = runDovetail("make-samples " + samples.string() + " --mri " + (folder / "no_such.nii.gz").string());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_FALSE(fs::exists(samples / "cranial_plate.stl")) << r.output;
 }
@@ -313,7 +303,7 @@ TEST(Cli, MakeSamplesChecksItsInputsFirst) {
 TEST(Cli, TruncatedSceneIsRejectedCleanly) {
     fs::path folder = temporaryFolder();
     std::string text = kGoodScene;
-    Result r = run("render " + writeScene(folder, "cut.json", text.substr(0, text.size() / 2)).string() +
+    Result r = runDovetail("render " + writeScene(folder, "cut.json", text.substr(0, text.size() / 2)).string() +
                    " -o " + (folder / "c.png").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("cut.json: not valid JSON"), std::string::npos) << r.output;
@@ -322,7 +312,7 @@ TEST(Cli, TruncatedSceneIsRejectedCleanly) {
 TEST(Cli, UnknownBackendListsTheValidOnes) {
     fs::path folder = temporaryFolder();
     fs::path scene = writeScene(folder, "good.json", kGoodScene);
-    Result r = run("render " + scene.string() + " -o " + (folder / "b.png").string() + " --backend vulkan");
+    Result r = runDovetail("render " + scene.string() + " -o " + (folder / "b.png").string() + " --backend vulkan");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("valid: auto, osmesa, egl, glfw"), std::string::npos) << r.output;
 }
@@ -330,7 +320,7 @@ TEST(Cli, UnknownBackendListsTheValidOnes) {
 TEST(Cli, VerbosePrintsTheRenderer) {
     fs::path folder = temporaryFolder();
     fs::path scene = writeScene(folder, "good.json", kGoodScene);
-    Result r = run("render " + scene.string() + " -o " + (folder / "v.pfm").string() + " --backend osmesa --verbose");
+    Result r = runDovetail("render " + scene.string() + " -o " + (folder / "v.pfm").string() + " --backend osmesa --verbose");
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("GL_RENDERER"), std::string::npos);
     EXPECT_TRUE(fs::exists(folder / "v.pfm"));
@@ -340,8 +330,8 @@ TEST(Cli, VerbosePrintsTheRenderer) {
 TEST(Cli, EglBackendMatchesOsmesa) {
     fs::path folder = temporaryFolder();
     fs::path scene = writeScene(folder, "good.json", kGoodScene);
-    Result osmesa = run("render " + scene.string() + " -o " + (folder / "o.pfm").string() + " --backend osmesa");
-    Result egl = run("render " + scene.string() + " -o " + (folder / "e.pfm").string() + " --backend egl --verbose");
+    Result osmesa = runDovetail("render " + scene.string() + " -o " + (folder / "o.pfm").string() + " --backend osmesa");
+    Result egl = runDovetail("render " + scene.string() + " -o " + (folder / "e.pfm").string() + " --backend egl --verbose");
     ASSERT_EQ(osmesa.code, 0) << osmesa.output;
     if (egl.code != 0) GTEST_SKIP() << "no EGL display here: " << egl.output;
     if (egl.output.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "EGL is not llvmpipe here";
@@ -356,7 +346,7 @@ TEST(Cli, EverySampleSceneRenders) {
     for (const auto& entry : fs::directory_iterator(fs::path(DOVETAIL_SOURCE) / "sample_data/scenes")) {
         if (entry.path().extension() != ".json") continue;
         ++scenes;
-        Result r = run("render " + entry.path().string() + " -o " + (folder / "s.png").string() +
+        Result r = runDovetail("render " + entry.path().string() + " -o " + (folder / "s.png").string() +
                        " --width 64 --height 64 --slices 32");
         EXPECT_EQ(r.code, 0) << entry.path() << ": " << r.output;
     }
@@ -378,7 +368,7 @@ TEST(Cli, RenderPrintsTheReadersWarnings) {
       "camera": {"eye": [0, 0, 300], "center": [0, 0, 0], "fov_deg": 30},
       "render": {"width": 16, "height": 16, "slices": 8}
     })");
-    Result r = run("render " + scene.string() + " -o " + (folder / "gap.png").string());
+    Result r = runDovetail("render " + scene.string() + " -o " + (folder / "gap.png").string());
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("dovetail render: warning: volumes[0]"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("missing slices: a gap of 5 mm"), std::string::npos) << r.output;

@@ -8,26 +8,16 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "tests/app/run_dovetail.h"
 #include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-    int code;
-    std::string output;  // stdout and stderr
-};
-
-Outcome runDovetail(const std::string& arguments) {
-    std::string command = std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    char buffer[512];
-    while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-    int status = pclose(pipe);
-    return {WEXITSTATUS(status), output};
-}
+using Outcome = dovetail::test::CommandResult;
+using dovetail::test::runDovetail;
 
 // Three overlapping quads in one slab of a gel: three layers a pixel where
 // the budget gives one node.

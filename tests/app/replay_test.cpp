@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "tests/app/run_dovetail.h"
 #include <opencv2/videoio.hpp>
 
 #include "edit/document.h"
@@ -27,20 +29,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int code;
-    std::string output;
-};
-
-Result run(const std::string& arguments) {
-    std::string command = std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    char buffer[512];
-    while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-    int status = pclose(pipe);
-    return {WEXITSTATUS(status), output};
-}
+using Result = dovetail::test::CommandResult;
+using dovetail::test::runDovetail;
 
 std::string readBytes(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -117,8 +107,8 @@ protected:
 
 TEST_F(Replay, FramesAreBitIdenticalRunAfterRun) {
     fs::path s = session(kEvents);
-    ASSERT_EQ(run("replay " + s.string() + " -o " + (folder_ / "a").string() + " --fps 10").code, 0);
-    Result second = run("replay " + s.string() + " -o " + (folder_ / "b").string() + " --fps 10");
+    ASSERT_EQ(runDovetail("replay " + s.string() + " -o " + (folder_ / "a").string() + " --fps 10").code, 0);
+    Result second = runDovetail("replay " + s.string() + " -o " + (folder_ / "b").string() + " --fps 10");
     ASSERT_EQ(second.code, 0) << second.output;
     std::vector<fs::path> a = framesIn(folder_ / "a"), b = framesIn(folder_ / "b");
     // Samples at 0, 0.1, ..., 0.8: the first at or after the last event (0.8).
@@ -133,7 +123,7 @@ TEST_F(Replay, FramesAreBitIdenticalRunAfterRun) {
 
 TEST_F(Replay, EachFrameEqualsRenderOfThePlanSavedAtItsState) {
     fs::path s = session(kEvents);
-    Result all = run("replay " + s.string() + " -o " + (folder_ / "all").string() + " --every-event");
+    Result all = runDovetail("replay " + s.string() + " -o " + (folder_ / "all").string() + " --every-event");
     ASSERT_EQ(all.code, 0) << all.output;
     std::vector<fs::path> frames = framesIn(folder_ / "all");
     ASSERT_EQ(frames.size(), kEvents.size());
@@ -144,11 +134,11 @@ TEST_F(Replay, EachFrameEqualsRenderOfThePlanSavedAtItsState) {
                                                                {"0.8", 8}};
     for (const auto& [until, frame] : cuts) {
         fs::path cut = folder_ / ("cut_" + until), plan = folder_ / ("plan_" + until + ".json");
-        Result replayed = run("replay " + s.string() + " -o " + cut.string() + " --every-event --until " + until +
+        Result replayed = runDovetail("replay " + s.string() + " -o " + cut.string() + " --every-event --until " + until +
                               " --save-plan " + plan.string());
         ASSERT_EQ(replayed.code, 0) << replayed.output;
         fs::path rendered = folder_ / ("render_" + until + ".png");
-        Result render = run("render " + plan.string() + " -o " + rendered.string());
+        Result render = runDovetail("render " + plan.string() + " -o " + rendered.string());
         ASSERT_EQ(render.code, 0) << render.output;
         EXPECT_TRUE(readBytes(rendered) == readBytes(frames[frame])) << "the state at t = " << until;
         EXPECT_TRUE(readBytes(framesIn(cut).back()) == readBytes(frames[frame])) << "the cut at t = " << until;
@@ -160,7 +150,7 @@ TEST_F(Replay, EachFrameEqualsRenderOfThePlanSavedAtItsState) {
 
 TEST_F(Replay, ACutShortLastLineIsSkippedWithAWarning) {
     fs::path s = session({kEvents[0], kEvents[1]}, R"({"t": 0.9, "mesh": "pin", "vis)");
-    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --every-event");
+    Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string() + " --every-event");
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("warning: " + s.string() + ": line 4: the last line is cut short"), std::string::npos)
         << r.output;
@@ -169,7 +159,7 @@ TEST_F(Replay, ACutShortLastLineIsSkippedWithAWarning) {
 
 TEST_F(Replay, AMalformedLineExitsTwoNamingItAndWritesNothing) {
     fs::path s = session({kEvents[0], R"({"t": 0.2, "mesh": "pin", "vis)", kEvents[3]});
-    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --video " +
+    Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string() + " --video " +
                    (folder_ / "v.mp4").string() + " --stats " + (folder_ / "f.csv").string() + " --save-plan " +
                    (folder_ / "p.json").string());
     EXPECT_EQ(r.code, 2);
@@ -179,7 +169,7 @@ TEST_F(Replay, AMalformedLineExitsTwoNamingItAndWritesNothing) {
 
 TEST_F(Replay, AnUnknownObjectExitsTwoNamingItsLine) {
     fs::path s = session({kEvents[0], kEvents[1], R"({"t": 0.4, "mesh": "scalpel", "visible": false})"});
-    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --save-plan " +
+    Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string() + " --save-plan " +
                    (folder_ / "p.json").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find(s.string() + ": line 4: mesh: no mesh named 'scalpel' (the scene has 'plate', 'pin')"),
@@ -193,13 +183,13 @@ TEST_F(Replay, AChangedSceneIsRefusedUnlessForced) {
     std::string changed = kScene;
     changed.replace(changed.find("\"slices\": 16"), 12, "\"slices\": 17");
     writeText(folder_ / "scenes" / "scene.json", changed);
-    Result refused = run("replay " + s.string() + " -o " + (folder_ / "out").string());
+    Result refused = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string());
     EXPECT_EQ(refused.code, 2);
     EXPECT_NE(refused.output.find(s.string() + ": line 1: scene_sha256: the scene file"), std::string::npos)
         << refused.output;
     EXPECT_NE(refused.output.find("is not the one recorded"), std::string::npos) << refused.output;
     expectNothingWritten();
-    Result forced = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --force");
+    Result forced = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string() + " --force");
     EXPECT_EQ(forced.code, 0) << forced.output;
     EXPECT_NE(forced.output.find("warning:"), std::string::npos) << forced.output;
     EXPECT_TRUE(fs::exists(folder_ / "out" / "frame_000000.png"));
@@ -209,7 +199,7 @@ TEST_F(Replay, AnExistingOutputFolderWithFilesIsRefused) {
     fs::path s = session({kEvents[0]});
     fs::create_directories(folder_ / "out");
     writeText(folder_ / "out" / "keep.txt", "mine");
-    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string());
+    Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("already exists"), std::string::npos) << r.output;
     EXPECT_EQ(readBytes(folder_ / "out" / "keep.txt"), "mine");
@@ -218,7 +208,7 @@ TEST_F(Replay, AnExistingOutputFolderWithFilesIsRefused) {
 TEST_F(Replay, WritesAVideoOpenCvReadsBackWithEveryFrame) {
     fs::path s = session(kEvents);
     fs::path video = folder_ / "replay.mp4";
-    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() + " --fps 10 --video " + video.string());
+    Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string() + " --fps 10 --video " + video.string());
     ASSERT_EQ(r.code, 0) << r.output;
     cv::VideoCapture capture(video.string());
     ASSERT_TRUE(capture.isOpened());
@@ -233,7 +223,7 @@ TEST_F(Replay, WritesAVideoOpenCvReadsBackWithEveryFrame) {
 TEST_F(Replay, StatsHaveARowPerFrameAndTheErrorEveryNFrames) {
     fs::path s = session(kEvents);
     fs::path csv = folder_ / "frames.csv", plot = folder_ / "frames.png";
-    Result r = run("replay " + s.string() + " -o " + (folder_ / "out").string() +
+    Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string() +
                    " --every-event --error-vs slab --error-every 3 --stats " + csv.string() + " --plot " + plot.string());
     ASSERT_EQ(r.code, 0) << r.output;
     std::ifstream in(csv);
@@ -266,7 +256,7 @@ TEST_F(Replay, TheSampleSessionsMatchTheirScenes) {
         bool realData = entry.path().filename() != "liquid_in_glass.jsonl";
         if (realData && !fs::exists(fs::path(DOVETAIL_SOURCE) / "sample_data" / "generated" / "cranial_plate.stl")) continue;
         fs::path out = folder_ / entry.path().stem();
-        Result r = run("replay " + entry.path().string() + " -o " + out.string() +
+        Result r = runDovetail("replay " + entry.path().string() + " -o " + out.string() +
                        " --until 0 --width 8 --height 8 --slices 4 --msaa 1");
         EXPECT_EQ(r.code, 0) << entry.path() << ": " << r.output;
         EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
@@ -305,12 +295,12 @@ TEST_F(Replay, ARecordedInteractionReplaysToTheFramesOfTheEditedScene) {
     }
     fs::path plan = folder_ / "edited.json", replayPlan = folder_ / "replayed.json";
     dovetail::savePlanFile(document.scene(), plan.string());
-    Result replayed = run("replay " + sessionPath.string() + " -o " + (folder_ / "out").string() +
+    Result replayed = runDovetail("replay " + sessionPath.string() + " -o " + (folder_ / "out").string() +
                           " --every-event --save-plan " + replayPlan.string());
     ASSERT_EQ(replayed.code, 0) << replayed.output;
     // The final state equal (as written: every saved field, doubles exact) and its frame equal.
     EXPECT_EQ(readBytes(replayPlan), readBytes(plan));
-    Result render = run("render " + plan.string() + " -o " + (folder_ / "edited.png").string());
+    Result render = runDovetail("render " + plan.string() + " -o " + (folder_ / "edited.png").string());
     ASSERT_EQ(render.code, 0) << render.output;
     std::vector<fs::path> frames = framesIn(folder_ / "out");
     ASSERT_EQ(frames.size(), 8u);  // 4 moves, camera, undo, redo, colour

@@ -15,26 +15,16 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "tests/app/run_dovetail.h"
 #include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int code;
-    std::string output;
-};
-
-Result run(const std::string& arguments, const std::string& environment = "") {
-    std::string command = environment + " " + std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    char buffer[512];
-    while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-    int status = pclose(pipe);
-    return {WEXITSTATUS(status), output};
-}
+using Result = dovetail::test::CommandResult;
+using dovetail::test::runDovetail;
 
 std::string readFile(const fs::path& path) {
     std::ifstream file(path, std::ios::binary);
@@ -93,7 +83,7 @@ protected:
         folder_ = fs::temp_directory_path() / ("dovetail_sweep_" + std::to_string(::getpid()));
         fs::create_directories(folder_);
         std::ofstream(folder_ / "ball.json") << kBallScene;
-        result_ = new Result(run("sweep " + scene().string() +
+        result_ = new Result(runDovetail("sweep " + scene().string() +
                                  " --slices 4,64 --order none,bsp --frames 3 --warmup 1 --csv " +
                                  (folder_ / "sweep.csv").string() + " --json " + (folder_ / "sweep.json").string() +
                                  " --plot " + (folder_ / "sweep.png").string() + " --images " +
@@ -245,7 +235,7 @@ TEST_F(Sweep, ImagesMatchSeparateRenders) {
     for (int slices : {4, 64})
         for (const char* order : {"none", "bsp"}) {
             fs::path alone = folder_ / ("alone_" + std::to_string(slices) + order + ".pfm");
-            Result r = run("render " + scene().string() + " --slices " + std::to_string(slices) + " --order " + order +
+            Result r = runDovetail("render " + scene().string() + " --slices " + std::to_string(slices) + " --order " + order +
                            " -o " + alone.string());
             ASSERT_EQ(r.code, 0) << r.output;
             fs::path swept = folder_ / "images" / ("32x32_s" + std::to_string(slices) + "_msaa1_" + order + ".pfm");
@@ -253,7 +243,7 @@ TEST_F(Sweep, ImagesMatchSeparateRenders) {
             EXPECT_TRUE(readFile(alone) == readFile(swept)) << slices << " slices, order " << order;
         }
     fs::path reference = folder_ / "reference_alone.pfm";
-    Result r = run("render " + scene().string() + " --slices 64 --reference exact -o " + reference.string());
+    Result r = runDovetail("render " + scene().string() + " --slices 64 --reference exact -o " + reference.string());
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_TRUE(readFile(reference) == readFile(folder_ / "images" / "reference_exact_32x32.pfm"));
 }
@@ -261,7 +251,7 @@ TEST_F(Sweep, ImagesMatchSeparateRenders) {
 TEST_F(Sweep, GivenReferenceImageGivesTheSameErrors) {
     ASSERT_EQ(result_->code, 0) << result_->output;
     fs::path csv = folder_ / "given.csv";
-    Result r = run("sweep " + scene().string() + " --slices 4,64 --order none --frames 1 --warmup 0 --csv " +
+    Result r = runDovetail("sweep " + scene().string() + " --slices 4,64 --order none --frames 1 --warmup 0 --csv " +
                    csv.string() + " --reference-image " + (folder_ / "images" / "reference_exact_32x32.pfm").string());
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("given (--reference-image)"), std::string::npos) << r.output;
@@ -284,7 +274,7 @@ TEST_F(Sweep, SizeMsaaAndCorrectionReachTheRenderer) {
     ASSERT_EQ(result_->code, 0) << result_->output;
     fs::path images = folder_ / "more_settings";
     fs::path csv = folder_ / "more_settings.csv";
-    Result r = run("sweep " + scene().string() + " --size 32,24x16 --msaa 1,4 --slices 5 --order none " +
+    Result r = runDovetail("sweep " + scene().string() + " --size 32,24x16 --msaa 1,4 --slices 5 --order none " +
                    "--attenuation-correction on,off --frames 1 --warmup 0 --csv " + csv.string() + " --images " +
                    images.string());
     ASSERT_EQ(r.code, 0) << r.output;
@@ -297,7 +287,7 @@ TEST_F(Sweep, SizeMsaaAndCorrectionReachTheRenderer) {
     EXPECT_EQ(rows[7].at("msaa"), "4");
     EXPECT_EQ(rows[7].at("attenuation_correction"), "off");
     fs::path alone = folder_ / "alone_more_settings.pfm";
-    r = run("render " + scene().string() + " --width 24 --height 16 --msaa 4 --slices 5 " +
+    r = runDovetail("render " + scene().string() + " --width 24 --height 16 --msaa 4 --slices 5 " +
             "--attenuation-correction off -o " + alone.string());
     ASSERT_EQ(r.code, 0) << r.output;
     std::string swept = readFile(images / "24x16_s5_msaa4_none_uncorrected.pfm");
@@ -331,20 +321,20 @@ TEST_F(Sweep, BadInputExitsWith2NamingTheOptionAndWritesNothing) {
     };
     for (const Case& c : cases) {
         // The case last: a repeated option takes its last value.
-        Result r = run("sweep " + scene().string() + tail + " " + c.arguments, c.environment);
+        Result r = runDovetail("sweep " + scene().string() + tail + " " + c.arguments, c.environment);
         EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
         EXPECT_NE(r.output.find(c.named), std::string::npos) << c.arguments << "\n" << r.output;
         EXPECT_FALSE(fs::exists(csv)) << c.arguments;
         EXPECT_FALSE(fs::exists(folder_ / "plot.png")) << c.arguments;
     }
-    Result missing = run("sweep " + (folder_ / "missing.json").string() + tail);
+    Result missing = runDovetail("sweep " + (folder_ / "missing.json").string() + tail);
     EXPECT_EQ(missing.code, 2) << missing.output;
     EXPECT_NE(missing.output.find("missing.json"), std::string::npos) << missing.output;
     EXPECT_FALSE(fs::exists(csv));
 }
 
 TEST(SweepHelp, NamesTheOptionsAndTheUnits) {
-    Result r = run("sweep --help");
+    Result r = runDovetail("sweep --help");
     EXPECT_EQ(r.code, 0);
     for (const char* word : {"--slices", "--order", "--csv", "--plot", "--reference-image", "0..1"})
         EXPECT_NE(r.output.find(word), std::string::npos) << word;

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/run_dovetail.h"
+
 #include "io/input_error.h"
 #include "io/scene_file.h"
 #include "render/reference/reference_renderer.h"
@@ -73,14 +75,8 @@ TEST(VolumeLimit, RenderExitsWithCode2AndWritesNothing) {
     fs::path image = over.parent_path() / "over.png";
     for (const char* mode : {"", " --reference exact", " --error-vs exact"}) {
         fs::remove(image);
-        std::string command = std::string(DOVETAIL_BINARY) + " render " + over.string() + " -o " + image.string() + mode +
-                              " 2>&1";
-        FILE* pipe = popen(command.c_str(), "r");
-        std::string output;
-        char buffer[512];
-        while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-        int status = pclose(pipe);
-        EXPECT_EQ(WEXITSTATUS(status), 2) << mode << ": " << output;
+        auto [code, output] = dovetail::test::runDovetail("render " + over.string() + " -o " + image.string() + mode);
+        EXPECT_EQ(code, 2) << mode << ": " << output;
         EXPECT_NE(output.find("volumes"), std::string::npos) << output;
         EXPECT_FALSE(fs::exists(image)) << mode;
     }
