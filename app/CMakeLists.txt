@@ -16,7 +16,8 @@ add_executable(dovetail
   renderer_update.cpp
   session_plot.cpp
   session_video.cpp)
-target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render nlohmann_json::nlohmann_json
+target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_paper_assignments
+  nlohmann_json::nlohmann_json
   opencv_videoio)
 # sweep --plot and replay --plot find their bench/ scripts in the source tree it was built from.
 target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/compare_command.h"
+#include "bench/paper_assignments.h"
 #include "app/info_command.h"
 #include "app/make_samples_command.h"
 #include "app/render_command.h"
@@ -28,6 +29,8 @@ const char* const kUsage =
 }
 
 int main(int argc, char** argv) {
+    // render.slab_assignment's alternatives, for the benchmarks (bench/).
+    dovetail::paper_assignments::provide();
     std::vector<std::string> words(argv + 1, argv + argc);
     if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
         std::cout << kUsage;

@@ -1,5 +1,12 @@
 # Google Benchmark targets: CPU parts of a frame, apart from the GL work.
 find_package(benchmark REQUIRED)
+
+# The paper's alternatives to bucketing: benchmark code, which the dovetail
+# program and the GL tests provide to the renderer (paper_assignments.h).
+add_library(dovetail_paper_assignments paper_assignments.cpp)
+target_link_libraries(dovetail_paper_assignments PUBLIC dovetail_render)
+target_include_directories(dovetail_paper_assignments PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_executable(bucketing_benchmark bucketing_benchmark.cpp)
 target_link_libraries(bucketing_benchmark PRIVATE dovetail_render benchmark::benchmark)
 target_include_directories(bucketing_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

@@ -33,6 +33,14 @@ add_library(dovetail_render
   sample_positions.cpp
   volume_textures.cpp
   mesh_buffers.cpp
+  frame_slices.cpp
+  triangle_bucketing.cpp
+  intra_slab_order.cpp
+  storage_order.cpp
+  bsp_order.cpp
+  adaptive_order.cpp
+  fragment_lists.cpp
+  volume_sampling.cpp
   slab_renderer.cpp
   window_present.cpp
   error_metrics.cpp

@@ -7,32 +7,34 @@
 //       depth without writing it;
 //   (d) translucent triangles in front of every slice.
 // (b) and (d) are the first and last slab buckets (see slab_layout.h).
+//
+// The parts of a frame, each a unit of its own: the slices (frame_slices.h),
+// the storage-order buckets (triangle_bucketing.h), the intra-slab order
+// (intra_slab_order.h: storage_order.h, bsp_order.h, adaptive_order.h), the
+// per-pixel lists (fragment_lists.h) and the volumes' sampling
+// (volume_sampling.h). This class holds the GL resources and composites.
 #include <memory>
 #include <vector>
 
-#include "render/brick_occupancy.h"
-#include "render/bsp_forest.h"
+#include "render/adaptive_order.h"
+#include "render/bsp_order.h"
+#include "render/fragment_lists.h"
+#include "render/frame_slices.h"
 #include "render/frame_stats.h"
 #include "render/frame_view.h"
+#include "render/intra_slab_order.h"
 #include "render/mesh_buffers.h"
-#include "render/order_bound.h"
 #include "render/render_target.h"
 #include "render/shader_program.h"
-#include "render/slab_buckets.h"
-#include "render/slice_polygons.h"
+#include "render/storage_order.h"
+#include "render/triangle_bucketing.h"
+#include "render/volume_sampling.h"
 #include "render/volume_textures.h"
 #include "edit/change_report.h"
 #include "scene/image.h"
 #include "scene/scene.h"
 
 namespace dovetail {
-
-// The uniforms through which a program samples the scene's volumes.
-struct MediumUniforms {
-    GLint transferSegment = -1, transferDelta = -1;
-    std::vector<GLint> textureFromEye, valueToScalar, unitDistance, extinctionScale;
-    void locate(const ShaderProgram& program, int count);
-};
 
 class SlabRenderer {
 public:
@@ -57,40 +59,27 @@ public:
     // The last frame, resolved, linear RGB (alpha 1).
     void readImage(Image& image) const;
     const FrameStats& stats() const { return stats_; }
-    const SlabLayout& layout() const { return layout_; }
-    const SlabBuckets& buckets() const { return buckets_; }  // storage order
+    const SlabLayout& layout() const { return slices_.layout(); }
+    const SlabBuckets& buckets() const { return bucketing_.buckets(); }  // storage order
     GLuint resolvedFramebuffer() const { return target_.resolvedFramebuffer(); }
 
 private:
     void buildMediumPrograms(const Scene& scene);
-    void prepareSlices(const Scene& scene);
-    void classifyBricks(const Scene& scene, int volume);
-    void bucketTranslucentTriangles(const Scene& scene);
-    void updateBspTree(const Scene& scene);
-    void measureOrderBounds(const Scene& scene);
-    void assignWithoutBuckets(SlabAssignment assignment, double tolerance);
-    void clipOnCpu();
+    void meshesUploaded();
+    SlabOrdering& ordering(const RenderSettings& settings);
     void renderOnce(const Scene& scene);
-    void prepareFragmentLists(const RenderSettings& settings);
-    bool growFragmentLists(const RenderSettings& settings);
+    void uploadSlices();
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
 
     ShaderProgram polygonProgram_;
     ShaderProgram sliceProgram_;
-    ShaderProgram listProgram_;     // polygon.frag storing per-pixel lists
-    ShaderProgram resolveProgram_;  // sorts and composites them
+    ShaderProgram listProgram_;  // polygon.frag storing per-pixel lists
+    VolumeSampling sampling_;    // the medium in all three
     IntraSlabOrder order_ = IntraSlabOrder::None;  // this drawing's (per-pixel may fall back to bsp)
     bool perPixel_ = false;
-    GLuint listHeads_ = 0, listNodes_ = 0;
-    int listWidth_ = 0, listHeight_ = 0;
-    int listBudget_ = 0, listBudgetAsked_ = 0;  // nodes a pixel: in use, and as the settings asked
-    int listLayers_ = 0;                        // the resolve's MAX_LAYERS
-    size_t listCapacity_ = 0;
-    // The node buffer's counters after the last drawing (polygon.frag).
-    enum { kNodeCount, kDroppedNodes, kListCapacity, kOverflowedPixels };
-    uint32_t listHeader_[8] = {};
+    FragmentLists lists_;
     VolumeTextures volumes_;
     MeshBuffers meshes_;
     RenderTarget target_;
@@ -98,37 +87,18 @@ private:
     size_t sliceBufferCapacity_ = 0;
 
     FrameView view_;
-    SlabLayout layout_;
-    SlabBuckets buckets_;
-    SlicePolygons slicePolygons_;
-    BrickOccupancy bricks_;
-    int bricksVolume_ = -1;  // the volume bricks_ holds: the one volume that contributes, when one does
-    BspForest bsp_;
-    bool bspPiecesUploaded_ = false;  // the extra triangles on the GPU are the forest's pieces
-    std::vector<uint32_t> bspOrder_;
-    std::vector<glm::dvec4> depthRows_;
-    SlabBuckets bspBuckets_;
-    std::vector<float> bspDepths_;
-    std::vector<uint32_t> drawOffsets_;  // into uploadEntries_, per bucket
-    std::vector<double> slabBounds_;
-    std::vector<glm::vec4> screenBoxes_;  // NDC x min, y min, x max, y max
-    std::vector<uint32_t> triangleMesh_, sweep_, active_;
-    std::vector<int> firstBuckets_, lastBuckets_;
-    std::vector<glm::vec3> clipPositions_, clipNormals_;
-    std::vector<uint32_t> clipMesh_;
-    std::vector<MeshRecord> records_;
-    std::vector<glm::dmat4> eyeFromMesh_;  // per mesh, this frame, from its stored positions
-    MediumBounds medium_;                  // for the adaptive bound
-    std::vector<ColorRange> meshColors_;   // per mesh, this frame: the colours composited
-    std::vector<float> vertexDepths_;
-    std::vector<uint32_t> translucentToGlobal_;
-    std::vector<uint32_t> uploadEntries_;
+    FrameSlices slices_;
+    TriangleBucketing bucketing_;
+    StorageOrder storageOrder_;
+    BspOrder bspOrder_;
+    AdaptiveOrder adaptiveOrder_{bspOrder_};
+    std::unique_ptr<SlabOrdering> paperAssignment_;  // render.slab_assignment, when not buckets
+    SlabAssignment paperAssignmentKind_ = SlabAssignment::Buckets;
+    const SlabOrdering* frameOrdering_ = nullptr;  // this drawing's
+    ExtraTriangles extraTriangles_;
+    SlabDrawList drawList_;
     FrameStats stats_;
     GLuint currentProgram_ = 0;
-    int pointCapacity_ = 1;
-    std::vector<size_t> contributingVolumes_;  // per frame, kept for their capacity
-    std::vector<glm::dvec2> scalarRanges_;
-    std::vector<int> pointCounts_;  // each volume's transfer points, as the medium programs were built
 
     struct PolygonUniforms {
         GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;
@@ -137,8 +107,6 @@ private:
     struct SliceUniforms {
         GLint projection = -1, sliceSpacing = -1, orthographic = -1;
     } sliceUniforms_{};
-    MediumUniforms sliceMedium_, polygonMedium_, listMedium_;
-    std::vector<glm::mat4> textureFromEye_;
 };
 
 }  // namespace dovetail

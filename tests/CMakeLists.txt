@@ -35,7 +35,7 @@ dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   io/plan_render_test.cpp render/sample_positions_test.cpp render/volume_limit_test.cpp
   render/exact_reference_test.cpp)
 add_dependencies(gl_tests dovetail)
-target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit)
+target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit dovetail_paper_assignments)
 # Precision and correctness of the GL path (issue 9).
 target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_origin_test.cpp
   render/orthographic_lighting_test.cpp render/adaptive_bound_test.cpp

@@ -1,7 +1,7 @@
 #version 450 core
 // Sorts one slab's fragments of this pixel by depth and composites them, far
 // to near; the result is blended over the frame, and the list is emptied.
-// MAX_LAYERS comes from slab_renderer.cpp: 32, more after a frame overflowed
+// MAX_LAYERS comes from fragment_lists.cpp: 32, more after a frame overflowed
 // it. A pixel with more fragments in one slab composites the first MAX_LAYERS
 // of its list and counts itself (overflowedPixels): the renderer then doubles
 // MAX_LAYERS and draws the frame again.

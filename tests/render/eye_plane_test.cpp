@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "bench/paper_assignments.h"
 #include "render/error_metrics.h"
 #include "render/reference/reference_renderer.h"
 #include "scene/procedural.h"
@@ -82,6 +83,7 @@ TEST(EyePlane, TrianglesCrossingItReachEverySlabAssignment) {
     EXPECT_GT(defined, buckets.pixels.size() * 9 / 10);
     EXPECT_LE(worst, 1e-4 + scene.render.slices * std::ldexp(1.0, -22));
 
+    paper_assignments::provide();  // benchmark code, off the production path
     for (SlabAssignment assignment : {SlabAssignment::Naive, SlabAssignment::ActiveList, SlabAssignment::CpuClip}) {
         scene.render.slabAssignment = assignment;
         ErrorMetrics difference = compareImages(buckets, render(scene));

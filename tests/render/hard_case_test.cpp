@@ -21,6 +21,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "bench/paper_assignments.h"
 #include "io/scene_file.h"
 #include "render/error_metrics.h"
 #include "render/reference/reference_renderer.h"
@@ -275,6 +276,7 @@ TEST(HardCases, AdaptiveReportsWhatItSorted) {
 // another mesh shares that pixel and slab their storage order flips
 // (measured: one pixel of 16k; allowed: three).
 TEST(HardCases, AlternativesToBucketingGiveTheSameImage) {
+    paper_assignments::provide();  // benchmark code, off the production path
     for (const char* name : {"interpenetrating_meshes", "triangle_spanning_every_slab", "depth_cycle"}) {
         Scene scene = loadCase(name);
         Image buckets = render(scene);
