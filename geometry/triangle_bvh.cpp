@@ -1,5 +1,6 @@
 #include "geometry/triangle_bvh.h"
 
+#include "geometry/closest_point.h"
 #include "geometry/watertight_ray.h"
 
 #include <algorithm>
@@ -96,6 +97,38 @@ void TriangleBvh::intersectAll(const glm::dvec3& origin, const glm::dvec3& direc
             }
         }
     }
+}
+
+NearestPoint TriangleBvh::nearestPoint(const glm::dvec3& p, double maxDistance) const {
+    NearestPoint nearest;
+    if (nodes_.empty()) return nearest;
+    double best = maxDistance * maxDistance;
+    uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        if (squaredDistanceToBox(p, node.low, node.high) > best) continue;
+        if (node.count == 0) {
+            // The nearer child last, so it is searched first.
+            double left = squaredDistanceToBox(p, nodes_[node.left].low, nodes_[node.left].high);
+            double right = squaredDistanceToBox(p, nodes_[node.right].low, nodes_[node.right].high);
+            stack[top++] = left < right ? node.right : node.left;
+            stack[top++] = left < right ? node.left : node.right;
+            continue;
+        }
+        for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+            uint32_t t = order_[i];
+            glm::dvec3 q = closestPointOnTriangle(p, vertices_[3 * t], vertices_[3 * t + 1], vertices_[3 * t + 2]);
+            double d = glm::dot(q - p, q - p);
+            if (d <= best) {
+                best = d;
+                nearest = {q, 0.0, t, true};
+            }
+        }
+    }
+    if (nearest.found) nearest.distance = glm::length(nearest.point - p);
+    return nearest;
 }
 
 }  // namespace dovetail

@@ -1,7 +1,8 @@
 #pragma once
 // A bounding volume hierarchy over world-space triangles (double precision),
-// answering "every triangle this ray hits". Median split on the longest axis
-// of the centroids' box; leaves of at most 4 triangles.
+// answering "every triangle this ray hits" and "the nearest point of any
+// triangle". Median split on the longest axis of the centroids' box; leaves of
+// at most 4 triangles.
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +16,13 @@ struct RayHit {
     double u = 0.0, v = 0.0;  // barycentric weights of vertices 1 and 2
 };
 
+struct NearestPoint {
+    glm::dvec3 point{0.0};
+    double distance = 0.0;  // from the query point
+    uint32_t triangle = 0;
+    bool found = false;  // false without triangles or beyond the search radius
+};
+
 class TriangleBvh {
 public:
     // Three vertices per triangle.
@@ -25,6 +33,10 @@ public:
     // triangle's plane hit nothing.
     void intersectAll(const glm::dvec3& origin, const glm::dvec3& direction, double tMin, double tMax,
                       std::vector<RayHit>& hits) const;
+
+    // The point of the triangles nearest `p`, searched within `maxDistance`
+    // (nodes are visited nearer box first and skipped beyond the best so far).
+    NearestPoint nearestPoint(const glm::dvec3& p, double maxDistance = 1e300) const;
 
 private:
     struct Node {

@@ -26,7 +26,8 @@ dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cp
   render/order_bound_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
-dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp)
+dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/distance_transform_test.cpp
+  geometry/closest_point_test.cpp)
 target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
