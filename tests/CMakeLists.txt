@@ -105,3 +105,7 @@ target_link_libraries(allocation_tests PRIVATE dovetail_render)
 
 dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
+
+# The planning tools against closed forms: clearance, the scalpel path.
+dovetail_test(planning_tests planning/clearance_test.cpp)
+target_link_libraries(planning_tests PRIVATE dovetail_planning)

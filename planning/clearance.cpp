@@ -1,0 +1,241 @@
+#include "planning/clearance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace dovetail {
+namespace {
+
+// Bisection steps for the threshold crossing, on a segment of at most one
+// voxel diagonal: 2^-10 of it, far below the half-diagonal bound.
+constexpr int kCrossingSteps = 10;
+
+glm::dvec3 apply(const glm::dmat4& transform, const glm::dvec3& p) { return glm::dvec3(transform * glm::dvec4(p, 1.0)); }
+
+// The largest distance from a point of the triangle to its nearest vertex:
+// the circumradius for an acute triangle (at the circumcentre, inside it),
+// half the longest edge otherwise.
+double coveringRadius(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    double ab = glm::length(b - a), bc = glm::length(c - b), ca = glm::length(a - c);
+    double longest = std::max({ab, bc, ca});
+    double others = ab * ab + bc * bc + ca * ca - longest * longest;
+    if (longest * longest >= others) return 0.5 * longest;  // right or obtuse
+    double area = 0.5 * glm::length(glm::cross(b - a, c - a));
+    return area > 0 ? ab * bc * ca / (4.0 * area) : 0.5 * longest;
+}
+
+// True when the matrix's linear part maps every length by one factor (a
+// rotation, a reflection, a uniform scale): nearest points stay nearest.
+bool isSimilarity(const glm::dmat4& transform) {
+    glm::dmat3 linear(transform);
+    glm::dmat3 metric = glm::transpose(linear) * linear;
+    double scale = (metric[0][0] + metric[1][1] + metric[2][2]) / 3.0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (std::abs(metric[i][j] - (i == j ? scale : 0.0)) > 1e-9 * scale) return false;
+    return true;
+}
+
+// Minimum, per-vertex distances, bands and the sampling bound, given the
+// distance and nearest point of a world point.
+template <typename NearestOf>
+ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const ClearanceBands& bands,
+                           NearestOf nearestOf) {
+    ClearanceResult result;
+    std::vector<glm::dvec3> world(samples.vertices.size());
+    for (size_t i = 0; i < world.size(); ++i) world[i] = apply(mesh.transform, samples.vertices[i]);
+    auto consider = [&](const glm::dvec3& p, double distance, const glm::dvec3& point) {
+        if (distance < result.minimum) {
+            result.minimum = distance;
+            result.meshPoint = p;
+            result.structurePoint = point;
+            result.found = true;
+        }
+    };
+    result.vertexDistances.resize(world.size());
+    for (size_t i = 0; i < world.size(); ++i) {
+        auto [found, distance, point] = nearestOf(world[i]);
+        if (!found) return ClearanceResult{};
+        result.vertexDistances[i] = distance;
+        consider(world[i], distance, point);
+        ++result.bandCounts[static_cast<int>(bandOf(distance, bands))];
+    }
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const glm::dvec3& a = world[samples.positionVertex[3 * t]];
+        const glm::dvec3& b = world[samples.positionVertex[3 * t + 1]];
+        const glm::dvec3& c = world[samples.positionVertex[3 * t + 2]];
+        glm::dvec3 centroid = (a + b + c) / 3.0;
+        auto [found, distance, point] = nearestOf(centroid);
+        consider(centroid, distance, point);
+        result.samplingBound = std::max(result.samplingBound, coveringRadius(a, b, c));
+    }
+    return result;
+}
+
+}  // namespace
+
+ClearanceBand bandOf(double distance, const ClearanceBands& bands) {
+    if (distance < bands.redBelow) return ClearanceBand::Red;
+    if (distance < bands.amberBelow) return ClearanceBand::Amber;
+    return ClearanceBand::Green;
+}
+
+MeshSamples::MeshSamples(const Mesh& mesh) {
+    struct Hash {
+        size_t operator()(const glm::dvec3& p) const {
+            std::hash<double> h;
+            return h(p.x) ^ (h(p.y) * 31) ^ (h(p.z) * 1000003);
+        }
+    };
+    std::unordered_map<glm::dvec3, uint32_t, Hash> index;
+    positionVertex.reserve(mesh.positions.size());
+    for (const glm::dvec3& p : mesh.positions) {
+        auto [entry, fresh] = index.emplace(p, static_cast<uint32_t>(vertices.size()));
+        if (fresh) vertices.push_back(p);
+        positionVertex.push_back(entry->second);
+    }
+}
+
+VolumeDistanceField::VolumeDistanceField(const Volume& volume, double threshold) : threshold_(threshold) {
+    glm::dmat3 linear(volume.indexToWorld());
+    glm::dvec3 spacing(glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]));
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j)
+            if (std::abs(glm::dot(linear[i], linear[j])) > 1e-9 * spacing[i] * spacing[j])
+                throw std::invalid_argument("volume '" + volume.name +
+                                            "': its voxel axes are not orthogonal (a sheared grid), which the "
+                                            "distance transform cannot measure");
+    std::vector<uint8_t> mask(volume.voxels.count());
+    for (size_t i = 0; i < mask.size(); ++i) {
+        mask[i] = volume.voxels.at(i) >= threshold ? 1 : 0;
+        if (mask[i]) empty_ = false;
+    }
+    transform_ = euclideanDistanceTransform(mask, volume.dims, spacing);
+}
+
+bool VolumeDistanceField::inStructure(const Volume& volume, const glm::dvec3& index) const {
+    bool inside = false;
+    double value = volume.sampleIndex(index, inside);
+    return inside && value >= threshold_;
+}
+
+VolumeDistanceField::Nearest VolumeDistanceField::nearest(const Volume& volume, const glm::dvec3& world) const {
+    if (empty_) return {};
+    glm::dmat4 toWorld = volume.indexToWorld();
+    glm::dvec3 index = apply(glm::inverse(toWorld), world);
+    if (inStructure(volume, index)) return {true, 0.0, world};
+    // The nearest foreground centre of each of the 8 surrounding voxel
+    // centres (clamped to the grid); the nearest of those to the point.
+    glm::ivec3 dims = transform_.dims;
+    glm::dvec3 clamped = glm::clamp(index, glm::dvec3(0.0), glm::dvec3(dims - 1));
+    glm::ivec3 base = glm::min(glm::ivec3(glm::floor(clamped)), glm::max(dims - 2, 0));
+    glm::dmat3 linear(toWorld);
+    double best = std::numeric_limits<double>::infinity();
+    glm::dvec3 bestCentre(0.0);
+    for (int corner = 0; corner < 8; ++corner) {
+        glm::ivec3 voxel = glm::min(base + glm::ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1), dims - 1);
+        glm::dvec3 centre(transform_.voxelOf(transform_.nearest[transform_.linearIndex(voxel)]));
+        glm::dvec3 offset = linear * (centre - index);
+        double squared = glm::dot(offset, offset);
+        if (squared < best) best = squared, bestCentre = centre;
+    }
+    // Where the segment from that centre (in the structure) to the point (not
+    // in it) crosses the threshold: first within one voxel diagonal of the
+    // centre, where the surface is, else anywhere on the segment.
+    glm::dvec3 inside = bestCentre, outside = index;
+    glm::dvec3 toPoint = index - bestCentre;
+    double indexLength = glm::length(toPoint);
+    if (indexLength > std::sqrt(3.0)) {
+        glm::dvec3 near = bestCentre + toPoint * (std::sqrt(3.0) / indexLength);
+        if (inStructure(volume, near)) inside = near;
+        else outside = near;
+    }
+    for (int step = 0; step < kCrossingSteps; ++step) {
+        glm::dvec3 middle = 0.5 * (inside + outside);
+        if (inStructure(volume, middle)) inside = middle;
+        else outside = middle;
+    }
+    // The inner end: a point of the structure, so the distance never falls
+    // below the true one.
+    glm::dvec3 point = apply(toWorld, inside);
+    return {true, glm::length(world - point), point};
+}
+
+ClearanceResult clearanceToVolume(const Mesh& mesh, const MeshSamples& samples, const Volume& volume,
+                                  const VolumeDistanceField& field, const ClearanceBands& bands) {
+    if (field.empty()) return {};
+    ClearanceResult result = sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p) {
+        VolumeDistanceField::Nearest n = field.nearest(volume, p);
+        return std::tuple{n.found, n.distance, n.point};
+    });
+    result.structureBound = field.halfVoxelDiagonal();
+    return result;
+}
+
+TriangleBvh buildMeshBvh(const Mesh& mesh) {
+    TriangleBvh bvh;
+    bvh.build(mesh.positions);
+    return bvh;
+}
+
+ClearanceResult clearanceToMesh(const Mesh& mesh, const MeshSamples& samples, const Mesh& structure,
+                                const TriangleBvh& structureBvh, const ClearanceBands& bands) {
+    if (structure.positions.empty()) return {};
+    // A similarity keeps nearest points nearest: query in the structure's own
+    // frame. Otherwise (a non-uniform scale) a BVH of its world triangles.
+    TriangleBvh worldBvh;
+    glm::dmat4 toStructure(1.0), fromStructure(1.0);
+    const TriangleBvh* bvh = &structureBvh;
+    if (isSimilarity(structure.transform)) {
+        toStructure = glm::inverse(structure.transform);
+        fromStructure = structure.transform;
+    } else {
+        std::vector<glm::dvec3> world;
+        for (const glm::dvec3& p : structure.positions) world.push_back(apply(structure.transform, p));
+        worldBvh.build(world);
+        bvh = &worldBvh;
+    }
+    return sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p) {
+        NearestPoint n = bvh->nearestPoint(apply(toStructure, p));
+        glm::dvec3 point = apply(fromStructure, n.point);
+        return std::tuple{n.found, glm::length(p - point), point};
+    });
+}
+
+const VolumeDistanceField& ClearanceCache::field(const Volume& volume, double threshold) {
+    std::unique_ptr<VolumeDistanceField>& entry = fields_[{volume.id, threshold}];
+    if (!entry) entry = std::make_unique<VolumeDistanceField>(volume, threshold);
+    return *entry;
+}
+
+const MeshSamples& ClearanceCache::samples(const Mesh& mesh) {
+    std::unique_ptr<MeshSamples>& entry = samples_[mesh.id];
+    if (!entry || entry->positionVertex.size() != mesh.positions.size()) entry = std::make_unique<MeshSamples>(mesh);
+    return *entry;
+}
+
+const TriangleBvh& ClearanceCache::bvh(const Mesh& mesh) {
+    std::unique_ptr<TriangleBvh>& entry = bvhs_[mesh.id];
+    if (!entry) entry = std::make_unique<TriangleBvh>(buildMeshBvh(mesh));
+    return *entry;
+}
+
+void ClearanceCache::forget(ObjectId id) {
+    for (auto it = fields_.begin(); it != fields_.end();) it = it->first.first == id ? fields_.erase(it) : std::next(it);
+    samples_.erase(id);
+    bvhs_.erase(id);
+}
+
+ClearanceResult ClearanceCache::toVolume(const Mesh& mesh, const Volume& volume, double threshold,
+                                         const ClearanceBands& bands) {
+    return clearanceToVolume(mesh, samples(mesh), volume, field(volume, threshold), bands);
+}
+
+ClearanceResult ClearanceCache::toMesh(const Mesh& mesh, const Mesh& structure, const ClearanceBands& bands) {
+    return clearanceToMesh(mesh, samples(mesh), structure, bvh(structure), bands);
+}
+
+}  // namespace dovetail

@@ -1,0 +1,115 @@
+#pragma once
+// Clearance: how close a mesh's surface comes to a structure, either the
+// voxels of a volume at or above a threshold (bone in a CT, vessels in an
+// angiogram) or another mesh. docs/design.md "Clearance" derives the bounds.
+//
+// The mesh is sampled at its vertices (equal positions merged) and at its
+// triangles' centroids. The distance is 1-Lipschitz, so the surface's true
+// minimum is at least the samples' minimum less `samplingBound`, the largest
+// distance from any point of a triangle to its nearest vertex.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "geometry/distance_transform.h"
+#include "geometry/triangle_bvh.h"
+#include "scene/mesh.h"
+#include "scene/volume.h"
+
+namespace dovetail {
+
+// Distances below `redBelow` are red, below `amberBelow` amber, the rest green (mm).
+struct ClearanceBands {
+    double redBelow = 2.0;
+    double amberBelow = 5.0;
+    bool operator==(const ClearanceBands&) const = default;
+};
+enum class ClearanceBand { Red = 0, Amber = 1, Green = 2 };
+ClearanceBand bandOf(double distance, const ClearanceBands& bands);
+
+// A mesh's sample points in its own frame, computed once per mesh.
+struct MeshSamples {
+    std::vector<glm::dvec3> vertices;        // distinct positions
+    std::vector<uint32_t> positionVertex;    // mesh.positions[i] is vertices[positionVertex[i]]
+    explicit MeshSamples(const Mesh& mesh);
+};
+
+struct ClearanceResult {
+    bool found = false;  // false: the structure is empty (no voxel at the threshold, no triangle)
+    double minimum = std::numeric_limits<double>::infinity();  // mm, over every sample
+    glm::dvec3 meshPoint{0.0}, structurePoint{0.0};            // world, the pair at the minimum
+    std::vector<double> vertexDistances;                       // per MeshSamples::vertices
+    std::array<size_t, 3> bandCounts{0, 0, 0};                 // vertices per ClearanceBand
+    // The surface's minimum is at least minimum - samplingBound (mm).
+    double samplingBound = 0.0;
+    // A volume's distances lie in [true, true + structureBound] (mm): half the
+    // voxel diagonal; 0 for a mesh (exact).
+    double structureBound = 0.0;
+};
+
+// The distance to a volume's threshold surface: the exact distance
+// transform of its voxels >= threshold (built once), then per point the
+// nearest foreground voxel centre among those of the 8 surrounding voxel
+// centres, and the point where the segment to it crosses the threshold
+// (trilinear values, bisection). Throws std::invalid_argument for a volume
+// whose voxel axes are not orthogonal (the transform needs a box grid).
+class VolumeDistanceField {
+public:
+    VolumeDistanceField(const Volume& volume, double threshold);
+
+    struct Nearest {
+        bool found = false;
+        double distance = 0.0;      // mm; 0 where the point is inside the structure
+        glm::dvec3 point{0.0};      // world: on the threshold surface (or the query point, inside)
+    };
+    // `volume` is the one the field was built from, with its pose now.
+    Nearest nearest(const Volume& volume, const glm::dvec3& world) const;
+
+    bool empty() const { return empty_; }
+    double threshold() const { return threshold_; }
+    double halfVoxelDiagonal() const { return 0.5 * glm::length(transform_.spacing); }
+
+private:
+    bool inStructure(const Volume& volume, const glm::dvec3& index) const;
+
+    DistanceTransform transform_;
+    double threshold_ = 0.0;
+    bool empty_ = true;
+};
+
+// Clearance from the mesh to a volume's structure.
+ClearanceResult clearanceToVolume(const Mesh& mesh, const MeshSamples& samples, const Volume& volume,
+                                  const VolumeDistanceField& field, const ClearanceBands& bands);
+// Clearance from the mesh to another mesh's surface (`structureBvh` built over
+// the structure's triangles in its own frame; see buildMeshBvh).
+ClearanceResult clearanceToMesh(const Mesh& mesh, const MeshSamples& samples, const Mesh& structure,
+                                const TriangleBvh& structureBvh, const ClearanceBands& bands);
+TriangleBvh buildMeshBvh(const Mesh& mesh);
+
+// The fields and BVHs of a session: a volume's distance transform is built
+// once per volume and threshold, a mesh's samples and BVH once per mesh;
+// moving either keeps them (they live in the objects' own frames). `forget`
+// drops what was built for an object whose voxels or triangles changed.
+class ClearanceCache {
+public:
+    const VolumeDistanceField& field(const Volume& volume, double threshold);
+    const MeshSamples& samples(const Mesh& mesh);
+    const TriangleBvh& bvh(const Mesh& mesh);
+    void forget(ObjectId id);
+
+    ClearanceResult toVolume(const Mesh& mesh, const Volume& volume, double threshold, const ClearanceBands& bands);
+    ClearanceResult toMesh(const Mesh& mesh, const Mesh& structure, const ClearanceBands& bands);
+
+private:
+    std::map<std::pair<ObjectId, double>, std::unique_ptr<VolumeDistanceField>> fields_;
+    std::map<ObjectId, std::unique_ptr<MeshSamples>> samples_;
+    std::map<ObjectId, std::unique_ptr<TriangleBvh>> bvhs_;
+};
+
+}  // namespace dovetail
