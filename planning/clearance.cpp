@@ -18,7 +18,7 @@ glm::dvec3 apply(const glm::dmat4& transform, const glm::dvec3& p) { return glm:
 // The largest distance from a point of the triangle to its nearest vertex:
 // the circumradius for an acute triangle (at the circumcentre, inside it),
 // half the longest edge otherwise.
-double coveringRadius(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+double triangleCoveringRadius(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
     double ab = glm::length(b - a), bc = glm::length(c - b), ca = glm::length(a - c);
     double longest = std::max({ab, bc, ca});
     double others = ab * ab + bc * bc + ca * ca - longest * longest;
@@ -39,6 +39,14 @@ bool isSimilarity(const glm::dmat4& transform) {
     return true;
 }
 
+// The most the transform's linear part lengthens any vector: the columns'
+// length for a similarity, else the Frobenius norm (an upper bound).
+double largestStretch(const glm::dmat4& transform) {
+    glm::dmat3 linear(transform);
+    if (isSimilarity(transform)) return glm::length(linear[0]);
+    return std::sqrt(glm::dot(linear[0], linear[0]) + glm::dot(linear[1], linear[1]) + glm::dot(linear[2], linear[2]));
+}
+
 // Minimum, per-vertex distances, bands and the sampling bound, given the
 // distance and nearest point of a world point.
 template <typename NearestOf>
@@ -56,6 +64,7 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
         }
     };
     result.vertexDistances.resize(world.size());
+    result.samplingBound = samples.coveringRadius * largestStretch(mesh.transform);
     for (size_t i = 0; i < world.size(); ++i) {
         auto [found, distance, point] = nearestOf(world[i]);
         if (!found) return ClearanceResult{};
@@ -63,14 +72,10 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
         consider(world[i], distance, point);
         ++result.bandCounts[static_cast<int>(bandOf(distance, bands))];
     }
-    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
-        const glm::dvec3& a = world[samples.positionVertex[3 * t]];
-        const glm::dvec3& b = world[samples.positionVertex[3 * t + 1]];
-        const glm::dvec3& c = world[samples.positionVertex[3 * t + 2]];
-        glm::dvec3 centroid = (a + b + c) / 3.0;
-        auto [found, distance, point] = nearestOf(centroid);
-        consider(centroid, distance, point);
-        result.samplingBound = std::max(result.samplingBound, coveringRadius(a, b, c));
+    for (const glm::dvec3& own : samples.surfacePoints) {
+        glm::dvec3 p = apply(mesh.transform, own);
+        auto [found, distance, point] = nearestOf(p);
+        consider(p, distance, point);
     }
     return result;
 }
@@ -83,7 +88,7 @@ ClearanceBand bandOf(double distance, const ClearanceBands& bands) {
     return ClearanceBand::Green;
 }
 
-MeshSamples::MeshSamples(const Mesh& mesh) {
+MeshSamples::MeshSamples(const Mesh& mesh, double maxCoveringRadius) {
     struct Hash {
         size_t operator()(const glm::dvec3& p) const {
             std::hash<double> h;
@@ -96,6 +101,37 @@ MeshSamples::MeshSamples(const Mesh& mesh) {
         auto [entry, fresh] = index.emplace(p, static_cast<uint32_t>(vertices.size()));
         if (fresh) vertices.push_back(p);
         positionVertex.push_back(entry->second);
+    }
+    // Longest-edge bisection until each piece is within the radius: a sliver
+    // splits along its length only. Each split's midpoint and each final
+    // piece's centroid are samples; the pieces' vertices are all samples.
+    struct Piece {
+        glm::dvec3 a, b, c;
+    };
+    std::vector<Piece> pieces;
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        pieces.push_back({mesh.positions[3 * t], mesh.positions[3 * t + 1], mesh.positions[3 * t + 2]});
+        while (!pieces.empty()) {
+            Piece piece = pieces.back();
+            pieces.pop_back();
+            double radius = triangleCoveringRadius(piece.a, piece.b, piece.c);
+            if (radius <= maxCoveringRadius) {
+                surfacePoints.push_back((piece.a + piece.b + piece.c) / 3.0);
+                coveringRadius = std::max(coveringRadius, radius);
+                continue;
+            }
+            if (surfacePoints.size() > (1u << 26))
+                throw std::invalid_argument("mesh '" + mesh.name + "': too fine a sampling asked for");
+            // Rotate so that a-b is the longest edge, then split it.
+            double ab = glm::length(piece.b - piece.a), bc = glm::length(piece.c - piece.b),
+                   ca = glm::length(piece.a - piece.c);
+            if (bc >= ab && bc >= ca) piece = {piece.b, piece.c, piece.a};
+            else if (ca >= ab && ca >= bc) piece = {piece.c, piece.a, piece.b};
+            glm::dvec3 middle = 0.5 * (piece.a + piece.b);
+            surfacePoints.push_back(middle);
+            pieces.push_back({piece.a, middle, piece.c});
+            pieces.push_back({middle, piece.b, piece.c});
+        }
     }
 }
 
@@ -211,9 +247,10 @@ const VolumeDistanceField& ClearanceCache::field(const Volume& volume, double th
     return *entry;
 }
 
-const MeshSamples& ClearanceCache::samples(const Mesh& mesh) {
-    std::unique_ptr<MeshSamples>& entry = samples_[mesh.id];
-    if (!entry || entry->positionVertex.size() != mesh.positions.size()) entry = std::make_unique<MeshSamples>(mesh);
+const MeshSamples& ClearanceCache::samples(const Mesh& mesh, double maxCoveringRadius) {
+    std::unique_ptr<MeshSamples>& entry = samples_[{mesh.id, maxCoveringRadius}];
+    if (!entry || entry->positionVertex.size() != mesh.positions.size())
+        entry = std::make_unique<MeshSamples>(mesh, maxCoveringRadius);
     return *entry;
 }
 
@@ -225,17 +262,18 @@ const TriangleBvh& ClearanceCache::bvh(const Mesh& mesh) {
 
 void ClearanceCache::forget(ObjectId id) {
     for (auto it = fields_.begin(); it != fields_.end();) it = it->first.first == id ? fields_.erase(it) : std::next(it);
-    samples_.erase(id);
+    for (auto it = samples_.begin(); it != samples_.end();) it = it->first.first == id ? samples_.erase(it) : std::next(it);
     bvhs_.erase(id);
 }
 
 ClearanceResult ClearanceCache::toVolume(const Mesh& mesh, const Volume& volume, double threshold,
-                                         const ClearanceBands& bands) {
-    return clearanceToVolume(mesh, samples(mesh), volume, field(volume, threshold), bands);
+                                         const ClearanceBands& bands, double maxCoveringRadius) {
+    return clearanceToVolume(mesh, samples(mesh, maxCoveringRadius), volume, field(volume, threshold), bands);
 }
 
-ClearanceResult ClearanceCache::toMesh(const Mesh& mesh, const Mesh& structure, const ClearanceBands& bands) {
-    return clearanceToMesh(mesh, samples(mesh), structure, bvh(structure), bands);
+ClearanceResult ClearanceCache::toMesh(const Mesh& mesh, const Mesh& structure, const ClearanceBands& bands,
+                                       double maxCoveringRadius) {
+    return clearanceToMesh(mesh, samples(mesh, maxCoveringRadius), structure, bvh(structure), bands);
 }
 
 }  // namespace dovetail

@@ -20,24 +20,27 @@
 #include "geometry/distance_transform.h"
 #include "geometry/triangle_bvh.h"
 #include "scene/mesh.h"
+#include "scene/planning_setups.h"
 #include "scene/volume.h"
 
 namespace dovetail {
 
-// Distances below `redBelow` are red, below `amberBelow` amber, the rest green (mm).
-struct ClearanceBands {
-    double redBelow = 2.0;
-    double amberBelow = 5.0;
-    bool operator==(const ClearanceBands&) const = default;
-};
 enum class ClearanceBand { Red = 0, Amber = 1, Green = 2 };
 ClearanceBand bandOf(double distance, const ClearanceBands& bands);
 
-// A mesh's sample points in its own frame, computed once per mesh.
+// A mesh's sample points in its own frame, computed once per mesh: its
+// distinct vertices, and on each triangle its centroid or, where the
+// triangle's covering radius (the largest distance from a point of it to its
+// nearest vertex) exceeds `maxCoveringRadius`, the vertices and centroids of
+// the pieces that halving its longest edge again and again leaves, each
+// within that radius.
 struct MeshSamples {
     std::vector<glm::dvec3> vertices;        // distinct positions
     std::vector<uint32_t> positionVertex;    // mesh.positions[i] is vertices[positionVertex[i]]
-    explicit MeshSamples(const Mesh& mesh);
+    std::vector<glm::dvec3> surfacePoints;   // the triangles' other samples
+    double coveringRadius = 0.0;             // the largest over the (sub-)triangles, in the mesh's frame
+    explicit MeshSamples(const Mesh& mesh,
+                         double maxCoveringRadius = std::numeric_limits<double>::infinity());
 };
 
 struct ClearanceResult {
@@ -99,16 +102,19 @@ TriangleBvh buildMeshBvh(const Mesh& mesh);
 class ClearanceCache {
 public:
     const VolumeDistanceField& field(const Volume& volume, double threshold);
-    const MeshSamples& samples(const Mesh& mesh);
+    const MeshSamples& samples(const Mesh& mesh,
+                               double maxCoveringRadius = std::numeric_limits<double>::infinity());
     const TriangleBvh& bvh(const Mesh& mesh);
     void forget(ObjectId id);
 
-    ClearanceResult toVolume(const Mesh& mesh, const Volume& volume, double threshold, const ClearanceBands& bands);
-    ClearanceResult toMesh(const Mesh& mesh, const Mesh& structure, const ClearanceBands& bands);
+    ClearanceResult toVolume(const Mesh& mesh, const Volume& volume, double threshold, const ClearanceBands& bands,
+                             double maxCoveringRadius = std::numeric_limits<double>::infinity());
+    ClearanceResult toMesh(const Mesh& mesh, const Mesh& structure, const ClearanceBands& bands,
+                           double maxCoveringRadius = std::numeric_limits<double>::infinity());
 
 private:
     std::map<std::pair<ObjectId, double>, std::unique_ptr<VolumeDistanceField>> fields_;
-    std::map<ObjectId, std::unique_ptr<MeshSamples>> samples_;
+    std::map<std::pair<ObjectId, double>, std::unique_ptr<MeshSamples>> samples_;
     std::map<ObjectId, std::unique_ptr<TriangleBvh>> bvhs_;
 };
 

@@ -107,5 +107,5 @@ dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
 # The planning tools against closed forms: clearance, the scalpel path.
-dovetail_test(planning_tests planning/clearance_test.cpp)
+dovetail_test(planning_tests planning/clearance_test.cpp planning/scalpel_path_test.cpp)
 target_link_libraries(planning_tests PRIVATE dovetail_planning)
