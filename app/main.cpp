@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "app/clearance_command.h"
 #include "app/compare_command.h"
 #include "app/info_command.h"
 #include "app/make_samples_command.h"
@@ -24,6 +25,7 @@ const char* const kUsage =
     "  replay S.jsonl -o DIR          render a recorded session's frames headless (see dovetail replay --help)\n"
     "  compare A B                    error metrics between two images (see dovetail compare --help)\n"
     "  sweep SCENE.json [--slices L]  frame time against error over settings (see dovetail sweep --help)\n"
+    "  clearance SCENE.json --mesh M  distance from a mesh to a structure (see dovetail clearance --help)\n"
     "  view SCENE.json                open the interactive viewer\n";
 }
 
@@ -64,6 +66,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         return dovetail::runCompareCommand(rest);
+    }
+    if (command == "clearance") {
+        if (wantsHelp) {
+            std::cout << dovetail::kClearanceUsage;
+            return 0;
+        }
+        return dovetail::runClearanceCommand(rest);
     }
     if (command == "sweep") {
         if (wantsHelp) {

@@ -55,6 +55,7 @@ endif()
 dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp ${PROJECT_SOURCE_DIR}/app/context_limits.cpp)
 target_link_libraries(cli_tests PRIVATE dovetail_render)
 target_sources(cli_tests PRIVATE app/per_pixel_report_test.cpp)  # issue 9, item 11
+target_sources(cli_tests PRIVATE app/clearance_command_test.cpp)  # issue 13, item 3
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests dovetail)
 
