@@ -1,5 +1,6 @@
 #include "edit/scene_commands.h"
 
+#include "edit/scalpel_depth_command.h"
 #include "io/scene_values.h"
 
 namespace dovetail {
@@ -93,6 +94,7 @@ void addSceneCommands(CommandRegistry& registry) {
     addPropertyCommand<VolumeOpacityScaleProperty>(registry);
     addPropertyCommand<RenderSettingsProperty>(registry);
     addPropertyCommand<CameraProperty>(registry);
+    addScalpelDepthCommand(registry);
 }
 
 }  // namespace dovetail

@@ -5,6 +5,7 @@ add_library(dovetail_io
   scene_file.cpp
   scene_values.cpp
   plan_file.cpp
+  planning_setups_file.cpp
   session_file.cpp
   mesh_file.cpp
   text_mesh_files.cpp

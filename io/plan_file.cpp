@@ -1,4 +1,5 @@
 #include "io/plan_file.h"
+#include "io/planning_setups_file.h"
 
 #include <filesystem>
 
@@ -177,6 +178,7 @@ std::string planText(const Scene& scene, const std::string& planDirectory, const
               {"camera", Json(cameraJson(scene.camera))},
               {"background", vectorJson(scene.background)},
               {"render", Json(renderSettingsJson(scene.render))}};
+    writePlanningSetups(scene, root);
     std::string text;
     print(root, 0, text);
     return text + "\n";

@@ -15,6 +15,7 @@
 #include "io/json_fields.h"
 #include "io/mesh_file.h"
 #include "io/scene_values.h"
+#include "io/planning_setups_file.h"
 #include "io/volume_file.h"
 #include "scene/procedural.h"
 #include "scene/scene_objects.h"
@@ -455,7 +456,7 @@ struct SceneReader {
     }
 
     Scene scene(const JsonFields& root) const {
-        root.expectObject({"volumes", "meshes", "camera", "background", "render"});
+        root.expectObject({"volumes", "meshes", "camera", "background", "render", "clearances", "scalpel_paths"});
         Scene scene;
         if (root.has("volumes")) {
             JsonFields list = root.child("volumes");
@@ -478,6 +479,7 @@ struct SceneReader {
         }
         if (root.has("render")) scene.render = render(root.child("render"));
         objectIds(root, scene);
+        readPlanningSetups(root, scene);
         return scene;
     }
 

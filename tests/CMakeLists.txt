@@ -21,6 +21,8 @@ target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/session_file_test.cpp
   edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
+target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp)  # issue 13, item 5
+target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
   render/order_bound_test.cpp)

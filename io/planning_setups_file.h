@@ -1,0 +1,22 @@
+#pragma once
+// The planning tools' set-ups in a scene file or plan (docs/scene-format.md,
+// "clearances" and "scalpel_paths"), both ways. Objects by name, as every
+// JSON form of Dovetail names them; read after the scene's objects and ids.
+#include <nlohmann/json.hpp>
+
+#include "io/json_fields.h"
+#include "scene/scene.h"
+
+namespace dovetail {
+
+// Reads root's "clearances" and "scalpel_paths" into `scene` (whose volumes
+// and meshes are read). Errors through JsonFields::fail, naming the JSON path.
+void readPlanningSetups(const JsonFields& root, Scene& scene);
+// Adds them to a plan's root object (nothing when the scene has none), keys in order.
+void writePlanningSetups(const Scene& scene, nlohmann::ordered_json& root);
+
+// The JSON form of a path's depth edit, and its check (a finite depth from 0
+// to the path's length); edit/ reads and writes it through these.
+double readScalpelDepth(const JsonFields& node, const ScalpelPath& path);
+
+}  // namespace dovetail
