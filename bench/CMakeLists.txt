@@ -15,3 +15,7 @@ target_include_directories(order_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(session_recording_benchmark session_recording_benchmark.cpp)
 target_link_libraries(session_recording_benchmark PRIVATE dovetail_edit benchmark::benchmark)
 target_include_directories(session_recording_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(clearance_benchmark clearance_benchmark.cpp)
+target_link_libraries(clearance_benchmark PRIVATE dovetail_planning benchmark::benchmark)
+target_include_directories(clearance_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

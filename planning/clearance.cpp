@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 namespace dovetail {
@@ -55,6 +56,16 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
     ClearanceResult result;
     std::vector<glm::dvec3> world(samples.vertices.size());
     for (size_t i = 0; i < world.size(); ++i) world[i] = apply(mesh.transform, samples.vertices[i]);
+    // The distance is 1-Lipschitz: the last sample's distance plus the way
+    // from it bounds this one's, so a search can start with that radius.
+    glm::dvec3 last(0.0);
+    double lastDistance = std::numeric_limits<double>::infinity();
+    auto nearestWithHint = [&](const glm::dvec3& p) {
+        auto found = nearestOf(p, lastDistance + glm::length(p - last) * (1.0 + 1e-12) + 1e-9);
+        last = p;
+        lastDistance = std::get<1>(found);
+        return found;
+    };
     auto consider = [&](const glm::dvec3& p, double distance, const glm::dvec3& point) {
         if (distance < result.minimum) {
             result.minimum = distance;
@@ -66,7 +77,7 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
     result.vertexDistances.resize(world.size());
     result.samplingBound = samples.coveringRadius * largestStretch(mesh.transform);
     for (size_t i = 0; i < world.size(); ++i) {
-        auto [found, distance, point] = nearestOf(world[i]);
+        auto [found, distance, point] = nearestWithHint(world[i]);
         if (!found) return ClearanceResult{};
         result.vertexDistances[i] = distance;
         consider(world[i], distance, point);
@@ -74,7 +85,7 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
     }
     for (const glm::dvec3& own : samples.surfacePoints) {
         glm::dvec3 p = apply(mesh.transform, own);
-        auto [found, distance, point] = nearestOf(p);
+        auto [found, distance, point] = nearestWithHint(p);
         consider(p, distance, point);
     }
     return result;
@@ -159,9 +170,14 @@ bool VolumeDistanceField::inStructure(const Volume& volume, const glm::dvec3& in
 }
 
 VolumeDistanceField::Nearest VolumeDistanceField::nearest(const Volume& volume, const glm::dvec3& world) const {
-    if (empty_) return {};
     glm::dmat4 toWorld = volume.indexToWorld();
-    glm::dvec3 index = apply(glm::inverse(toWorld), world);
+    return nearest(volume, toWorld, glm::inverse(toWorld), world);
+}
+
+VolumeDistanceField::Nearest VolumeDistanceField::nearest(const Volume& volume, const glm::dmat4& toWorld,
+                                                          const glm::dmat4& toIndex, const glm::dvec3& world) const {
+    if (empty_) return {};
+    glm::dvec3 index = apply(toIndex, world);
     if (inStructure(volume, index)) return {true, 0.0, world};
     // The nearest foreground centre of each of the 8 surrounding voxel
     // centres (clamped to the grid); the nearest of those to the point.
@@ -203,8 +219,9 @@ VolumeDistanceField::Nearest VolumeDistanceField::nearest(const Volume& volume, 
 ClearanceResult clearanceToVolume(const Mesh& mesh, const MeshSamples& samples, const Volume& volume,
                                   const VolumeDistanceField& field, const ClearanceBands& bands) {
     if (field.empty()) return {};
-    ClearanceResult result = sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p) {
-        VolumeDistanceField::Nearest n = field.nearest(volume, p);
+    glm::dmat4 toWorld = volume.indexToWorld(), toIndex = glm::inverse(toWorld);
+    ClearanceResult result = sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double) {
+        VolumeDistanceField::Nearest n = field.nearest(volume, toWorld, toIndex, p);
         return std::tuple{n.found, n.distance, n.point};
     });
     result.structureBound = field.halfVoxelDiagonal();
@@ -234,8 +251,12 @@ ClearanceResult clearanceToMesh(const Mesh& mesh, const MeshSamples& samples, co
         worldBvh.build(world);
         bvh = &worldBvh;
     }
-    return sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p) {
-        NearestPoint n = bvh->nearestPoint(apply(toStructure, p));
+    // Searched within the hint, in the structure's frame (scaled by the similarity's factor).
+    double scale = glm::length(glm::dmat3(toStructure)[0]);
+    return sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double hint) {
+        glm::dvec3 q = apply(toStructure, p);
+        NearestPoint n = bvh->nearestPoint(q, std::isfinite(hint) ? hint * scale * (1.0 + 1e-9) : 1e300);
+        if (!n.found) n = bvh->nearestPoint(q);  // the hint was rounded too tight
         glm::dvec3 point = apply(fromStructure, n.point);
         return std::tuple{n.found, glm::length(p - point), point};
     });

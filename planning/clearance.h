@@ -73,6 +73,10 @@ public:
     };
     // `volume` is the one the field was built from, with its pose now.
     Nearest nearest(const Volume& volume, const glm::dvec3& world) const;
+    // The same with the volume's index-to-world matrix and its inverse given
+    // (computed once for many points).
+    Nearest nearest(const Volume& volume, const glm::dmat4& toWorld, const glm::dmat4& toIndex,
+                    const glm::dvec3& world) const;
 
     bool empty() const { return empty_; }
     double threshold() const { return threshold_; }
