@@ -14,9 +14,11 @@ add_executable(dovetail
   sweep_results.cpp
   replay_command.cpp
   renderer_update.cpp
-  session_video.cpp)
+  session_video.cpp
+  clearance_command.cpp
+  plan_check_clearance.cpp)
 target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_paper_assignments
-  nlohmann_json::nlohmann_json
+  dovetail_planning nlohmann_json::nlohmann_json
   opencv_videoio)
 # sweep --plot and replay --plot find their bench/ scripts in the source tree it was built from.
 target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,12 +21,15 @@ target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/session_file_test.cpp
   edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
+target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp)  # issue 13, item 5
+target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
   render/order_bound_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
-dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp)
+dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/distance_transform_test.cpp
+  geometry/closest_point_test.cpp)
 target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
@@ -54,6 +57,7 @@ endif()
 dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp ${PROJECT_SOURCE_DIR}/app/context_limits.cpp)
 target_link_libraries(cli_tests PRIVATE dovetail_render)
 target_sources(cli_tests PRIVATE app/per_pixel_report_test.cpp)  # issue 9, item 11
+target_sources(cli_tests PRIVATE app/clearance_command_test.cpp)  # issue 13, item 3
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests dovetail)
 
@@ -104,3 +108,7 @@ target_link_libraries(allocation_tests PRIVATE dovetail_render)
 
 dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
+
+# The planning tools against closed forms: clearance, the scalpel path.
+dovetail_test(planning_tests planning/clearance_test.cpp planning/scalpel_path_test.cpp)
+target_link_libraries(planning_tests PRIVATE dovetail_planning)
