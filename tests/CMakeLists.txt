@@ -104,3 +104,7 @@ target_link_libraries(allocation_tests PRIVATE dovetail_render)
 
 dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
+
+# Planning tools (issue 13): registration, picking, measurements.
+dovetail_test(planning_tests planning/registration_test.cpp)
+target_link_libraries(planning_tests PRIVATE dovetail_planning)
