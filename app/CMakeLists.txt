@@ -15,8 +15,10 @@ add_executable(dovetail
   replay_command.cpp
   renderer_update.cpp
   session_plot.cpp
-  session_video.cpp)
-target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render nlohmann_json::nlohmann_json
+  session_video.cpp
+  register_command.cpp
+  plan_check_command.cpp)
+target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_planning nlohmann_json::nlohmann_json
   opencv_videoio)
 # sweep --plot and replay --plot find their bench/ scripts in the source tree it was built from.
 target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,8 @@
 #include "app/compare_command.h"
 #include "app/info_command.h"
 #include "app/make_samples_command.h"
+#include "app/plan_check_command.h"
+#include "app/register_command.h"
 #include "app/render_command.h"
 #include "app/sweep_command.h"
 #include "app/replay_command.h"
@@ -24,6 +26,8 @@ const char* const kUsage =
     "  replay S.jsonl -o DIR          render a recorded session's frames headless (see dovetail replay --help)\n"
     "  compare A B                    error metrics between two images (see dovetail compare --help)\n"
     "  sweep SCENE.json [--slices L]  frame time against error over settings (see dovetail sweep --help)\n"
+    "  register --fixed F --moving M  landmark registration: transform, FRE, TRE (see dovetail register --help)\n"
+    "  plan-check PLAN.json           a saved plan's registrations and measurements (see --help)\n"
     "  view SCENE.json                open the interactive viewer\n";
 }
 
@@ -56,6 +60,20 @@ int main(int argc, char** argv) {
             return 0;
         }
         return dovetail::runReplayCommand(rest);
+    }
+    if (command == "register") {
+        if (wantsHelp) {
+            std::cout << dovetail::kRegisterUsage;
+            return 0;
+        }
+        return dovetail::runRegisterCommand(rest);
+    }
+    if (command == "plan-check") {
+        if (wantsHelp) {
+            std::cout << dovetail::kPlanCheckUsage;
+            return 0;
+        }
+        return dovetail::runPlanCheckCommand(rest);
     }
     if (command == "make-samples") return dovetail::runMakeSamplesCommand(rest);
     if (command == "compare") {

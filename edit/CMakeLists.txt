@@ -4,6 +4,7 @@ add_library(dovetail_edit
   change_report.cpp
   command_registry.cpp
   scene_commands.cpp
+  plan_commands.cpp
   undo_history.cpp
   document.cpp
   session_recorder.cpp

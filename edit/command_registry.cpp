@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "edit/plan_commands.h"
 #include "edit/scene_commands.h"
 
 namespace dovetail {
@@ -70,6 +71,7 @@ const CommandRegistry& CommandRegistry::standard() {
     static const CommandRegistry registry = [] {
         CommandRegistry r;
         addSceneCommands(r);
+        addPlanCommands(r);
         return r;
     }();
     return registry;

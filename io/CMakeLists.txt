@@ -5,6 +5,7 @@ add_library(dovetail_io
   scene_file.cpp
   scene_values.cpp
   plan_file.cpp
+  plan_objects_json.cpp
   session_file.cpp
   mesh_file.cpp
   text_mesh_files.cpp

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/input_error.h"
+#include "io/plan_objects_json.h"
 #include "io/scene_values.h"
 #include "io/whole_file.h"
 
@@ -177,6 +178,7 @@ std::string planText(const Scene& scene, const std::string& planDirectory, const
               {"camera", Json(cameraJson(scene.camera))},
               {"background", vectorJson(scene.background)},
               {"render", Json(renderSettingsJson(scene.render))}};
+    writePlanObjects(scene, root);
     std::string text;
     print(root, 0, text);
     return text + "\n";

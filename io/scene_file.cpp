@@ -14,6 +14,7 @@
 #include "io/input_error.h"
 #include "io/json_fields.h"
 #include "io/mesh_file.h"
+#include "io/plan_objects_json.h"
 #include "io/scene_values.h"
 #include "io/volume_file.h"
 #include "scene/procedural.h"
@@ -455,7 +456,7 @@ struct SceneReader {
     }
 
     Scene scene(const JsonFields& root) const {
-        root.expectObject({"volumes", "meshes", "camera", "background", "render"});
+        root.expectObject({"volumes", "meshes", "camera", "background", "render", "landmarks", "measurements"});
         Scene scene;
         if (root.has("volumes")) {
             JsonFields list = root.child("volumes");
@@ -478,6 +479,7 @@ struct SceneReader {
         }
         if (root.has("render")) scene.render = render(root.child("render"));
         objectIds(root, scene);
+        readPlanObjects(root, scene);  // after the ids: landmarks refer to meshes
         return scene;
     }
 

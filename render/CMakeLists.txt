@@ -38,5 +38,10 @@ add_library(dovetail_render
   error_metrics.cpp
   reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry
+target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry dovetail_exact_integration
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW Threads::Threads)
+
+# The exact reference's volume integration without OpenGL: the reference
+# renderer and picking (planning/) composite volumes with the same code.
+add_library(dovetail_exact_integration reference/exact_volume_integration.cpp)
+target_link_libraries(dovetail_exact_integration PUBLIC dovetail_scene)

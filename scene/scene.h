@@ -6,6 +6,7 @@
 
 #include "scene/camera.h"
 #include "scene/mesh.h"
+#include "scene/plan_objects.h"
 #include "scene/render_settings.h"
 #include "scene/volume.h"
 
@@ -29,6 +30,8 @@ struct Scene {
     Camera camera;
     glm::dvec3 background{0.0, 0.0, 0.0};
     RenderSettings render;
+    // Landmarks and measurements (scene/plan_objects.h).
+    PlanObjects plan;
     // What the readers found while loading (a slice missing, a spacing
     // assumed) and what was done, each naming its volume: for the user.
     std::vector<std::string> warnings;

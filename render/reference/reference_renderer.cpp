@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "render/frame_view.h"
+#include "render/reference/exact_volume_integration.h"
 #include "geometry/triangle_bvh.h"
 #include "render/shown_objects.h"
 #include "scene/view_ray.h"
@@ -30,15 +31,10 @@ struct SceneTriangle {
     uint32_t triangle;  // within the mesh
 };
 
-// One volume seen along a ray, in its index space.
-struct VolumeOnRay {
-    glm::dvec3 origin, direction;  // index coordinates at t = 0 and per unit t
-    double tEnter, tExit;
-};
-
 class Tracer {
 public:
-    Tracer(const Scene& scene, const ReferenceOptions& options) : scene_(scene), options_(options) {
+    Tracer(const Scene& scene, const ReferenceOptions& options)
+        : scene_(scene), options_(options), exact_(scene.volumes, options.stepFraction, options.transmittanceCutoff) {
         // Contexts place (and count) samples their own way: no pattern is assumed.
         if (options_.samplePositions.empty()) {
             if (scene.render.msaa > 1)
@@ -65,9 +61,7 @@ public:
             }
         }
         bvh_.build(worldVertices_);
-        for (const Volume& volume : scene.volumes) worldToIndex_.push_back(glm::inverse(volume.indexToWorld()));
         setUpSlices();
-        setUpExactSteps();
     }
 
     glm::dvec3 tracePixel(int x, int y, std::vector<RayHit>& hits) const {
@@ -124,7 +118,7 @@ private:
         // through an edge two neighbours share hits one of them (watertight_ray.h).
         VolumeOnRay volumes[kMaxVolumes];
         size_t volumeCount = scene_.volumes.size();
-        for (size_t i = 0; i < volumeCount; ++i) volumes[i] = volumeOnRay(i, origin, direction, tNear, tFar);
+        for (size_t i = 0; i < volumeCount; ++i) volumes[i] = exact_.onRay(i, origin, direction, tNear, tFar);
 
         glm::dvec3 color(0.0);
         double transmittance = 1.0;
@@ -171,29 +165,6 @@ private:
         // GL sees no medium in front of the first slice interval's front.
         double depthAtOrigin = glm::dot(origin - frame_.eye, frame_.forward);
         return std::max(tNear, (volumeFront_ - depthAtOrigin) / depthPerT);
-    }
-
-    VolumeOnRay volumeOnRay(size_t i, const glm::dvec3& origin, const glm::dvec3& direction, double tNear,
-                            double tFar) const {
-        const Volume& volume = scene_.volumes[i];
-        VolumeOnRay r;
-        r.origin = glm::dvec3(worldToIndex_[i] * glm::dvec4(origin, 1.0));
-        r.direction = glm::dvec3(worldToIndex_[i] * glm::dvec4(direction, 0.0));
-        r.tEnter = tNear;
-        r.tExit = tFar;
-        if (!contributes(volume)) r.tEnter = r.tExit + 1;  // never entered: the ray meets no medium of it
-        for (int a = 0; a < 3; ++a) {
-            double low = -0.5, high = volume.dims[a] - 0.5;
-            if (std::abs(r.direction[a]) < 1e-300) {
-                if (r.origin[a] < low || r.origin[a] > high) r.tEnter = r.tExit + 1;
-                continue;
-            }
-            double t0 = (low - r.origin[a]) / r.direction[a], t1 = (high - r.origin[a]) / r.direction[a];
-            if (t0 > t1) std::swap(t0, t1);
-            r.tEnter = std::max(r.tEnter, t0);
-            r.tExit = std::min(r.tExit, t1);
-        }
-        return r;
     }
 
     // Extinction per mm and extinction-weighted emission at ray parameter t.
@@ -247,116 +218,7 @@ private:
             }
             return;
         }
-        integrateExact(volumes, count, t0, t1, color, transmittance);
-    }
-
-    // The exact step, from the volumes alone (not the slices): samples a
-    // fraction of the smallest voxel apart, refined where the transfer
-    // function is steep over the data (integrateStep). Halving the fraction
-    // halves every step and tolerance (the convergence test).
-    void setUpExactSteps() {
-        double voxel = std::numeric_limits<double>::max();
-        for (const Volume& volume : scene_.volumes) {
-            glm::dmat3 axes(volume.indexToWorld());
-            for (int a = 0; a < 3; ++a) voxel = std::min(voxel, glm::length(axes[a]));
-            double narrowest = std::numeric_limits<double>::infinity();
-            const std::vector<TransferPoint>& points = volume.transfer.points;
-            for (size_t j = 1; j < points.size(); ++j)
-                if (points[j].rgba != points[j - 1].rgba)
-                    narrowest = std::min(narrowest, points[j].scalar - points[j - 1].scalar);
-            scalarStep_.push_back(options_.stepFraction * narrowest);
-        }
-        exactStep_ = 2 * options_.stepFraction * voxel;  // a step is two halves
-        opticalDepthStep_ = options_.stepFraction * kOpticalDepthPerFraction;
-    }
-
-    // The medium at t of the volumes present on the piece of ray being
-    // integrated, their positions held to their bounds (the piece's ends lie
-    // on bounds, within rounding).
-    struct MediumSample {
-        double t = 0, sigma = 0;
-        glm::dvec3 emission{0.0};
-        double scalars[kMaxVolumes];
-    };
-    MediumSample sampleAt(const VolumeOnRay* volumes, const bool* present, size_t count, double t) const {
-        MediumSample sample;
-        sample.t = t;
-        for (size_t i = 0; i < count; ++i) {
-            if (!present[i]) continue;
-            const Volume& volume = scene_.volumes[i];
-            glm::dvec3 index = glm::clamp(volumes[i].origin + volumes[i].direction * t, glm::dvec3(-0.5),
-                                          glm::dvec3(volume.dims) - 0.5);
-            bool inside = false;
-            sample.scalars[i] = volume.sampleIndex(index, inside);
-            glm::dvec4 rgba = volume.transfer.evaluate(sample.scalars[i]);
-            double sigma = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance) * extinctionScale(volume);
-            sample.sigma += sigma;
-            sample.emission += sigma * glm::dvec3(rgba);
-        }
-        return sample;
-    }
-
-    // Exact: cut at every volume's entry and exit (where the medium jumps),
-    // then equal steps no longer than exactStep_, refined where needed.
-    void integrateExact(const VolumeOnRay* volumes, size_t count, double t0, double t1, glm::dvec3& color,
-                        double& transmittance) const {
-        double cuts[2 * kMaxVolumes + 2];
-        size_t cutCount = 0;
-        cuts[cutCount++] = t0;
-        for (size_t i = 0; i < count; ++i)
-            for (double cut : {volumes[i].tEnter, volumes[i].tExit})
-                if (volumes[i].tEnter < volumes[i].tExit && cut > t0 && cut < t1) cuts[cutCount++] = cut;
-        cuts[cutCount++] = t1;
-        std::sort(cuts, cuts + cutCount);
-        bool present[kMaxVolumes];
-        for (size_t c = 0; c + 1 < cutCount; ++c) {
-            const double a = cuts[c], b = cuts[c + 1];
-            if (!(b > a)) continue;
-            bool any = false;
-            for (size_t i = 0; i < count; ++i) {
-                double middle = 0.5 * (a + b);
-                present[i] = middle >= volumes[i].tEnter && middle <= volumes[i].tExit;
-                any = any || present[i];
-            }
-            if (!any) continue;
-            const int steps = std::max(1, static_cast<int>(std::ceil((b - a) / exactStep_)));
-            MediumSample start = sampleAt(volumes, present, count, a);
-            for (int k = 0; k < steps; ++k) {
-                MediumSample end = sampleAt(volumes, present, count, k + 1 == steps ? b : a + (k + 1) * (b - a) / steps);
-                if (!integrateStep(volumes, present, count, start, end, 0, color, transmittance)) return;
-                start = end;
-            }
-        }
-    }
-
-    // One step, halved (front half first) while the trapezoid rule and the
-    // midpoint rule disagree on its optical depth by more than
-    // opticalDepthStep_ (the integrand curves or jumps inside it: where the
-    // opacity nears 1, extinction is steeper than any segment width says), or
-    // a volume's scalar changes across a half by more than its scalarStep_ (a
-    // fraction of the transfer function's narrowest segment: steep data meets
-    // every segment). A leaf is composited as two homogeneous halves with the
-    // means of their ends' extinction and emission (the trapezoid rule, second
-    // order). False once the ray is opaque.
-    bool integrateStep(const VolumeOnRay* volumes, const bool* present, size_t count, const MediumSample& start,
-                       const MediumSample& end, int depth, glm::dvec3& color, double& transmittance) const {
-        const double length = end.t - start.t;
-        const MediumSample middle = sampleAt(volumes, present, count, 0.5 * (start.t + end.t));
-        bool refine = std::abs(middle.sigma - 0.5 * (start.sigma + end.sigma)) * length > opticalDepthStep_;
-        for (size_t i = 0; i < count && !refine; ++i)
-            refine = present[i] && std::max(std::abs(middle.scalars[i] - start.scalars[i]),
-                                            std::abs(end.scalars[i] - middle.scalars[i])) > scalarStep_[i];
-        if (refine && depth < kDeepestHalving)
-            return integrateStep(volumes, present, count, start, middle, depth + 1, color, transmittance) &&
-                   integrateStep(volumes, present, count, middle, end, depth + 1, color, transmittance);
-        for (const auto& [a, b] : {std::pair{&start, &middle}, std::pair{&middle, &end}}) {
-            const double sigma = 0.5 * (a->sigma + b->sigma);
-            if (sigma <= 0) continue;
-            double alpha = -std::expm1(-sigma * 0.5 * length);
-            color += transmittance * 0.5 * (a->emission + b->emission) / sigma * alpha;
-            transmittance *= 1.0 - alpha;
-        }
-        return transmittance >= options_.transmittanceCutoff;
+        exact_.integrate(volumes, t0, t1, color, transmittance);
     }
 
     // Slab mode with the attenuation correction, as the GL path intends it:
@@ -412,19 +274,10 @@ private:
     EyeFrame frame_;
     std::vector<glm::dvec3> worldVertices_, worldNormals_;
     std::vector<SceneTriangle> triangles_;
-    std::vector<glm::dmat4> worldToIndex_;
     TriangleBvh bvh_;
+    ExactVolumeIntegration exact_;  // after options_: built from them
     int sliceCount_ = 0;
     double sliceBack_ = 0, sliceSpacing_ = 1, volumeFront_ = -1e300;
-    // Exact steps (setUpExactSteps): the longest, in mm along the ray (two
-    // samples apart); the most scalar change per volume across a half step,
-    // and the most disagreement of the trapezoid and midpoint optical depths
-    // of a step, before it is halved, at most kDeepestHalving times (at the
-    // default fraction, from a quarter voxel down to 1/16384 voxel).
-    static constexpr double kOpticalDepthPerFraction = 1e-3;
-    static constexpr int kDeepestHalving = 12;
-    double exactStep_ = 1, opticalDepthStep_ = 1e-3;
-    std::vector<double> scalarStep_;
 };
 
 }  // namespace

@@ -304,12 +304,14 @@ TEST(CommandJson, ErrorsNameTheSourceAndTheKey) {
     EXPECT_EQ(errorOf(R"({"mesh": "plate", "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "visible": true})"),
               "events.jsonl: line 7: visible: 'transform' and 'visible' are changes of two commands: one change per event");
     EXPECT_EQ(errorOf(R"({"mesh": "plate", "opacity_scale": 1})"),
-              "events.jsonl: line 7: opacity_scale: unknown key (expected one of: 'transform', 'color', 'lit', 'visible')");
+              "events.jsonl: line 7: opacity_scale: unknown key (expected one of: 'transform', 'color', 'lit', 'visible', "
+              "'registration')");
     EXPECT_EQ(errorOf(R"({"transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})"),
               "events.jsonl: line 7: transform: unknown key (expected one of: 'render', 'camera', or an object: "
-              "'mesh', 'volume')");
+              "'landmark', 'measurement', 'mesh', 'volume')");
     EXPECT_EQ(errorOf(R"({"mesh": "plate"})"),
-              "events.jsonl: line 7: (top level): expected a change: one of 'transform', 'color', 'lit', 'visible'");
+              "events.jsonl: line 7: (top level): expected a change: one of 'transform', 'color', 'lit', 'visible', "
+              "'registration'");
     EXPECT_EQ(errorOf(R"({"mesh": "plate", "volume": "ct", "visible": true})"),
               "events.jsonl: line 7: (top level): expected one of 'mesh' and 'volume', not both");
     EXPECT_EQ(errorOf(R"([1, 2])"), "events.jsonl: line 7: (top level): expected an object (one change)");
