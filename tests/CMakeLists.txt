@@ -106,6 +106,8 @@ dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
 # Planning tools (issue 13): registration, picking, measurements.
-dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp)
-target_link_libraries(planning_tests PRIVATE dovetail_planning)
+dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
+  planning/planning_cli_test.cpp)
+target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
+add_dependencies(planning_tests dovetail)
 target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)
