@@ -98,6 +98,7 @@ TEST(PlanObjects, BadListsNameTheFileAndTheField) {
 TEST(PlanObjects, ARegistrationCommandPutsTheMeshWhereItsLandmarksSay) {
     Document document(sceneWithPlan());
     const ObjectId implant = document.scene().meshes[0].id;
+    ASSERT_EQ(residualsAtCurrentPose(document.scene(), implant).size(), 4u);
     EXPECT_GT(residualsAtCurrentPose(document.scene(), implant)[0], 1.0);
     LandmarkFit fit = fitMeshLandmarks(document.scene(), implant, RegistrationKind::Rigid);
     EXPECT_EQ(fit.names.size(), 4u);
