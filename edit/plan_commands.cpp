@@ -35,6 +35,8 @@ struct PlanList<LandmarkPair> {
         return readLandmark(node, scene, name);
     }
     static std::vector<std::string> moveKeys() { return {"fixed", "moving"}; }
+    // A move's JSON form holds the points only: the pair stays on its mesh.
+    static bool canMove(const LandmarkPair& from, const LandmarkPair& to) { return from.mesh == to.mesh; }
     static nlohmann::json moveJson(const LandmarkPair& pair) {
         return {{"fixed", vectorJson(pair.fixed)}, {"moving", vectorJson(pair.moving)}};
     }
@@ -56,6 +58,7 @@ struct PlanList<Measurement> {
         return readMeasurement(node, name);
     }
     static std::vector<std::string> moveKeys() { return {"points"}; }
+    static bool canMove(const Measurement&, const Measurement&) { return true; }
     static nlohmann::json moveJson(const Measurement& measurement) { return measurementJson(measurement); }
     static Measurement readMove(const JsonFields& event, Measurement current) {
         current.points = readMeasurementPoints(event.child("points"));
@@ -99,6 +102,8 @@ void EditPlanItem<Item>::check(const Scene& scene) const {
             throw std::invalid_argument(label + ": position " + std::to_string(*at_) + " is past the end");
     } else if (!existing) {
         throw std::invalid_argument(label + ": no " + std::string(List::kKey) + " has that name");
+    } else if (edit_ == PlanEdit::Move && !List::canMove(List::list(scene)[*existing], after_)) {
+        throw std::invalid_argument(label + ": a move keeps the pair's mesh (remove it and add it anew)");
     }
     if (edit_ == PlanEdit::Remove) return;
     // The value must read back as itself, as a plan file would read it.

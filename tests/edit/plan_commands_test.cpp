@@ -62,6 +62,9 @@ TEST(PlanCommands, RefusesWhatAPlanCannotHold) {
     EXPECT_THROW(document.execute(std::make_unique<EditLandmark>(PlanEdit::Remove, pair("inion", {}, {}))),
                  std::invalid_argument);
     EXPECT_THROW(document.execute(addLandmark(pair("", {0, 0, 0}, {0, 0, 0}))), std::invalid_argument);
+    // A move to another mesh (its JSON form has no mesh to say so).
+    EXPECT_THROW(document.execute(std::make_unique<EditLandmark>(PlanEdit::Move, LandmarkPair{"nasion", kScrew, {}, {}})),
+                 std::invalid_argument);
     EXPECT_THROW(document.execute(addLandmark({"orphan", 99, {0, 0, 0}, {0, 0, 0}})), std::invalid_argument);
     EXPECT_THROW(document.execute(addLandmark(pair("far", {1e300, 0, 0}, {0, 0, 0}))), std::invalid_argument);
     EXPECT_THROW(document.execute(std::make_unique<EditMeasurement>(
