@@ -16,7 +16,9 @@ add_executable(dovetail
   renderer_update.cpp
   session_video.cpp
   clearance_command.cpp
-  plan_check_clearance.cpp)
+  plan_check_clearance.cpp
+  register_command.cpp
+  plan_check_command.cpp)
 target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_paper_assignments
   dovetail_planning nlohmann_json::nlohmann_json
   opencv_videoio)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/input_error.h"
+#include "io/plan_objects_json.h"
 #include "io/scene_values.h"
 #include "io/whole_file.h"
 
@@ -179,6 +180,7 @@ std::string planText(const Scene& scene, const std::string& planDirectory, const
               {"background", vectorJson(scene.background)},
               {"render", Json(renderSettingsJson(scene.render))}};
     writePlanningSetups(scene, root);
+    writePlanObjects(scene, root);
     std::string text;
     print(root, 0, text);
     return text + "\n";

@@ -14,6 +14,7 @@
 #include "io/input_error.h"
 #include "io/json_fields.h"
 #include "io/mesh_file.h"
+#include "io/plan_objects_json.h"
 #include "io/scene_values.h"
 #include "io/planning_setups_file.h"
 #include "io/volume_file.h"
@@ -456,7 +457,8 @@ struct SceneReader {
     }
 
     Scene scene(const JsonFields& root) const {
-        root.expectObject({"volumes", "meshes", "camera", "background", "render", "clearances", "scalpel_paths"});
+        root.expectObject({"volumes", "meshes", "camera", "background", "render", "landmarks", "measurements",
+                           "clearances", "scalpel_paths"});
         Scene scene;
         if (root.has("volumes")) {
             JsonFields list = root.child("volumes");
@@ -480,6 +482,7 @@ struct SceneReader {
         if (root.has("render")) scene.render = render(root.child("render"));
         objectIds(root, scene);
         readPlanningSetups(root, scene);
+        readPlanObjects(root, scene);  // after the ids: landmarks refer to meshes
         return scene;
     }
 

@@ -1,7 +1,13 @@
-# The planning tools' logic, GL-free: clearance, the scalpel path.
+# Planning tools on the scene, GL-free: picking, landmark registration,
+# measurements, clearance, the scalpel path. The scene model, geometry/ (ray
+# and nearest-point queries, the distance transform) and Eigen (SVD fits).
 add_library(dovetail_planning
+  registration.cpp
+  landmark_fit.cpp
+  measurements.cpp
+  picking.cpp
   clearance.cpp
   scalpel_path.cpp
   clearance_report.cpp)
 target_include_directories(dovetail_planning PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dovetail_planning PUBLIC dovetail_geometry dovetail_scene)
+target_link_libraries(dovetail_planning PUBLIC dovetail_scene dovetail_geometry dovetail_exact_integration Eigen3::Eigen)

@@ -7,6 +7,7 @@
 #include "scene/camera.h"
 #include "scene/mesh.h"
 #include "scene/planning_setups.h"
+#include "scene/plan_objects.h"
 #include "scene/render_settings.h"
 #include "scene/volume.h"
 
@@ -33,6 +34,8 @@ struct Scene {
     // The planning tools' set-ups, saved with the plan.
     std::vector<ClearanceSetup> clearances;
     std::vector<ScalpelPath> scalpelPaths;
+    // Landmarks and measurements (scene/plan_objects.h).
+    PlanObjects plan;
     // What the readers found while loading (a slice missing, a spacing
     // assumed) and what was done, each naming its volume: for the user.
     std::vector<std::string> warnings;

@@ -109,6 +109,9 @@ target_link_libraries(allocation_tests PRIVATE dovetail_render)
 dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
-# The planning tools against closed forms: clearance, the scalpel path.
-dovetail_test(planning_tests planning/clearance_test.cpp planning/scalpel_path_test.cpp)
-target_link_libraries(planning_tests PRIVATE dovetail_planning)
+# Planning tools (issue 13) against closed forms: registration, picking, measurements, clearance, the scalpel path.
+dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
+  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp)
+target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
+add_dependencies(planning_tests dovetail)
+target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)
