@@ -41,6 +41,7 @@ add_library(dovetail_render
   adaptive_order.cpp
   fragment_lists.cpp
   volume_sampling.cpp
+  medium_programs.cpp
   slab_renderer.cpp
   window_present.cpp
   error_metrics.cpp

@@ -41,6 +41,9 @@ struct FrameStats {
     int fragmentLayersUsed = 0;   // layers the resolve sorts per pixel and slab
     bool fragmentListsRedrawn = false;   // this frame was drawn again with grown lists
     bool fragmentFallbackToBsp = false;  // this frame was drawn in the bsp order instead
+    // Sets of medium programs (slices, polygons, per-pixel lists) this renderer
+    // has built so far: one per set of contributing volumes, kept.
+    int mediumProgramsBuilt = 0;
     std::string renderer;
 };
 

@@ -6,6 +6,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "render/shown_objects.h"
+
 namespace dovetail {
 
 void boxWorldCorners(const glm::dvec3& low, const glm::dvec3& high, const glm::dmat4& transform, glm::dvec3 corners[8]) {
@@ -62,10 +64,12 @@ FrameView makeFrameView(const Scene& scene, int width, int height) {
         low = std::min(low, d);
         high = std::max(high, d);
     };
+    // What is not drawn does not move the planes: a scene renders as it would without it.
     for (const Volume& volume : scene.volumes)
-        for (const glm::dvec3& corner : volume.worldCorners()) include(corner);
+        if (contributes(volume))
+            for (const glm::dvec3& corner : volume.worldCorners()) include(corner);
     for (const Mesh& mesh : scene.meshes) {
-        if (mesh.positions.empty()) continue;
+        if (mesh.positions.empty() || !drawn(mesh)) continue;
         glm::dvec3 corners[8];
         meshWorldCorners(mesh, corners);
         for (const glm::dvec3& corner : corners) include(corner);

@@ -28,7 +28,8 @@ struct FrameView {
 glm::dmat4 reversedPerspective(double fovY, double aspect, double nearDepth, double farDepth);
 glm::dmat4 reversedOrthographic(double halfWidth, double halfHeight, double nearDepth, double farDepth);
 
-// Near and far planes are fitted around every volume and mesh of the scene.
+// Near and far planes are fitted around every volume and mesh the frame draws
+// (shown_objects.h).
 FrameView makeFrameView(const Scene& scene, int width, int height);
 
 // The eight corners of a mesh's bounding box in world space.

@@ -5,10 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "shaders/polygon.frag.h"
-#include "shaders/polygon.vert.h"
-#include "shaders/slice.frag.h"
-#include "shaders/slice.vert.h"
 #include "render/shown_objects.h"
 #include "scene/scene_objects.h"
 
@@ -60,9 +56,10 @@ void SlabRenderer::setScene(const Scene& scene) {
     meshes_.upload(scene.meshes);
     meshesUploaded();
 
-    buildMediumPrograms(scene);
+    // The programs for the volumes that contribute now, rather than in the first frame.
+    programCache_.reset(scene);
+    programs_ = &programCache_.forScene(scene, volumes_);
     lists_.resetLayers();
-    updateTransferFunctions(scene);
     slices_.setScene(scene);
     bucketing_.resize(scene.meshes.size());
 }
@@ -75,28 +72,9 @@ void SlabRenderer::meshesUploaded() {
     extraTriangles_.owner = nullptr;
 }
 
-void SlabRenderer::buildMediumPrograms(const Scene& scene) {
-    // Built for exactly the scene's volumes and transfer point counts.
-    sampling_.configure(scene);
-    sliceProgram_ = ShaderProgram(k_slice_vert, k_slice_frag, sampling_.sliceVertexPrelude(), sampling_.slicePrelude());
-    polygonProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling_.polygonPrelude());
-    listProgram_ = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling_.polygonPrelude() + "#define FRAGMENT_LISTS 1\n");
-    sampling_.attach({&sliceProgram_, &polygonProgram_, &listProgram_});
-    const ShaderProgram& s = sliceProgram_;
-    sliceUniforms_ = {s.location("projection"), s.location("sliceSpacing"), s.location("orthographic")};
-    for (auto [program, uniforms] : {std::pair{&polygonProgram_, &polygonUniforms_}, std::pair{&listProgram_, &listUniforms_}}) {
-        const ShaderProgram& p = *program;
-        *uniforms = {p.location("projection"),        p.location("useEntries"),   p.location("clipToSlab"),
-                     p.location("slabRange"),         p.location("opaquePass"),   p.location("clipMargin"),
-                     p.location("viewportSize"),      p.location("inverseProjection"),
-                     p.location("correctAttenuation"), p.location("sliceSpacing"), p.location("orthographic"),
-                     p.location("sliceExtent"),       p.location("piecesClippedOnCpu"), p.location("unclippedSlabs")};
-    }
-}
-
 void SlabRenderer::updateTransferFunctions(const Scene& scene) {
     slices_.transferFunctionsChanged(scene);
-    sampling_.setTransferFunctions(scene, volumes_);
+    programCache_.transferFunctionsChanged(scene, volumes_);
 }
 
 void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
@@ -120,7 +98,7 @@ void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
     }
     if (transfer) {
         // The shaders unroll each transfer function point by point (slice_shader.h).
-        if (!sampling_.fits(scene)) buildMediumPrograms(scene);
+        if (!programCache_.fits(scene)) programCache_.reset(scene);
         updateTransferFunctions(scene);
     }
 }
@@ -185,6 +163,8 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     const RenderSettings& settings = scene.render;
     Clock::time_point start = Clock::now();
     view_ = makeFrameView(scene, settings.width, settings.height);
+    programs_ = &programCache_.forScene(scene, volumes_);
+    stats_.mediumProgramsBuilt = programCache_.built();
     slices_.build(scene, view_);
     SlabOrdering& ordering = this->ordering(settings);
     frameOrdering_ = &ordering;
@@ -241,16 +221,19 @@ void SlabRenderer::draw(const Scene& scene) {
     gl::Enable(GL_CLIP_DISTANCE1);
     glm::mat4 projection(view_.projection);
 
-    sampling_.setFrame(scene, view_, volumes_);
+    MediumPrograms& programs = *programs_;
+    programs.sampling.setFrame(scene, view_, volumes_);
     if (layout.sliceCount > 0) {
-        volumes_.bind();
-        sliceProgram_.use();
-        setUniform(sliceUniforms_.projection, projection);
-        setUniform(sliceUniforms_.sliceSpacing, static_cast<float>(layout.spacing));
-        setUniform(sliceUniforms_.orthographic, view_.orthographic ? 1 : 0);
+        volumes_.bind(programCache_.volumes());  // the others are not sampled
+        programs.slice.use();
+        const SliceUniforms& slice = programs.sliceUniforms;
+        setUniform(slice.projection, projection);
+        setUniform(slice.sliceSpacing, static_cast<float>(layout.spacing));
+        setUniform(slice.orthographic, view_.orthographic ? 1 : 0);
     }
     bool correct = settings.attenuationCorrection && layout.sliceCount > 0;
-    for (auto [program, u] : {std::pair{&listProgram_, &listUniforms_}, std::pair{&polygonProgram_, &polygonUniforms_}}) {
+    for (auto [program, u] : {std::pair{&programs.list, &programs.listUniforms},
+                              std::pair{&programs.polygon, &programs.polygonUniforms}}) {
         program->use();
         setUniform(u->projection, projection);
         setUniform(u->inverseProjection, glm::mat4(glm::inverse(view_.projection)));
@@ -269,16 +252,17 @@ void SlabRenderer::draw(const Scene& scene) {
             setUniform(u->sliceExtent, glm::vec2(layout.sliceDepth(0), layout.sliceDepth(layout.sliceCount - 1)));
         }
     }
-    // polygonProgram_ is in use now.
+    // The polygon program is in use now.
     perPixel_ = order_ == IntraSlabOrder::PerPixel;
     if (perPixel_) lists_.prepare(settings);
 
     // (a) opaque meshes write depth; everything after only tests against it.
     meshes_.bind();
     gl::BindVertexArray(emptyArray_);
-    setUniform(polygonUniforms_.useEntries, 0);
-    setUniform(polygonUniforms_.clipToSlab, 0);
-    setUniform(polygonUniforms_.opaquePass, 1);
+    const PolygonUniforms& polygon = programs.polygonUniforms;
+    setUniform(polygon.useEntries, 0);
+    setUniform(polygon.clipToSlab, 0);
+    setUniform(polygon.opaquePass, 1);
     gl::Disable(GL_BLEND);
     for (size_t m = 0; m < scene.meshes.size(); ++m)
         if (!scene.meshes[m].translucent() && drawn(scene.meshes[m]) && meshes_.triangleCount(m))
@@ -289,9 +273,9 @@ void SlabRenderer::draw(const Scene& scene) {
     gl::Enable(GL_BLEND);
     gl::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     gl::DepthMask(GL_FALSE);
-    setUniform(polygonUniforms_.useEntries, 1);
-    setUniform(polygonUniforms_.clipToSlab, layout.sliceCount > 0 ? 1 : 0);
-    setUniform(polygonUniforms_.opaquePass, 0);
+    setUniform(polygon.useEntries, 1);
+    setUniform(polygon.clipToSlab, layout.sliceCount > 0 ? 1 : 0);
+    setUniform(polygon.opaquePass, 0);
     currentProgram_ = 0;
     for (int b = 0; b < layout.bucketCount(); ++b) {
         drawBucket(b);
@@ -306,8 +290,8 @@ void SlabRenderer::draw(const Scene& scene) {
 void SlabRenderer::drawBucket(int bucket) {
     uint32_t size = drawList_.bucketSize(bucket);
     if (size == 0) return;
-    const ShaderProgram& program = perPixel_ ? listProgram_ : polygonProgram_;
-    const PolygonUniforms& polygonUniforms = perPixel_ ? listUniforms_ : polygonUniforms_;
+    const ShaderProgram& program = perPixel_ ? programs_->list : programs_->polygon;
+    const PolygonUniforms& polygonUniforms = perPixel_ ? programs_->listUniforms : programs_->polygonUniforms;
     if (currentProgram_ != program.id()) {
         program.use();
         gl::BindVertexArray(emptyArray_);
@@ -331,10 +315,11 @@ void SlabRenderer::drawSlice(int slice) {
     const SlicePolygons& polygons = slices_.polygons();
     int count = polygons.count(slice);
     if (count == 0) return;
-    if (currentProgram_ != sliceProgram_.id()) {
-        sliceProgram_.use();
+    const ShaderProgram& program = programs_->slice;
+    if (currentProgram_ != program.id()) {
+        program.use();
         gl::BindVertexArray(sliceArray_);
-        currentProgram_ = sliceProgram_.id();
+        currentProgram_ = program.id();
     }
     gl::DrawArrays(GL_TRIANGLES, polygons.first(slice), count);
 }

@@ -11,8 +11,8 @@
 // The parts of a frame, each a unit of its own: the slices (frame_slices.h),
 // the storage-order buckets (triangle_bucketing.h), the intra-slab order
 // (intra_slab_order.h: storage_order.h, bsp_order.h, adaptive_order.h), the
-// per-pixel lists (fragment_lists.h) and the volumes' sampling
-// (volume_sampling.h). This class holds the GL resources and composites.
+// per-pixel lists (fragment_lists.h) and the programs that sample the
+// volumes (medium_programs.h, volume_sampling.h). This class holds the GL resources and composites.
 #include <memory>
 #include <vector>
 
@@ -23,12 +23,11 @@
 #include "render/frame_stats.h"
 #include "render/frame_view.h"
 #include "render/intra_slab_order.h"
+#include "render/medium_programs.h"
 #include "render/mesh_buffers.h"
 #include "render/render_target.h"
-#include "render/shader_program.h"
 #include "render/storage_order.h"
 #include "render/triangle_bucketing.h"
-#include "render/volume_sampling.h"
 #include "render/volume_textures.h"
 #include "edit/change_report.h"
 #include "scene/image.h"
@@ -64,7 +63,6 @@ public:
     GLuint resolvedFramebuffer() const { return target_.resolvedFramebuffer(); }
 
 private:
-    void buildMediumPrograms(const Scene& scene);
     void meshesUploaded();
     SlabOrdering& ordering(const RenderSettings& settings);
     void renderOnce(const Scene& scene);
@@ -73,10 +71,8 @@ private:
     void drawBucket(int bucket);
     void drawSlice(int slice);
 
-    ShaderProgram polygonProgram_;
-    ShaderProgram sliceProgram_;
-    ShaderProgram listProgram_;  // polygon.frag storing per-pixel lists
-    VolumeSampling sampling_;    // the medium in all three
+    MediumProgramCache programCache_;
+    MediumPrograms* programs_ = nullptr;  // this frame's: for its contributing volumes
     IntraSlabOrder order_ = IntraSlabOrder::None;  // this drawing's (per-pixel may fall back to bsp)
     bool perPixel_ = false;
     FragmentLists lists_;
@@ -99,14 +95,6 @@ private:
     SlabDrawList drawList_;
     FrameStats stats_;
     GLuint currentProgram_ = 0;
-
-    struct PolygonUniforms {
-        GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;
-        GLint correctAttenuation, sliceSpacing, orthographic, sliceExtent, piecesClippedOnCpu, unclippedSlabs;
-    } polygonUniforms_{}, listUniforms_{};
-    struct SliceUniforms {
-        GLint projection = -1, sliceSpacing = -1, orthographic = -1;
-    } sliceUniforms_{};
 };
 
 }  // namespace dovetail

@@ -8,7 +8,7 @@
 
 namespace dovetail {
 
-void MediumUniforms::locate(const ShaderProgram& program, int count) {
+void MediumUniforms::locate(const ShaderProgram& program, const std::vector<size_t>& volumes) {
     transferSegment = program.location("transferSegment");
     transferDelta = program.location("transferDelta");
     textureFromEye.clear();
@@ -16,30 +16,24 @@ void MediumUniforms::locate(const ShaderProgram& program, int count) {
     unitDistance.clear();
     extinctionScale.clear();
     program.use();
-    for (int i = 0; i < count; ++i) {
+    for (size_t i = 0; i < volumes.size(); ++i) {
         std::string index = "[" + std::to_string(i) + "]";
         textureFromEye.push_back(program.location(("textureFromEye" + index).c_str()));
         valueToScalar.push_back(program.location(("valueToScalar" + index).c_str()));
         unitDistance.push_back(program.location(("unitDistance" + index).c_str()));
         extinctionScale.push_back(program.location(("extinctionScale" + index).c_str()));
-        setUniform(program.location(("voxels" + index).c_str()), i);
+        setUniform(program.location(("voxels" + index).c_str()), static_cast<int>(volumes[i]));  // its texture unit
     }
 }
 
-void VolumeSampling::configure(const Scene& scene) {
+void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& volumes) {
+    volumes_ = volumes;
     pointCounts_.clear();
     pointCapacity_ = 1;
-    for (const Volume& volume : scene.volumes) {
-        pointCounts_.push_back(static_cast<int>(volume.transfer.points.size()));
+    for (size_t v : volumes) {
+        pointCounts_.push_back(static_cast<int>(scene.volumes[v].transfer.points.size()));
         pointCapacity_ = std::max(pointCapacity_, pointCounts_.back());
     }
-}
-
-bool VolumeSampling::fits(const Scene& scene) const {
-    if (scene.volumes.size() != pointCounts_.size()) return false;
-    for (size_t v = 0; v < scene.volumes.size(); ++v)
-        if (static_cast<int>(scene.volumes[v].transfer.points.size()) != pointCounts_[v]) return false;
-    return true;
 }
 
 std::string VolumeSampling::sliceVertexPrelude() const {
@@ -49,33 +43,32 @@ std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(poi
 std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_); }
 
 void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs) {
-    const int count = std::max<int>(1, static_cast<int>(pointCounts_.size()));
     programs_.clear();
     for (const ShaderProgram* program : programs) {
         programs_.push_back({program, {}});
-        programs_.back().uniforms.locate(*program, count);
+        programs_.back().uniforms.locate(*program, volumes_);
     }
 }
 
 void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextures& textures) {
-    std::vector<glm::vec2> segments(scene.volumes.size() * pointCapacity_, glm::vec2(0.0f));
+    std::vector<glm::vec2> segments(volumes_.size() * pointCapacity_, glm::vec2(0.0f));
     std::vector<glm::vec4> deltas(segments.size(), glm::vec4(0.0f));
     std::vector<TransferUniforms> functions;
-    for (size_t i = 0; i < scene.volumes.size(); ++i) {
-        functions.push_back(transferUniforms(scene.volumes[i].transfer));
+    for (size_t i = 0; i < volumes_.size(); ++i) {
+        const Volume& volume = scene.volumes[volumes_[i]];
+        functions.push_back(transferUniforms(volume.transfer));
         const TransferUniforms& u = functions.back();
         if (u.pointCount > pointCapacity_)
-            throw std::runtime_error("transfer function of '" + scene.volumes[i].name +
-                                     "' gained points: call setScene again");
+            throw std::runtime_error("transfer function of '" + volume.name + "' gained points: call setScene again");
         std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * pointCapacity_);
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
     }
     for (const Attached& attached : programs_) {
         attached.program->use();
         const MediumUniforms& medium = attached.uniforms;
-        for (size_t i = 0; i < scene.volumes.size(); ++i) {
+        for (size_t i = 0; i < volumes_.size(); ++i) {
             setUniform(medium.unitDistance[i], functions[i].unitDistance);
-            setUniform(medium.valueToScalar[i], textures.valueToScalar(i));
+            setUniform(medium.valueToScalar[i], textures.valueToScalar(volumes_[i]));
         }
         if (!segments.empty()) {
             gl::Uniform2fv(medium.transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
@@ -88,15 +81,17 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
     // Where each volume is, for the slice shader and for the polygon shader's
     // slab correction.
     glm::dmat4 worldFromEye = glm::inverse(view.eyeFromWorld);
-    textureFromEye_.resize(scene.volumes.size());
-    for (size_t i = 0; i < scene.volumes.size(); ++i)
-        textureFromEye_[i] = glm::mat4(textures.textureFromIndex(i) * glm::inverse(scene.volumes[i].indexToWorld()) *
-                                       worldFromEye);
-    // Opacity scales and visibility: read each frame, like the placements.
+    textureFromEye_.resize(volumes_.size());
+    for (size_t i = 0; i < volumes_.size(); ++i) {
+        const size_t v = volumes_[i];
+        textureFromEye_[i] =
+            glm::mat4(textures.textureFromIndex(v) * glm::inverse(scene.volumes[v].indexToWorld()) * worldFromEye);
+    }
+    // Opacity scales: read each frame, like the placements.
     for (const Attached& attached : programs_) {
         attached.program->use();
-        for (size_t i = 0; i < scene.volumes.size(); ++i) {
-            setUniform(attached.uniforms.extinctionScale[i], static_cast<float>(extinctionScale(scene.volumes[i])));
+        for (size_t i = 0; i < volumes_.size(); ++i) {
+            setUniform(attached.uniforms.extinctionScale[i], static_cast<float>(extinctionScale(scene.volumes[volumes_[i]])));
             setUniform(attached.uniforms.textureFromEye[i], textureFromEye_[i]);
         }
     }

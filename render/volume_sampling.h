@@ -21,23 +21,23 @@ namespace dovetail {
 struct MediumUniforms {
     GLint transferSegment = -1, transferDelta = -1;
     std::vector<GLint> textureFromEye, valueToScalar, unitDistance, extinctionScale;
-    void locate(const ShaderProgram& program, int count);
+    void locate(const ShaderProgram& program, const std::vector<size_t>& volumes);
 };
 
 class VolumeSampling {
 public:
-    // The code samples the scene's volumes, each unrolled for its point count.
-    void configure(const Scene& scene);
-    // Whether the code built by configure() still fits the scene's transfer
-    // functions (the same point counts).
-    bool fits(const Scene& scene) const;
+    // The code samples `volumes` of the scene (indices, in slot order), each
+    // unrolled for its point count; the others are not in it at all.
+    void configure(const Scene& scene, const std::vector<size_t>& volumes);
+    const std::vector<size_t>& volumes() const { return volumes_; }
     // Preludes for the programs (right after #version): the slice vertex
     // shader's VOLUME_COUNT, and the fragment code for slices and polygons.
     std::string sliceVertexPrelude() const;
     std::string slicePrelude() const;
     std::string polygonPrelude() const;
-    // Programs built with these preludes: their uniforms are located and set
-    // from here on. Replaces the programs attached before.
+    // Programs built with these preludes: their uniforms are located, each
+    // slot's sampler set to its volume's texture unit (VolumeTextures::bind),
+    // and set from here on. Replaces the programs attached before.
     void attach(std::initializer_list<const ShaderProgram*> programs);
     // The transfer functions and value maps (after configure, and after a
     // transfer function changed with the same point count).
@@ -50,7 +50,8 @@ private:
         const ShaderProgram* program;
         MediumUniforms uniforms;
     };
-    std::vector<int> pointCounts_;  // each volume's transfer points, as the code was generated
+    std::vector<size_t> volumes_;   // the scene's volume in each slot
+    std::vector<int> pointCounts_;  // each slot's transfer points, as the code was generated
     int pointCapacity_ = 1;         // the most of any volume: the uniform arrays' stride
     std::vector<Attached> programs_;
     std::vector<glm::mat4> textureFromEye_;  // per frame, kept for its capacity

@@ -86,4 +86,13 @@ void VolumeTextures::bind() const {
     gl::ActiveTexture(GL_TEXTURE0);
 }
 
+void VolumeTextures::bind(const std::vector<size_t>& volumes) const {
+    for (size_t i = 0; i < textures_.size(); ++i) {
+        gl::ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(i));
+        bool used = std::find(volumes.begin(), volumes.end(), i) != volumes.end();
+        gl::BindTexture(GL_TEXTURE_3D, used ? textures_[i] : 0);
+    }
+    gl::ActiveTexture(GL_TEXTURE0);
+}
+
 }  // namespace dovetail

@@ -34,6 +34,8 @@ public:
     void upload(const std::vector<Volume>& volumes);
     // Binds volume i's voxels to texture unit i.
     void bind() const;
+    // Binds only these volumes' (each to its unit) and unbinds the others'.
+    void bind(const std::vector<size_t>& volumes) const;
     size_t count() const { return textures_.size(); }
     // scalar = texture value * x + y.
     glm::vec2 valueToScalar(size_t i) const { return valueToScalar_[i]; }

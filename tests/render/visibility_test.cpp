@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "render/reference/reference_renderer.h"
+#include "render/slab_renderer.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -76,20 +77,10 @@ TEST(Visibility, HiddenVolumeRendersAsTheSceneWithoutIt) {
                 if (byScale) scene.volumes[hidden].opacityScale = 0.0;
                 else scene.volumes[hidden].visible = false;
                 Image withHidden = render(scene), shown = render(without);
-                if (hidden == 1) {
-                    EXPECT_TRUE(sameBytes(withHidden, shown))
-                        << "order " << int(order) << ", volume " << hidden << (byScale ? ", scale 0" : ", hidden");
-                    continue;
-                }
-                // Hiding the first volume leaves the other in shader slot 1,
-                // where the scene without it samples it in slot 0: the same
-                // maths in float32, rounded apart by a few ulps of values at
-                // most 1 (4 ulps of 1 = 4.8e-7). KNOWN GAP: not yet bytes.
-                ASSERT_EQ(withHidden.pixels.size(), shown.pixels.size());
-                for (size_t i = 0; i < shown.pixels.size(); ++i)
-                    for (int c = 0; c < 3; ++c)
-                        ASSERT_NEAR(withHidden.pixels[i][c], shown.pixels[i][c], 4.8e-7)
-                            << "order " << int(order) << ", pixel " << i;
+                // Left out of the generated shader, so the other volume has
+                // the same slot, code and uniforms as without it: the same bytes.
+                EXPECT_TRUE(sameBytes(withHidden, shown))
+                    << "order " << int(order) << ", volume " << hidden << (byScale ? ", scale 0" : ", hidden");
             }
     // Both hidden: the meshes alone (no slices at all).
     Scene scene = busyScene(IntraSlabOrder::None);
@@ -140,6 +131,56 @@ TEST(Visibility, OpacityScaleOneLeavesTheImageAsItWas) {
     EXPECT_TRUE(sameBytes(render(scene), before));
     scene.volumes[0].opacityScale = 0.9;
     EXPECT_FALSE(sameBytes(render(scene), before));
+}
+
+// A transfer function of zero opacity everywhere adds nothing either: the
+// volume is left out like a hidden one (and, in both renderers, sets no slices).
+TEST(Visibility, TransparentVolumeRendersAsTheSceneWithoutIt) {
+    for (IntraSlabOrder order : kOrders)
+        for (size_t transparent = 0; transparent < 2; ++transparent) {
+            Scene scene = busyScene(order);
+            Scene without = scene;
+            without.volumes.erase(without.volumes.begin() + static_cast<std::ptrdiff_t>(transparent));
+            for (TransferPoint& point : scene.volumes[transparent].transfer.points) point.rgba.a = 0.0;
+            EXPECT_TRUE(sameBytes(render(scene), render(without))) << "order " << int(order) << ", volume " << transparent;
+        }
+    Scene scene = busyScene(IntraSlabOrder::None);
+    Scene without = scene;
+    without.volumes.clear();
+    for (Volume& volume : scene.volumes)
+        for (TransferPoint& point : volume.transfer.points) point.rgba.a = 0.0;
+    EXPECT_TRUE(sameBytes(render(scene), render(without)));
+    ReferenceOptions options;
+    options.mode = ReferenceMode::Slab;
+    scene.render.width = scene.render.height = without.render.width = without.render.height = 12;
+    EXPECT_TRUE(sameBytes(renderReference(scene, options), renderReference(without, options)));
+}
+
+// The medium programs are built per set of contributing volumes and kept:
+// hiding a volume builds once, showing it again builds nothing, and a frame
+// with the same set builds nothing.
+TEST(Visibility, ProgramsAreBuiltOncePerSetOfContributingVolumes) {
+    Scene scene = busyScene(IntraSlabOrder::None);
+    render(scene);  // the shared context, current
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 1);  // both volumes, by setScene
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 1);
+    scene.volumes[0].visible = false;
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 2);  // the second alone
+    scene.volumes[0].visible = true;
+    scene.volumes[1].opacityScale = 0.5;  // the same set: a uniform, no program
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 2);
+    Image image;
+    renderer.readImage(image);
+    EXPECT_TRUE(sameBytes(image, render(scene)));  // the kept programs' uniforms are today's
+    scene.volumes[1].visible = false;
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 3);  // the first alone
 }
 
 TEST(Visibility, ReferenceLeavesOutHiddenObjects) {

@@ -1,0 +1,68 @@
+#include "render/medium_programs.h"
+
+#include <utility>
+
+#include "shaders/polygon.frag.h"
+#include "shaders/polygon.vert.h"
+#include "shaders/slice.frag.h"
+#include "shaders/slice.vert.h"
+#include "render/shown_objects.h"
+
+namespace dovetail {
+
+MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes) {
+    sampling.configure(scene, volumes);
+    slice = ShaderProgram(k_slice_vert, k_slice_frag, sampling.sliceVertexPrelude(), sampling.slicePrelude());
+    polygon = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling.polygonPrelude());
+    list = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling.polygonPrelude() + "#define FRAGMENT_LISTS 1\n");
+    sampling.attach({&slice, &polygon, &list});
+    sliceUniforms = {slice.location("projection"), slice.location("sliceSpacing"), slice.location("orthographic")};
+    for (auto [program, uniforms] : {std::pair{&polygon, &polygonUniforms}, std::pair{&list, &listUniforms}}) {
+        const ShaderProgram& p = *program;
+        *uniforms = {p.location("projection"),        p.location("useEntries"),   p.location("clipToSlab"),
+                     p.location("slabRange"),         p.location("opaquePass"),   p.location("clipMargin"),
+                     p.location("viewportSize"),      p.location("inverseProjection"),
+                     p.location("correctAttenuation"), p.location("sliceSpacing"), p.location("orthographic"),
+                     p.location("sliceExtent"),       p.location("piecesClippedOnCpu"), p.location("unclippedSlabs")};
+    }
+}
+
+void MediumProgramCache::reset(const Scene& scene) {
+    programs_.clear();
+    current_ = nullptr;
+    pointCounts_.clear();
+    for (const Volume& volume : scene.volumes) pointCounts_.push_back(static_cast<int>(volume.transfer.points.size()));
+}
+
+bool MediumProgramCache::fits(const Scene& scene) const {
+    if (scene.volumes.size() != pointCounts_.size()) return false;
+    for (size_t v = 0; v < scene.volumes.size(); ++v)
+        if (static_cast<int>(scene.volumes[v].transfer.points.size()) != pointCounts_[v]) return false;
+    return true;
+}
+
+void MediumProgramCache::transferFunctionsChanged(const Scene& scene, const VolumeTextures& textures) {
+    ++transferVersion_;
+    forScene(scene, textures);
+}
+
+MediumPrograms& MediumProgramCache::forScene(const Scene& scene, const VolumeTextures& textures) {
+    key_.clear();
+    for (size_t v = 0; v < scene.volumes.size(); ++v)
+        if (contributes(scene.volumes[v])) key_.push_back(v);
+    if (!current_ || current_->sampling.volumes() != key_) {
+        auto found = programs_.find(key_);
+        if (found == programs_.end()) {
+            found = programs_.emplace(key_, std::make_unique<MediumPrograms>(scene, key_)).first;
+            ++built_;
+        }
+        current_ = found->second.get();
+    }
+    if (current_->transferVersion != transferVersion_) {
+        current_->sampling.setTransferFunctions(scene, textures);
+        current_->transferVersion = transferVersion_;
+    }
+    return *current_;
+}
+
+}  // namespace dovetail

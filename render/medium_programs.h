@@ -1,0 +1,65 @@
+#pragma once
+// The programs that sample the medium (slices, polygons, per-pixel lists),
+// built for one set of contributing volumes (shown_objects.h): a volume that
+// cannot contribute is left out of their code, so a scene renders as it would
+// without it. Kept per set, so hiding and showing a volume again rebuilds
+// nothing.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "render/shader_program.h"
+#include "render/volume_sampling.h"
+#include "render/volume_textures.h"
+#include "scene/scene.h"
+
+namespace dovetail {
+
+struct PolygonUniforms {
+    GLint projection, useEntries, clipToSlab, slabRange, opaquePass, clipMargin, viewportSize, inverseProjection;
+    GLint correctAttenuation, sliceSpacing, orthographic, sliceExtent, piecesClippedOnCpu, unclippedSlabs;
+};
+struct SliceUniforms {
+    GLint projection = -1, sliceSpacing = -1, orthographic = -1;
+};
+
+struct MediumPrograms {
+    // `volumes`: the scene's volumes the code samples, in slot order.
+    MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes);
+    ShaderProgram slice, polygon, list;  // list: polygon.frag storing per-pixel lists
+    SliceUniforms sliceUniforms;
+    PolygonUniforms polygonUniforms{}, listUniforms{};
+    VolumeSampling sampling;
+    uint64_t transferVersion = 0;  // of the transfer functions its uniforms hold
+};
+
+class MediumProgramCache {
+public:
+    // A new scene, or transfer functions with other point counts (the code
+    // unrolls them): every program is dropped.
+    void reset(const Scene& scene);
+    // Whether the scene's point counts are those the programs were built for.
+    bool fits(const Scene& scene) const;
+    // The transfer functions changed (same point counts): set in the programs
+    // of this frame's set now (they throw if a function gained points), in
+    // the others when next used.
+    void transferFunctionsChanged(const Scene& scene, const VolumeTextures& textures);
+    // The programs for the scene's contributing volumes, built on the set's
+    // first use, their transfer functions up to date.
+    MediumPrograms& forScene(const Scene& scene, const VolumeTextures& textures);
+    // Sets built since the renderer was made.
+    int built() const { return built_; }
+    // The contributing volumes of the last forScene.
+    const std::vector<size_t>& volumes() const { return key_; }
+
+private:
+    std::map<std::vector<size_t>, std::unique_ptr<MediumPrograms>> programs_;
+    std::vector<int> pointCounts_;  // every volume's, as the programs were built
+    std::vector<size_t> key_;       // per frame, kept for its capacity
+    MediumPrograms* current_ = nullptr;
+    uint64_t transferVersion_ = 1;
+    int built_ = 0;
+};
+
+}  // namespace dovetail
