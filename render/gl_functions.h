@@ -51,6 +51,7 @@
     X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                              \
     X(PFNGLBUFFERDATAPROC, BufferData)                                      \
     X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                \
+    X(PFNGLCOPYBUFFERSUBDATAPROC, CopyBufferSubData)                        \
     X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                            \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                      \
     X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                            \

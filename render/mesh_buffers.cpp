@@ -15,6 +15,38 @@ void uploadGrowing(GLuint buffer, size_t& capacity, const void* data, size_t byt
     }
     if (bytes) gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
 }
+
+// Vertex in polygon.vert: two vec4 a corner, three corners a triangle.
+constexpr size_t kVerticesPerTriangle = 6;
+constexpr size_t kTriangleBytes = kVerticesPerTriangle * sizeof(glm::vec4);
+
+// A mesh's triangles relative to `origin`, as the buffers hold them.
+void appendMesh(const Mesh& mesh, const glm::dvec3& origin, uint32_t index, std::vector<glm::vec3>& positions,
+                std::vector<glm::vec4>& vertices) {
+    for (size_t i = 0; i < 3 * mesh.triangleCount(); ++i) {
+        glm::vec3 p(mesh.positions[i] - origin);  // subtracted in double
+        glm::vec3 n = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
+        positions.push_back(p);
+        vertices.push_back(glm::vec4(p, static_cast<float>(index)));
+        vertices.push_back(glm::vec4(n, 0.0f));
+    }
+}
+
+void copyBytes(GLuint from, size_t fromOffset, GLuint to, size_t toOffset, size_t bytes) {
+    if (bytes == 0) return;
+    gl::BindBuffer(GL_COPY_READ_BUFFER, from);
+    gl::BindBuffer(GL_COPY_WRITE_BUFFER, to);
+    gl::CopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, static_cast<GLintptr>(fromOffset),
+                          static_cast<GLintptr>(toOffset), static_cast<GLsizeiptr>(bytes));
+}
+
+GLuint newBuffer(size_t bytes) {
+    GLuint buffer = 0;
+    gl::GenBuffers(1, &buffer);
+    gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+    gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_DRAW);
+    return buffer;
+}
 }  // namespace
 
 MeshBuffers::MeshBuffers() {
@@ -41,29 +73,92 @@ void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
         firstTriangle_.push_back(static_cast<uint32_t>(positions_.size() / 3));
         triangleCount_.push_back(static_cast<uint32_t>(mesh.triangleCount()));
         origins_.push_back(meshOrigin(mesh));
-        for (size_t i = 0; i < 3 * mesh.triangleCount(); ++i) {
-            glm::vec3 p(mesh.positions[i] - origins_.back());  // subtracted in double
-            glm::vec3 n = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
-            positions_.push_back(p);
-            baseVertices_.push_back(glm::vec4(p, static_cast<float>(m)));
-            baseVertices_.push_back(glm::vec4(n, 0.0f));
-        }
+        appendMesh(mesh, origins_.back(), static_cast<uint32_t>(m), positions_, baseVertices_);
     }
     baseTriangles_ = static_cast<uint32_t>(positions_.size() / 3);
-    uploadVertices();
+    // A buffer of exactly the meshes' size: nothing in it is kept.
+    gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, vertexBuffer_);
+    vertexCapacity_ = std::max<size_t>(1, baseTriangles_) * kTriangleBytes;
+    gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(vertexCapacity_), nullptr, GL_DYNAMIC_DRAW);
+    sendVertices(0, baseTriangles_);
 }
 
-void MeshBuffers::uploadVertices() {
+bool MeshBuffers::uploadChanged(const std::vector<Mesh>& meshes, const ChangeReport& changes) {
+    // (objects() only, inline: render/ does not link edit/.)
+    bool any = false;
+    for (const auto& [id, change] : changes.objects()) {
+        if (!contains(change, Change::Geometry)) continue;
+        for (size_t m = 0; m < meshes.size(); ++m)
+            if (meshes[m].id == id) {
+                uploadMesh(meshes, m);
+                any = true;
+            }
+    }
+    return any;
+}
+
+void MeshBuffers::uploadMesh(const std::vector<Mesh>& meshes, size_t index) {
+    const Mesh& mesh = meshes[index];
+    origins_[index] = meshOrigin(mesh);
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec4> vertices;
+    appendMesh(mesh, origins_[index], static_cast<uint32_t>(index), positions, vertices);
+
+    const size_t first = firstTriangle_[index], before = triangleCount_[index], after = mesh.triangleCount();
+    const size_t tail = baseTriangles_ - (first + before);  // the triangles of the meshes after it
+    positions_.resize(3 * static_cast<size_t>(baseTriangles_));  // the extra triangles go
+    baseVertices_.resize(kVerticesPerTriangle * baseTriangles_);
+    positions_.erase(positions_.begin() + 3 * first, positions_.begin() + 3 * (first + before));
+    positions_.insert(positions_.begin() + 3 * first, positions.begin(), positions.end());
+    baseVertices_.erase(baseVertices_.begin() + kVerticesPerTriangle * first,
+                        baseVertices_.begin() + kVerticesPerTriangle * (first + before));
+    baseVertices_.insert(baseVertices_.begin() + kVerticesPerTriangle * first, vertices.begin(), vertices.end());
+    for (size_t m = index + 1; m < firstTriangle_.size(); ++m)
+        firstTriangle_[m] = static_cast<uint32_t>(firstTriangle_[m] - before + after);
+    triangleCount_[index] = static_cast<uint32_t>(after);
+    baseTriangles_ = static_cast<uint32_t>(positions_.size() / 3);
+
+    if (after != before) {
+        // The meshes after it move: copied on the GPU into a new buffer (a
+        // buffer cannot copy onto itself where the ranges overlap).
+        const size_t bytes = std::max<size_t>(1, baseTriangles_) * kTriangleBytes;
+        const size_t capacity = std::max(bytes, vertexCapacity_);
+        GLuint moved = newBuffer(capacity);
+        copyBytes(vertexBuffer_, 0, moved, 0, first * kTriangleBytes);
+        copyBytes(vertexBuffer_, (first + before) * kTriangleBytes, moved, (first + after) * kTriangleBytes,
+                  tail * kTriangleBytes);
+        gl::DeleteBuffers(1, &vertexBuffer_);
+        vertexBuffer_ = moved;
+        vertexCapacity_ = capacity;
+    }
+    sendVertices(first, after);
+}
+
+// Grows the vertex buffer to hold `bytes`, keeping its first `keptBytes`.
+void MeshBuffers::growVertexBuffer(size_t bytes, size_t keptBytes) {
+    if (bytes <= vertexCapacity_) return;
+    const size_t capacity = std::max({bytes, 2 * vertexCapacity_, size_t(256)});
+    GLuint grown = newBuffer(capacity);
+    copyBytes(vertexBuffer_, 0, grown, 0, std::min(keptBytes, vertexCapacity_));
+    gl::DeleteBuffers(1, &vertexBuffer_);
+    vertexBuffer_ = grown;
+    vertexCapacity_ = capacity;
+}
+
+// Sends triangles [firstTriangle, firstTriangle + triangles) of baseVertices_.
+void MeshBuffers::sendVertices(size_t firstTriangle, size_t triangles) {
+    if (triangles == 0) return;
     gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, vertexBuffer_);
-    gl::BufferData(GL_SHADER_STORAGE_BUFFER,
-                   static_cast<GLsizeiptr>(std::max<size_t>(1, baseVertices_.size()) * sizeof(glm::vec4)),
-                   baseVertices_.empty() ? nullptr : baseVertices_.data(), GL_STATIC_DRAW);
+    gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(firstTriangle * kTriangleBytes),
+                      static_cast<GLsizeiptr>(triangles * kTriangleBytes),
+                      baseVertices_.data() + kVerticesPerTriangle * firstTriangle);
+    trianglesUploaded_ += triangles;
 }
 
 void MeshBuffers::setExtraTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                                     const std::vector<uint32_t>& meshIndex) {
     positions_.resize(3 * static_cast<size_t>(baseTriangles_));
-    baseVertices_.resize(6 * static_cast<size_t>(baseTriangles_));
+    baseVertices_.resize(kVerticesPerTriangle * baseTriangles_);
     positions_.reserve(positions_.size() + positions.size());
     baseVertices_.reserve(baseVertices_.size() + 2 * positions.size());
     for (size_t i = 0; i < positions.size(); ++i) {
@@ -71,7 +166,10 @@ void MeshBuffers::setExtraTriangles(const std::vector<glm::vec3>& positions, con
         baseVertices_.push_back(glm::vec4(positions[i], static_cast<float>(meshIndex[i / 3])));
         baseVertices_.push_back(glm::vec4(normals[i], 0.0f));
     }
-    uploadVertices();
+    // Only the extra triangles are sent; the meshes' own stay.
+    const size_t extra = positions.size() / 3;
+    growVertexBuffer((baseTriangles_ + extra) * kTriangleBytes, baseTriangles_ * kTriangleBytes);
+    sendVertices(baseTriangles_, extra);
 }
 
 void MeshBuffers::uploadRecords(const std::vector<MeshRecord>& records) {

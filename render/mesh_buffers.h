@@ -2,12 +2,14 @@
 // Every mesh's triangles on the GPU in its own frame, relative to the mesh's
 // origin (mesh_origin.h), as a storage buffer the polygon shader reads by
 // gl_VertexID, plus float copies on the CPU for bucketing. Moving a mesh
-// changes only its record, never these buffers.
+// changes only its record, never these buffers; new triangles for one mesh
+// are sent for that mesh alone (uploadChanged).
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "edit/change_report.h"
 #include "render/gl_functions.h"
 #include "scene/mesh.h"
 
@@ -28,7 +30,15 @@ public:
     MeshBuffers(const MeshBuffers&) = delete;
     MeshBuffers& operator=(const MeshBuffers&) = delete;
 
+    // Every mesh's triangles, and no extra ones.
     void upload(const std::vector<Mesh>& meshes);
+    // After `changes` to the meshes given to upload (the same meshes, in the
+    // same order): each mesh with a Geometry change sends its own triangles,
+    // in place when their count stayed, else the meshes after it move on the
+    // GPU (copied, not sent again). The extra triangles are dropped (they were
+    // cut from the old ones). Returns whether any mesh changed.
+    bool uploadChanged(const std::vector<Mesh>& meshes, const ChangeReport& changes);
+    void uploadMesh(const std::vector<Mesh>& meshes, size_t index);
     // Triangles appended after every mesh's (split pieces from the BSP tree),
     // each in its source mesh's frame relative to its origin: positions,
     // normals, mesh index.
@@ -50,17 +60,23 @@ public:
     const glm::dvec3& origin(size_t mesh) const { return origins_[mesh]; }
     // Positions relative to their mesh's origin, three per triangle, as the GPU has them.
     const std::vector<glm::vec3>& positions() const { return positions_; }
+    // Triangles sent from the CPU to the vertex buffer since construction
+    // (the meshes' and the extra ones): what an edit cost in uploads.
+    uint64_t trianglesUploaded() const { return trianglesUploaded_; }
 
 private:
     GLuint vertexBuffer_ = 0, entryBuffer_ = 0, recordBuffer_ = 0;
     size_t entryCapacity_ = 0, recordCapacity_ = 0;
+    size_t vertexCapacity_ = 0;  // bytes
     std::vector<uint32_t> firstTriangle_, triangleCount_;
     std::vector<glm::dvec3> origins_;
     std::vector<glm::vec3> positions_;
     // Per vertex, as Vertex in polygon.vert (std430): position (w: mesh index), normal.
     std::vector<glm::vec4> baseVertices_;
     uint32_t baseTriangles_ = 0;
-    void uploadVertices();
+    uint64_t trianglesUploaded_ = 0;
+    void growVertexBuffer(size_t bytes, size_t keptBytes);
+    void sendVertices(size_t firstTriangle, size_t triangles);
 };
 
 }  // namespace dovetail

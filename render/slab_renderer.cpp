@@ -206,7 +206,7 @@ void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
         return;
     }
     if (meshGeometry) {
-        meshes_.upload(scene.meshes);
+        meshes_.uploadChanged(scene.meshes, changes);  // each changed mesh alone
         bsp_.clear();
         bspPiecesUploaded_ = false;
     }

@@ -57,6 +57,7 @@ public:
     // The last frame, resolved, linear RGB (alpha 1).
     void readImage(Image& image) const;
     const FrameStats& stats() const { return stats_; }
+    const MeshBuffers& meshBuffers() const { return meshes_; }
     const SlabLayout& layout() const { return layout_; }
     const SlabBuckets& buckets() const { return buckets_; }  // storage order
     GLuint resolvedFramebuffer() const { return target_.resolvedFramebuffer(); }

@@ -11,6 +11,7 @@
 #include "edit/document.h"
 #include "edit/scene_commands.h"
 #include "render/slab_renderer.h"
+#include "scene/sample_meshes.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -33,6 +34,30 @@ Scene startingScene() {
     scene.volumes.push_back(second);
     scene.meshes.push_back(flatSquare(32.1, 40.0, glm::vec4(1.0f, 0.6f, 0.1f, 0.5f)));
     scene.meshes.push_back(flatSquare(10.0, 30.0, glm::vec4(0.2f, 0.9f, 0.4f, 1.0f)));
+    return scene;
+}
+
+// The liquid of the sample scenes standing in the gel, `segments` around.
+Mesh liquidAt(double level, int segments) {
+    Mesh liquid = containerLiquid(20.0, level, segments);
+    liquid.transform = glm::translate(glm::dmat4(1.0), glm::dvec3(32.0, 32.0, 4.0));
+    liquid.color = glm::vec4(0.9f, 0.2f, 0.3f, 0.6f);
+    return liquid;
+}
+
+// Three translucent meshes of different triangle counts inside the gel, each
+// with an id (what the change report names).
+Scene threeMeshScene() {
+    Scene scene = headOnScene(32, 24, false);
+    scene.volumes.push_back(gelBox(glm::dvec3(0.3, 0.5, 0.9), 0.02));
+    scene.volumes[0].id = 1;
+    scene.meshes.push_back(flatSquare(20.0, 40.0, glm::vec4(1.0f, 0.6f, 0.1f, 0.5f)));
+    scene.meshes.push_back(liquidAt(45.0, 24));
+    Mesh glass = glassContainer(30.0, 60.0, 2.0, 20);
+    glass.transform = glm::translate(glm::dmat4(1.0), glm::dvec3(32.0, 32.0, 2.0));
+    glass.color = glm::vec4(0.8f, 0.9f, 1.0f, 0.3f);
+    scene.meshes.push_back(glass);
+    for (size_t m = 0; m < scene.meshes.size(); ++m) scene.meshes[m].id = ObjectId(11 + m);
     return scene;
 }
 
@@ -93,3 +118,63 @@ TEST(IncrementalUpdate, EveryEditDrawsAsAFreshRendererOfTheEditedScene) {
     renderer.readImage(last);
     EXPECT_FALSE(sameBytes(first, last));
 }
+
+// Issue 10, item 2: "a changed mesh re-uploads that mesh". Mesh 2 of 3 is
+// given new triangles (more, as many, fewer); its edit uploads its own
+// triangles and no other mesh's, and the image is a fresh renderer's.
+TEST(IncrementalUpdate, AChangedMeshUploadsOnlyItsOwnTriangles) {
+    Scene scene = threeMeshScene();
+    render(scene);  // makes the shared context current
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.render(scene);
+    Image first;
+    renderer.readImage(first);
+
+    struct Edit {
+        std::string name;
+        std::vector<size_t> meshes;  // which meshes get new triangles
+        double level;
+        int segments;
+    } edits[] = {
+        {"more triangles", {1}, 45.0, 36},
+        {"as many, lower", {1}, 30.0, 36},
+        {"fewer", {1}, 40.0, 12},
+        {"the first and the last at once", {0, 2}, 0.0, 0},
+        {"bsp order, more again", {1}, 50.0, 28},
+    };
+    for (const Edit& edit : edits) {
+        if (edit.name.rfind("bsp", 0) == 0) {
+            scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
+            renderer.render(scene);
+        }
+        ChangeReport changes;
+        size_t expected = 0;
+        for (size_t m : edit.meshes) {
+            Mesh& mesh = scene.meshes[m];
+            const ObjectId id = mesh.id;
+            const glm::dmat4 transform = mesh.transform;
+            const glm::vec4 color = mesh.color;
+            if (m == 1) mesh = liquidAt(edit.level, edit.segments);
+            else if (m == 0) mesh = flatSquare(24.0, 30.0, color);
+            else mesh = glassContainer(28.0, 58.0, 2.0, 16);
+            mesh.id = id;
+            mesh.color = color;
+            if (m != 0) mesh.transform = transform;
+            changes.addObject(id, Change::Geometry);
+            expected += mesh.triangleCount();
+        }
+        const uint64_t before = renderer.meshBuffers().trianglesUploaded();
+        renderer.update(scene, changes);
+        // Only what update sent (a frame may upload the bsp pieces after it).
+        EXPECT_EQ(renderer.meshBuffers().trianglesUploaded() - before, expected) << edit.name;
+        renderer.render(scene);
+        Image kept, fresh = render(scene);
+        renderer.readImage(kept);
+        EXPECT_TRUE(sameBytes(kept, fresh)) << "after: " << edit.name;
+    }
+    Image last;
+    renderer.readImage(last);
+    EXPECT_FALSE(sameBytes(first, last));  // the edits reached the image
+}
+
