@@ -7,13 +7,11 @@ add_executable(dovetail
   info_command.cpp
   make_samples_command.cpp
   stats_output.cpp
-  context_limits.cpp
   sweep_command.cpp
   sweep_plan.cpp
   sweep_plot.cpp
   sweep_results.cpp
   replay_command.cpp
-  renderer_update.cpp
   session_plot.cpp
   session_video.cpp)
 target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render nlohmann_json::nlohmann_json

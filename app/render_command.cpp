@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "app/command_line.h"
-#include "app/context_limits.h"
+#include "render/context_limits.h"
 #include "app/stats_output.h"
 #include "io/image_file.h"
 #include "io/input_error.h"

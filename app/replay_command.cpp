@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include "app/command_line.h"
-#include "app/renderer_update.h"
 #include "app/session_plot.h"
 #include "app/session_video.h"
 #include "app/stats_output.h"
@@ -24,6 +23,7 @@
 #include "render/error_metrics.h"
 #include "render/gl_context.h"
 #include "render/reference/reference_renderer.h"
+#include "render/renderer_update.h"
 #include "render/slab_renderer.h"
 #include "scene/scene_objects.h"
 
@@ -241,7 +241,8 @@ int replay(const Options& options, Document& document, SessionPlayer& player) {
         // --every-event: frame k after event k; --fps: every event up to the sample time.
         if (options.fps) player.advanceTo(times[frame]);
         else if (player.eventCount() > 0) player.step();
-        update.apply(renderer, document);
+        update.apply(renderer, document.scene(), document.changes());
+        document.clearChanges();
         renderer.render(document.scene());
         renderer.readImage(image);
         writeImage(image, (frames.path / frameName(frame, options.format)).string());

@@ -34,7 +34,9 @@ add_library(dovetail_render
   volume_textures.cpp
   mesh_buffers.cpp
   slab_renderer.cpp
+  renderer_update.cpp
   window_present.cpp
+  context_limits.cpp
   error_metrics.cpp
   reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

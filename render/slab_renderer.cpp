@@ -239,7 +239,7 @@ void SlabRenderer::prepareSlices(const Scene& scene) {
         }
     // A camera inside the volumes sees only what lies beyond the near plane.
     double front = view_.orthographic ? low : std::max(low, view_.nearDepth * (1.0 + 1e-6));
-    layout_.rebuild(front, high, scene.render.slices);
+    layout_.rebuild(front, high, settings_.slices);
 
     // The proxy box, in the first contributing volume's index space.
     const Volume& first = scene.volumes[contributing[0]];
@@ -356,7 +356,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     const int count = layout_.bucketCount();
     drawOffsets_.assign(count + 1, 0);
     uploadEntries_.clear();
-    if (const SlabAssignment assignment = assignmentInUse(scene.render, order); assignment != SlabAssignment::Buckets) {
+    if (const SlabAssignment assignment = assignmentInUse(settings_, order); assignment != SlabAssignment::Buckets) {
         assignWithoutBuckets(assignment, tolerance);
         stats_.trianglesDrawn = uploadEntries_.size();
         stats_.slices = layout_.sliceCount;
@@ -366,7 +366,7 @@ void SlabRenderer::bucketTranslucentTriangles(const Scene& scene) {
     uint32_t base = meshes_.baseTriangleCount();
     for (int b = 0; b < count; ++b) {
         bool sorted = order == IntraSlabOrder::Bsp ||
-                      (order == IntraSlabOrder::Adaptive && slabBounds_[b] > scene.render.adaptiveTolerance);
+                      (order == IntraSlabOrder::Adaptive && slabBounds_[b] > settings_.adaptiveTolerance);
         if (order == IntraSlabOrder::Adaptive) {
             if (sorted) ++stats_.slabsSorted;
             else stats_.largestUnsortedBound = std::max(stats_.largestUnsortedBound, slabBounds_[b]);
@@ -508,7 +508,7 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
     }
     medium_ = mediumBounds(scene.volumes, scalarRanges);
     double mediumOpacity = 0.0;
-    if (scene.render.attenuationCorrection && layout_.sliceCount > 0) {
+    if (settings_.attenuationCorrection && layout_.sliceCount > 0) {
         // Ray length per unit depth, largest at the corners of the view.
         double perDepth = 1.0;
         if (!view_.orthographic) {
@@ -554,21 +554,24 @@ void SlabRenderer::measureOrderBounds(const Scene& scene) {
         sweep_.assign(entries, entries + size);
         std::sort(sweep_.begin(), sweep_.end(), [&](uint32_t i, uint32_t j) { return screenBoxes_[i].x < screenBoxes_[j].x; });
         double bound = 0.0;
-        for (size_t i = 0; i < sweep_.size() && bound <= scene.render.adaptiveTolerance; ++i) {
+        for (size_t i = 0; i < sweep_.size() && bound <= settings_.adaptiveTolerance; ++i) {
             const glm::vec4& bi = screenBoxes_[sweep_[i]];
             for (size_t j = i + 1; j < sweep_.size() && screenBoxes_[sweep_[j]].x <= bi.z; ++j) {
                 const glm::vec4& bj = screenBoxes_[sweep_[j]];
                 if (bj.y > bi.w || bj.w < bi.y) continue;
                 bound += boundOf(sweep_[i], sweep_[j]);
-                if (bound > scene.render.adaptiveTolerance) break;
+                if (bound > settings_.adaptiveTolerance) break;
             }
         }
         slabBounds_[b] = bound;
     }
 }
 
-void SlabRenderer::render(const Scene& scene) {
-    order_ = scene.render.intraSlabOrder;
+void SlabRenderer::render(const Scene& scene) { render(scene, scene.render); }
+
+void SlabRenderer::render(const Scene& scene, const RenderSettings& settings) {
+    settings_ = settings;
+    order_ = settings_.intraSlabOrder;
     stats_.fragmentOverflow = 0;
     stats_.fragmentListsRedrawn = stats_.fragmentFallbackToBsp = false;
     renderOnce(scene);
@@ -587,7 +590,7 @@ void SlabRenderer::render(const Scene& scene) {
         upload += stats_.uploadMs;
         drawing += stats_.drawingMs;
         // Layers double from 32 to at most 256: three more drawings, a fourth to spare.
-        if (redrawing == 4 || !growFragmentLists(scene.render)) {
+        if (redrawing == 4 || !growFragmentLists(settings_)) {
             order_ = IntraSlabOrder::Bsp;
             renderOnce(scene);
             stats_.fragmentFallbackToBsp = true;
@@ -600,7 +603,7 @@ void SlabRenderer::render(const Scene& scene) {
     stats_.bucketingMs += bucketing;
     stats_.uploadMs += upload;
     stats_.drawingMs += drawing;
-    stats_.fragmentBudgetAsked = scene.render.fragmentBudget;
+    stats_.fragmentBudgetAsked = settings_.fragmentBudget;
     stats_.fragmentBudgetUsed = listBudget_;
     stats_.fragmentLayersUsed = listLayers_;
 }
@@ -628,7 +631,7 @@ bool SlabRenderer::growFragmentLists(const RenderSettings& settings) {
 
 void SlabRenderer::renderOnce(const Scene& scene) {
     using Clock = std::chrono::steady_clock;
-    const RenderSettings& settings = scene.render;
+    const RenderSettings& settings = settings_;
     Clock::time_point start = Clock::now();
     view_ = makeFrameView(scene, settings.width, settings.height);
     prepareSlices(scene);
@@ -656,7 +659,7 @@ void SlabRenderer::renderOnce(const Scene& scene) {
 }
 
 void SlabRenderer::draw(const Scene& scene) {
-    const RenderSettings& settings = scene.render;
+    const RenderSettings& settings = settings_;
     target_.resize(settings.width, settings.height, settings.msaa);
     target_.bindForDrawing();
     gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

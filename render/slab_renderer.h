@@ -54,6 +54,8 @@ public:
     // One frame of the scene given to setScene. Camera, render settings, and the
     // transforms and colours of meshes and volumes are read anew each frame.
     void render(const Scene& scene);
+    // The same with other settings than the scene's (a view's size and quality).
+    void render(const Scene& scene, const RenderSettings& settings);
     // The last frame, resolved, linear RGB (alpha 1).
     void readImage(Image& image) const;
     const FrameStats& stats() const { return stats_; }
@@ -82,6 +84,7 @@ private:
     ShaderProgram sliceProgram_;
     ShaderProgram listProgram_;     // polygon.frag storing per-pixel lists
     ShaderProgram resolveProgram_;  // sorts and composites them
+    RenderSettings settings_;  // this frame's: the scene's, or those render was given
     IntraSlabOrder order_ = IntraSlabOrder::None;  // this drawing's (per-pixel may fall back to bsp)
     bool perPixel_ = false;
     GLuint listHeads_ = 0, listNodes_ = 0;

@@ -42,6 +42,7 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
   render/eye_plane_test.cpp render/per_pixel_test.cpp)
 # Visibility, opacity scale and incremental updates (issue 10, item 2).
 target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
+target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
@@ -51,7 +52,7 @@ if(TARGET dovetail_ui_math)
   target_link_libraries(ui_math_tests PRIVATE dovetail_ui_math dovetail_render)
 endif()
 
-dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp ${PROJECT_SOURCE_DIR}/app/context_limits.cpp)
+dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp)
 target_link_libraries(cli_tests PRIVATE dovetail_render)
 target_sources(cli_tests PRIVATE app/per_pixel_report_test.cpp)  # issue 9, item 11
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
@@ -93,6 +94,7 @@ find_program(XVFB Xvfb)
 find_program(XDOTOOL xdotool)
 if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   dovetail_test(window_tests ui/window_test.cpp ui/window_driver.cpp)
+  target_sources(window_tests PRIVATE ui/context_limits_window_test.cpp)  # issue 10: the context's limits
   pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
   target_link_libraries(window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(window_tests dovetail)

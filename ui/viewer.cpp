@@ -10,7 +10,10 @@ namespace dovetail {
 const char* const kViewUsage =
     "usage: dovetail view SCENE.json [--target-ms MS] [--screenshot OUT.png|pfm --frames N]\n"
     "                                [--state-file STATE.json [--screenshot OUT.png|pfm]] [--record S.jsonl]\n"
+    "                                [--msaa S] [--width W --height H]\n"
     "  --target-ms MS      frame time to hold while dragging (default 60)\n"
+    "  --msaa S, --width W, --height H  replace the plan's render settings (as many as the\n"
+    "                      GL context gives: else exit 2)\n"
     "  --frames N          quit after N frames of the scene, writing --screenshot\n"
     "  --state-file PATH   for tests: F12 writes the viewer's state (and --screenshot)\n"
     "  --record S.jsonl    record every edit of the scene, the camera included, as a session\n"

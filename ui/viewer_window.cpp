@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -21,6 +22,8 @@
 #include "io/scene_values.h"
 #include "io/whole_file.h"
 #include "render/context/glfw_context.h"
+#include "render/context_limits.h"
+#include "render/renderer_update.h"
 #include "render/slab_renderer.h"
 #include "render/window_present.h"
 #include "scene/scene_objects.h"
@@ -54,6 +57,11 @@ std::vector<std::string> readerWarnings(const LoadedScene& scene) {
     if constexpr (requires { scene.warnings; }) return scene.warnings;
     else return {};
 }
+
+// The command line asks more than the window's context gives (exit 2).
+struct RefusedOption : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 // Everything that belongs to one loaded scene.
 struct Workspace {
@@ -91,6 +99,8 @@ private:
     GlfwWindowContext window_;
     InputQueue input_;
     std::unique_ptr<SlabRenderer> renderer_;
+    ContextLimits limits_;
+    RendererUpdate rendererUpdate_;
     ViewerMessages messages_;
     SceneLoading loading_;
     std::unique_ptr<Workspace> workspace_;
@@ -126,10 +136,18 @@ private:
 ViewerWindow::ViewerWindow(const ViewerOptions& options)
     : options_(options),
       window_(ScenePanel::kPanelWidth + kDefaultImageSize, kDefaultImageSize, windowTitle(options.scenePath, false),
-              true),
+              false),
       files_(options.scenePath),
       quality_(options.targetMs) {
     loadFunctionsFor(window_);
+    // The command line against the context, before the window shows (as dovetail render does).
+    limits_ = queryContextLimits();
+    RenderSettings asked;
+    asked.msaa = std::max(1, options.msaa);
+    asked.width = std::max(1, options.width);
+    asked.height = std::max(1, options.height);
+    if (std::string refused = contextRefuses(asked, limits_); !refused.empty()) throw RefusedOption(refused);
+    glfwShowWindow(window_.window());
     input_.install(window_.window());
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -161,9 +179,16 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     messages_.warnings = readerWarnings(loaded.scene);
     for (const std::string& clash : nameClashes(loaded.scene))
         messages_.warnings.push_back(clash + " (sessions and plans name objects: rename one)");
+    RenderSettings& asked = loaded.scene.render;
+    if (options_.msaa > 0) asked.msaa = options_.msaa;
+    if (options_.width > 0) asked.width = options_.width;
+    if (options_.height > 0) asked.height = options_.height;
+    for (const std::string& lowered : clampToContext(asked, limits_)) messages_.warnings.push_back(lowered);
     try {
         auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), messages_);
-        renderer_->setScene(workspace->document.scene());
+        rendererUpdate_.restart();  // a new scene: uploaded whole
+        rendererUpdate_.apply(*renderer_, workspace->document.scene(), workspace->document.changes());
+        workspace->document.clearChanges();
         workspace_ = std::move(workspace);
     } catch (const std::exception& error) {
         messages_.error("Could not show " + loaded.path + ": " + error.what());
@@ -420,13 +445,11 @@ void ViewerWindow::overlays(const ImageArea& area) {
     draw->PopClipRect();
 }
 
-// The one place that brings the renderer up to date with the document: it
-// redoes only what the change report asks for (a transfer function's
-// uniforms, a mesh's triangles); poses, colours, visibility and the camera it
-// reads each frame.
+// Brings the renderer up to date with the document as dovetail replay does
+// (render/renderer_update.h): only what the change report asks for.
 void ViewerWindow::syncRenderer() {
     Document& document = workspace_->document;
-    renderer_->update(document.scene(), document.changes());
+    rendererUpdate_.apply(*renderer_, document.scene(), document.changes());
     document.clearChanges();
 }
 
@@ -450,27 +473,16 @@ void ViewerWindow::renderScene() {
 }
 
 void ViewerWindow::renderAt(const Quality& quality) {
-    // The renderer reads the image size and the slice count from the scene.
-    // The view's own (the window's image area, the quality of the moment) are
-    // not edits of the plan: they go into the document's scene for this one
-    // call and come out again, unseen by its history and listeners.
-    Scene& scene = const_cast<Scene&>(workspace_->document.scene());
+    // The view's own size (the window's image area) and the quality of the
+    // moment are not edits of the plan: the renderer takes them beside the scene.
+    const Scene& scene = workspace_->document.scene();
     RenderSettings display = scene.render;
     display.width = std::max(1, static_cast<int>(std::lround(viewWidth_ * quality.resolutionScale)));
     display.height = std::max(1, static_cast<int>(std::lround(viewHeight_ * quality.resolutionScale)));
     display.slices = quality.slices;
     display.msaa = quality.msaa;
-    std::swap(scene.render, display);
-    try {
-        renderer_->render(scene);
-        if (options_.verbose)
-            std::cerr << "dovetail view: rendered " << scene.render.width << "x" << scene.render.height << std::endl;
-    } catch (...) {
-        std::swap(scene.render, display);
-        throw;
-    }
-    std::swap(scene.render, display);
-    // `display` holds the view's settings again.
+    renderer_->render(scene, display);
+    if (options_.verbose) std::cerr << "dovetail view: rendered " << display.width << "x" << display.height << std::endl;
     renderedWidth_ = display.width;
     renderedHeight_ = display.height;
     quality_.record(quality, renderer_->stats().frameMs());
@@ -580,6 +592,9 @@ int runViewerWindow(const ViewerOptions& options) {
     try {
         ViewerWindow window(options);
         return window.run();
+    } catch (const RefusedOption& refused) {
+        std::cerr << "dovetail view: " << refused.what() << "\n";
+        return 2;
     } catch (const std::exception& error) {
         std::cerr << "dovetail view: " << error.what() << "\n";
         return 1;

@@ -18,9 +18,14 @@ struct ViewerOptions {
     bool verbose = false;  // say on stderr when a frame is rendered, and when it then waits for input
     // Records the first scene opened as a session (edit/session_recorder.h).
     std::string recordPath;
+    // From the command line, > 0: the plan's render.msaa, render.width and
+    // render.height replaced. Beyond the window context's limits the viewer
+    // exits with 2 before its window shows.
+    int msaa = 0, width = 0, height = 0;
 };
 
-// Returns the exit code (0; 1 when no window can be opened).
+// Returns the exit code (0; 1 when no window can be opened; 2 when the
+// command line asks more than its context gives).
 int runViewerWindow(const ViewerOptions& options);
 
 }  // namespace dovetail

@@ -178,3 +178,26 @@ TEST(IncrementalUpdate, AChangedMeshUploadsOnlyItsOwnTriangles) {
     EXPECT_FALSE(sameBytes(first, last));  // the edits reached the image
 }
 
+// The viewer draws the document's scene at its window's size and quality
+// without editing the scene: render(scene, settings) draws as a scene with
+// those settings would, and leaves the scene as it was.
+TEST(IncrementalUpdate, RendersWithTheSettingsGivenInsteadOfTheScenes) {
+    const Scene scene = threeMeshScene();
+    Scene resized = scene;
+    resized.render.width = 20;
+    resized.render.height = 14;
+    resized.render.slices = 9;
+    resized.render.msaa = 4;
+    render(scene);  // makes the shared context current
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.render(scene, resized.render);
+    Image image;
+    renderer.readImage(image);
+    EXPECT_TRUE(sameBytes(image, render(resized)));
+    EXPECT_EQ(renderer.stats().slices, 9);
+    // The scene's own settings again, the next frame.
+    renderer.render(scene);
+    renderer.readImage(image);
+    EXPECT_TRUE(sameBytes(image, render(scene)));
+}

@@ -1,8 +1,11 @@
 #pragma once
 // What the current GL context can give, asked once it exists and before any
 // volume is uploaded, so that settings it cannot render are refused up front
-// (exit 2 with the reason) instead of failing after the scene is loaded.
+// (exit 2 with the reason) instead of failing after the scene is loaded: by
+// dovetail render for its settings, by the viewer for its command line (a
+// plan opened in the window is lowered to the limits instead, and says so).
 #include <string>
+#include <vector>
 
 #include "scene/render_settings.h"
 
@@ -23,5 +26,10 @@ ContextLimits queryContextLimits();
 
 // Why the context cannot render these settings; empty when it can.
 std::string contextRefuses(const RenderSettings& settings, const ContextLimits& limits);
+
+// For a plan the viewer opens anyway: the samples and the image's sides
+// lowered to what the context gives. What was lowered, a line each (for the
+// window's messages); none when the context gives what the plan asks.
+std::vector<std::string> clampToContext(RenderSettings& settings, const ContextLimits& limits);
 
 }  // namespace dovetail

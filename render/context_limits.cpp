@@ -1,4 +1,4 @@
-#include "app/context_limits.h"
+#include "render/context_limits.h"
 
 #include <algorithm>
 
@@ -29,6 +29,24 @@ std::string contextRefuses(const RenderSettings& settings, const ContextLimits& 
         return std::to_string(settings.width) + " x " + std::to_string(settings.height) + " pixels: the GL context (" +
                limits.renderer + ") draws at most " + std::to_string(limits.maxImageSide) + " pixels a side";
     return "";
+}
+
+std::vector<std::string> clampToContext(RenderSettings& settings, const ContextLimits& limits) {
+    std::vector<std::string> lowered;
+    if (settings.msaa > limits.maxSamples) {
+        lowered.push_back("render.msaa " + std::to_string(settings.msaa) + ": the GL context (" + limits.renderer +
+                          ") gives at most " + std::to_string(limits.maxSamples) + " samples per pixel; drawn with " +
+                          std::to_string(limits.maxSamples));
+        settings.msaa = limits.maxSamples;
+    }
+    for (auto [side, name] : {std::pair{&settings.width, "render.width"}, std::pair{&settings.height, "render.height"}})
+        if (*side > limits.maxImageSide) {
+            lowered.push_back(std::string(name) + " " + std::to_string(*side) + ": the GL context (" + limits.renderer +
+                              ") draws at most " + std::to_string(limits.maxImageSide) + " pixels a side; drawn with " +
+                              std::to_string(limits.maxImageSide));
+            *side = limits.maxImageSide;
+        }
+    return lowered;
 }
 
 }  // namespace dovetail
