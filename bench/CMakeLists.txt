@@ -15,3 +15,10 @@ target_include_directories(order_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(session_recording_benchmark session_recording_benchmark.cpp)
 target_link_libraries(session_recording_benchmark PRIVATE dovetail_edit benchmark::benchmark)
 target_include_directories(session_recording_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+# A transfer-function edit against a frame (issue 10): OpenGL through OSMesa.
+add_executable(transfer_edit_benchmark transfer_edit_benchmark.cpp)
+target_link_libraries(transfer_edit_benchmark PRIVATE dovetail_render dovetail_io dovetail_edit benchmark::benchmark)
+target_include_directories(transfer_edit_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+# The sample scenes are found in the source tree it was built from (or $DOVETAIL_SOURCE).
+target_compile_definitions(transfer_edit_benchmark PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
