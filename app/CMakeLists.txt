@@ -9,12 +9,14 @@ add_executable(dovetail
   stats_output.cpp
   sweep_command.cpp
   sweep_plan.cpp
-  sweep_plot.cpp
+  plot_script.cpp
   sweep_results.cpp
   replay_command.cpp
-  session_plot.cpp
-  session_video.cpp)
-target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render nlohmann_json::nlohmann_json
+  session_video.cpp
+  clearance_command.cpp
+  plan_check_clearance.cpp)
+target_link_libraries(dovetail PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_paper_assignments
+  dovetail_planning nlohmann_json::nlohmann_json
   opencv_videoio)
 # sweep --plot and replay --plot find their bench/ scripts in the source tree it was built from.
 target_compile_definitions(dovetail PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

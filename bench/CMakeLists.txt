@@ -1,5 +1,12 @@
 # Google Benchmark targets: CPU parts of a frame, apart from the GL work.
 find_package(benchmark REQUIRED)
+
+# The paper's alternatives to bucketing: benchmark code, which the dovetail
+# program and the GL tests provide to the renderer (paper_assignments.h).
+add_library(dovetail_paper_assignments paper_assignments.cpp)
+target_link_libraries(dovetail_paper_assignments PUBLIC dovetail_render)
+target_include_directories(dovetail_paper_assignments PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_executable(bucketing_benchmark bucketing_benchmark.cpp)
 target_link_libraries(bucketing_benchmark PRIVATE dovetail_render benchmark::benchmark)
 target_include_directories(bucketing_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
@@ -15,6 +22,10 @@ target_include_directories(order_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(session_recording_benchmark session_recording_benchmark.cpp)
 target_link_libraries(session_recording_benchmark PRIVATE dovetail_edit benchmark::benchmark)
 target_include_directories(session_recording_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(clearance_benchmark clearance_benchmark.cpp)
+target_link_libraries(clearance_benchmark PRIVATE dovetail_planning benchmark::benchmark)
+target_include_directories(clearance_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 
 # A transfer-function edit against a frame (issue 10): OpenGL through OSMesa.
 add_executable(transfer_edit_benchmark transfer_edit_benchmark.cpp)
