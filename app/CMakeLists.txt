@@ -7,13 +7,11 @@ add_executable(dovetail
   info_command.cpp
   make_samples_command.cpp
   stats_output.cpp
-  context_limits.cpp
   sweep_command.cpp
   sweep_plan.cpp
   plot_script.cpp
   sweep_results.cpp
   replay_command.cpp
-  renderer_update.cpp
   session_video.cpp
   clearance_command.cpp
   plan_check_clearance.cpp

@@ -11,7 +11,7 @@ namespace dovetail {
 void AdaptiveOrder::order(const OrderingFrame& frame, SlabDrawList& drawList) {
     bsp_.bucketPieces(frame);
     measureOrderBounds(frame);
-    const double tolerance = frame.scene.render.adaptiveTolerance;
+    const double tolerance = frame.settings.adaptiveTolerance;
     const SlabBuckets& storage = frame.storage.buckets();
     const std::vector<uint32_t>& toGlobal = frame.storage.translucentToGlobal();
     const uint32_t base = frame.meshes.baseTriangleCount();
@@ -48,7 +48,7 @@ void AdaptiveOrder::measureOrderBounds(const OrderingFrame& frame) {
     }
     const MediumBounds medium = mediumBounds(scene.volumes, scalarRanges_);
     double mediumOpacity = 0.0;
-    if (scene.render.attenuationCorrection && layout.sliceCount > 0) {
+    if (frame.settings.attenuationCorrection && layout.sliceCount > 0) {
         // Ray length per unit depth, largest at the corners of the view.
         double perDepth = 1.0;
         if (!view.orthographic) {
@@ -89,7 +89,7 @@ void AdaptiveOrder::measureOrderBounds(const OrderingFrame& frame) {
         const uint32_t a = triangleMesh_[i], b = triangleMesh_[j];
         return pairBound(scene.meshes[a].color.a, meshColors_[a], scene.meshes[b].color.a, meshColors_[b]);
     };
-    const double tolerance = scene.render.adaptiveTolerance;
+    const double tolerance = frame.settings.adaptiveTolerance;
     const SlabBuckets& buckets = frame.storage.buckets();
     for (int b = 0; b < count; ++b) {
         const uint32_t* entries = buckets.entries().data() + buckets.bucketBegin(b);

@@ -93,7 +93,7 @@ void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
         return;
     }
     if (meshGeometry) {
-        meshes_.upload(scene.meshes);
+        meshes_.uploadChanged(scene.meshes, changes);  // each changed mesh alone
         meshesUploaded();
     }
     if (transfer) {
@@ -120,8 +120,11 @@ SlabOrdering& SlabRenderer::ordering(const RenderSettings& settings) {
     return *paperAssignment_;
 }
 
-void SlabRenderer::render(const Scene& scene) {
-    order_ = scene.render.intraSlabOrder;
+void SlabRenderer::render(const Scene& scene) { render(scene, scene.render); }
+
+void SlabRenderer::render(const Scene& scene, const RenderSettings& settings) {
+    settings_ = settings;
+    order_ = settings_.intraSlabOrder;
     stats_.fragmentOverflow = 0;
     stats_.fragmentListsRedrawn = stats_.fragmentFallbackToBsp = false;
     renderOnce(scene);
@@ -140,7 +143,7 @@ void SlabRenderer::render(const Scene& scene) {
         upload += stats_.uploadMs;
         drawing += stats_.drawingMs;
         // Layers double from 32 to at most 256: three more drawings, a fourth to spare.
-        if (redrawing == 4 || !lists_.grow(scene.render)) {
+        if (redrawing == 4 || !lists_.grow(settings_)) {
             order_ = IntraSlabOrder::Bsp;
             renderOnce(scene);
             stats_.fragmentFallbackToBsp = true;
@@ -153,19 +156,19 @@ void SlabRenderer::render(const Scene& scene) {
     stats_.bucketingMs += bucketing;
     stats_.uploadMs += upload;
     stats_.drawingMs += drawing;
-    stats_.fragmentBudgetAsked = scene.render.fragmentBudget;
+    stats_.fragmentBudgetAsked = settings_.fragmentBudget;
     stats_.fragmentBudgetUsed = lists_.budget();
     stats_.fragmentLayersUsed = lists_.layers();
 }
 
 void SlabRenderer::renderOnce(const Scene& scene) {
     using Clock = std::chrono::steady_clock;
-    const RenderSettings& settings = scene.render;
+    const RenderSettings& settings = settings_;
     Clock::time_point start = Clock::now();
     view_ = makeFrameView(scene, settings.width, settings.height);
     programs_ = &programCache_.forScene(scene, volumes_);
     stats_.mediumProgramsBuilt = programCache_.built();
-    slices_.build(scene, view_);
+    slices_.build(scene, view_, settings.slices);
     SlabOrdering& ordering = this->ordering(settings);
     frameOrdering_ = &ordering;
     const SlabLayout& layout = slices_.layout();
@@ -173,7 +176,7 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     stats_.slabsSorted = 0;
     stats_.largestUnsortedBound = 0.0;
     stats_.trianglesAfterSplit = stats_.translucentTriangles;
-    ordering.order({scene, view_, layout, bucketing_, meshes_, volumes_, extraTriangles_, stats_}, drawList_);
+    ordering.order({scene, settings, view_, layout, bucketing_, meshes_, volumes_, extraTriangles_, stats_}, drawList_);
     stats_.trianglesDrawn = drawList_.entries.size();
     stats_.slices = layout.sliceCount;
     Clock::time_point bucketed = Clock::now();
@@ -203,7 +206,7 @@ void SlabRenderer::uploadSlices() {
 }
 
 void SlabRenderer::draw(const Scene& scene) {
-    const RenderSettings& settings = scene.render;
+    const RenderSettings& settings = settings_;
     const SlabLayout& layout = slices_.layout();
     target_.resize(settings.width, settings.height, settings.msaa);
     target_.bindForDrawing();

@@ -55,9 +55,12 @@ public:
     // One frame of the scene given to setScene. Camera, render settings, and the
     // transforms and colours of meshes and volumes are read anew each frame.
     void render(const Scene& scene);
+    // The same with other settings than the scene's (a view's size and quality).
+    void render(const Scene& scene, const RenderSettings& settings);
     // The last frame, resolved, linear RGB (alpha 1).
     void readImage(Image& image) const;
     const FrameStats& stats() const { return stats_; }
+    const MeshBuffers& meshBuffers() const { return meshes_; }
     const SlabLayout& layout() const { return slices_.layout(); }
     const SlabBuckets& buckets() const { return bucketing_.buckets(); }  // storage order
     GLuint resolvedFramebuffer() const { return target_.resolvedFramebuffer(); }
@@ -73,6 +76,7 @@ private:
 
     MediumProgramCache programCache_;
     MediumPrograms* programs_ = nullptr;  // this frame's: for its contributing volumes
+    RenderSettings settings_;  // this frame's: the scene's, or those render was given
     IntraSlabOrder order_ = IntraSlabOrder::None;  // this drawing's (per-pixel may fall back to bsp)
     bool perPixel_ = false;
     FragmentLists lists_;
