@@ -46,7 +46,8 @@ SessionRecorder::Clock SessionRecorder::steadyClock() {
 }
 
 SessionRecorder::SessionRecorder(Document& document, const std::string& sessionPath, const std::string& scenePath,
-                                 Clock clock, bool writeCurrentState)
+                                 Clock clock, bool writeCurrentState,
+                                 const std::vector<SessionEvent>& leadingEvents)
     : document_(document), path_(sessionPath), clock_(std::move(clock)) {
     std::vector<std::string> clashes = nameClashes(document.scene());
     if (!clashes.empty()) {
@@ -61,8 +62,14 @@ SessionRecorder::SessionRecorder(Document& document, const std::string& sessionP
     file_ = std::fopen(sessionPath.c_str(), "wb");
     if (!file_) throw InputError(sessionPath, "", "cannot write the session file");
     writeLine(sessionHeaderLine(header));
+    for (const SessionEvent& event : leadingEvents) {
+        lastTime_ = event.t;
+        writeLine(sessionEventLine(event.t, event.change));
+        ++events_;
+    }
+    const double stateTime = leadingEvents.empty() ? 0.0 : std::max(lastTime_, clock_());
     if (writeCurrentState)
-        for (const auto& command : currentState(document.scene())) write(0.0, *command);
+        for (const auto& command : currentState(document.scene())) write(stateTime, *command);
     listener_ = document_.addListener([this](const Command& command, CommandOrigin) {
         // A clock that steps back (a test's, a changed one) must not break the file's order.
         write(std::max(lastTime_, clock_()), command);

@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "edit/document.h"
+#include "io/session_file.h"
 
 namespace dovetail {
 
@@ -28,9 +30,12 @@ public:
     // first as events at t = 0 (recording a document already edited since
     // the scene file was read). Throws InputError naming the scene when names
     // of its objects clash (events name objects), or the session file when
-    // it cannot be written.
+    // it cannot be written. `leadingEvents` (a replayed session continued,
+    // docs/session-format.md) are written first as they are; the current
+    // state then follows at the clock's time.
     SessionRecorder(Document& document, const std::string& sessionPath, const std::string& scenePath,
-                    Clock clock = steadyClock(), bool writeCurrentState = false);
+                    Clock clock = steadyClock(), bool writeCurrentState = false,
+                    const std::vector<SessionEvent>& leadingEvents = {});
     ~SessionRecorder();
     SessionRecorder(const SessionRecorder&) = delete;
     SessionRecorder& operator=(const SessionRecorder&) = delete;

@@ -84,7 +84,8 @@ endif()
 # The workstation's logic without a window: transfer-function edits, the
 # histogram, the interactive quality, saving, the title, loading.
 if(TARGET dovetail_ui_support)
-  dovetail_test(ui_logic_tests ui/transfer_editing_test.cpp ui/interactive_quality_test.cpp ui/viewer_logic_test.cpp)
+  dovetail_test(ui_logic_tests ui/transfer_editing_test.cpp ui/interactive_quality_test.cpp ui/viewer_logic_test.cpp
+    ui/replay_timeline_test.cpp)
   target_link_libraries(ui_logic_tests PRIVATE dovetail_ui_math dovetail_ui_support dovetail_edit dovetail_io)
 endif()
 
@@ -96,6 +97,10 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
   target_link_libraries(window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(window_tests dovetail)
+  # dovetail view --replay against dovetail replay of the same session.
+  dovetail_test(replay_window_tests ui/replay_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(replay_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(replay_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.

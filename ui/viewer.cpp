@@ -14,7 +14,11 @@ const char* const kViewUsage =
     "  --frames N          quit after N frames of the scene, writing --screenshot\n"
     "  --state-file PATH   for tests: F12 writes the viewer's state (and --screenshot)\n"
     "  --record S.jsonl    record every edit of the scene, the camera included, as a session\n"
-    "                      (docs/session-format.md; dovetail replay renders it)\n";
+    "                      (docs/session-format.md; dovetail replay renders it)\n"
+    "usage: dovetail view [SCENE.json] --replay S.jsonl [--force] [options above]\n"
+    "  --replay S.jsonl    play a session on its scene: Play / Pause (Space), step ('.' ','), scrub, speed ('[' ']');\n"
+    "                      any edit takes over; Record in the panel continues the session from there\n"
+    "  --force             replay on a scene file whose SHA-256 is not the recorded one (warns)\n";
 
 int runViewer(const std::vector<std::string>& arguments) {
     ViewerOptions options;

@@ -33,6 +33,7 @@
 #include "ui/plan_saving.h"
 #include "ui/scene_loading.h"
 #include "ui/scene_panel.h"
+#include "ui/session_panel.h"
 #include "ui/volume_panel.h"
 
 namespace dovetail {
@@ -59,8 +60,9 @@ std::vector<std::string> readerWarnings(const LoadedScene& scene) {
 struct Workspace {
     Document document;
     ViewerContext context;
-    std::unique_ptr<SessionRecorder> recorder;  // last: stops listening before the document goes
-    Workspace(Scene scene, ViewerMessages& messages) : document(std::move(scene)), context(document, messages) {
+    SessionPanel sessions;  // last: stops listening before the document goes
+    Workspace(Scene scene, const std::string& path, ViewerMessages& messages)
+        : document(std::move(scene)), context(document, messages), sessions(document, path) {
         if (!document.scene().meshes.empty()) context.selectedMesh = document.scene().meshes.front().id;
     }
 };
@@ -119,6 +121,7 @@ private:
     int framesOfScene_ = 0;
     bool done_ = false;
     bool recordingStarted_ = false;
+    bool replayStarted_ = false;
     int exitCode_ = 0;
     std::string shownTitle_;  // the title last given to the window
 };
@@ -162,7 +165,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     for (const std::string& clash : nameClashes(loaded.scene))
         messages_.warnings.push_back(clash + " (sessions and plans name objects: rename one)");
     try {
-        auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), messages_);
+        auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), loaded.path, messages_);
         renderer_->setScene(workspace->document.scene());
         workspace_ = std::move(workspace);
     } catch (const std::exception& error) {
@@ -171,11 +174,11 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     }
     if (!options_.recordPath.empty() && !recordingStarted_) {
         recordingStarted_ = true;  // a session names one scene: another opened later is not recorded
-        try {
-            workspace_->recorder = std::make_unique<SessionRecorder>(workspace_->document, options_.recordPath, loaded.path);
-        } catch (const std::exception& error) {
-            messages_.error(std::string("Cannot record the session: ") + error.what());
-        }
+        workspace_->sessions.recordFromStart(options_.recordPath, messages_);
+    }
+    if (!options_.replayPath.empty() && !replayStarted_) {
+        replayStarted_ = true;  // the session's scene, opened first
+        workspace_->sessions.startReplay(options_.replayPath, messages_);
     }
     const Scene& scene = workspace_->document.scene();
     // The image area takes the plan's size, so the view is what `dovetail render` gives.
@@ -203,7 +206,8 @@ int ViewerWindow::run() {
     startLoading(options_.scenePath);
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
-        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0;
+        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0 ||
+                          (workspace_ && workspace_->sessions.playing());
         if (busy) {
             glfwPollEvents();
         } else {
@@ -241,6 +245,7 @@ void ViewerWindow::frame() {
     area.pixelsPerUnit = pixelsPerUnit_;
 
     const FrameInput input = input_.take();
+    if (workspace_) workspace_->sessions.advance();
     keys(input);
     if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
     panel(input);
@@ -300,6 +305,7 @@ void ViewerWindow::keys(const FrameInput& input) {
         return;
     }
     camera_.keys(context, viewWidth_, viewHeight_, input);
+    workspace_->sessions.keys(input);
     const std::pair<int, NudgeKey> nudges[] = {{GLFW_KEY_LEFT, NudgeKey::Left},
                                                {GLFW_KEY_RIGHT, NudgeKey::Right},
                                                {GLFW_KEY_UP, NudgeKey::Up},
@@ -397,6 +403,7 @@ void ViewerWindow::panel(const FrameInput& input) {
     }
     if (workspace_) {
         ViewerContext& context = workspace_->context;
+        workspace_->sessions.draw(messages_);
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
         volumePanel_.draw(context, input);
@@ -510,6 +517,7 @@ void ViewerWindow::writeState() {
     state["last_interactive"] = {{"slices", lastInteractive_.slices}, {"resolution_scale", lastInteractive_.resolutionScale},
                                  {"frame_ms", lastInteractiveMs_}};
     state["camera"] = cameraJson(scene.camera);
+    state["session"] = workspace_->sessions.state(pixelsPerUnit_);
     // Overlays, in window pixels: the parts of the image the panels cover.
     auto box = [&](const ImVec4& b) {
         return nlohmann::json::array({b.x * pixelsPerUnit_, b.y * pixelsPerUnit_, b.z * pixelsPerUnit_, b.w * pixelsPerUnit_});

@@ -18,6 +18,8 @@ struct ViewerOptions {
     bool verbose = false;  // say on stderr when a frame is rendered, and when it then waits for input
     // Records the first scene opened as a session (edit/session_recorder.h).
     std::string recordPath;
+    // Plays this session (ui/replay_timeline.h) on its scene, `scenePath`.
+    std::string replayPath;
 };
 
 // Returns the exit code (0; 1 when no window can be opened).
