@@ -14,7 +14,8 @@ dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp
   scene/transfer_presets_test.cpp)
 
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp
-  io/plan_file_test.cpp io/dicom_geometry_test.cpp io/synthetic_dicom.cpp io/anatomy_test.cpp)
+  io/plan_file_test.cpp io/dicom_geometry_test.cpp io/synthetic_dicom.cpp io/anatomy_test.cpp
+  io/sample_sessions_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io dovetail_edit ${OpenCV_LIBS} gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 

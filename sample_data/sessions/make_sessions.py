@@ -71,10 +71,22 @@ def write(name, scene, events):
     print(f"{name}: {len(events)} events")
 
 
+def scene_mesh(scene, name):
+    """The mesh named `name` of a scene file next to this script."""
+    with open(os.path.join(HERE, scene)) as handle:
+        return next(mesh for mesh in json.load(handle)["meshes"] if mesh["name"] == name)
+
+
 def prosthesis_fit():
-    # The plate's place in the scene: translate [187.5, 98, 121], rotate_deg [0, 90, 0].
+    # The path ends where the scene places the plate, on the skull defect (read
+    # from the scene, so a corrected placement moves the path's end with it);
+    # it must end at the scene's rotation too: rotate_deg [0, 90, 0].
+    plate = scene_mesh("../scenes/prosthesis_fit.json", "cranial plate")["transform"]
+    assert plate["rotate_deg"] == [0, 90, 0], "the search below ends at rotate_deg [0, 90, 0]"
     center = [125, 100, 95]
-    placed, start = [187.5, 98, 121], [250, 40, 190]
+    placed = list(plate["translate"])
+    # The search starts off the head: 62.5 mm out in x, 58 mm back in y, 69 mm up.
+    start = [250, placed[1] - 58, 190]
     events = []
     seconds = 8
     for tick in range(seconds * RATE + 1):
