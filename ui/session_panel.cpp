@@ -85,8 +85,8 @@ void SessionPanel::keys(const FrameInput& input) {
     }
     for (int i = input.presses(GLFW_KEY_PERIOD); i > 0; --i) timeline_->stepForward();
     for (int i = input.presses(GLFW_KEY_COMMA); i > 0; --i) timeline_->stepBack();
-    if (input.pressed(GLFW_KEY_RIGHT_BRACKET)) timeline_->setSpeed(timeline_->speed() * 2.0);
-    if (input.pressed(GLFW_KEY_LEFT_BRACKET)) timeline_->setSpeed(timeline_->speed() / 2.0);
+    for (int i = input.presses(GLFW_KEY_RIGHT_BRACKET); i > 0; --i) timeline_->setSpeed(timeline_->speed() * 2.0);
+    for (int i = input.presses(GLFW_KEY_LEFT_BRACKET); i > 0; --i) timeline_->setSpeed(timeline_->speed() / 2.0);
 }
 
 void SessionPanel::draw(ViewerMessages& messages) {
@@ -135,10 +135,11 @@ void SessionPanel::draw(ViewerMessages& messages) {
             ImGui::TextDisabled("recorded %s", lastRecorded_.c_str());
         }
     } else {
-        if (ImGui::Button("Stop")) stop();
+        const bool stopping = ImGui::Button("Stop");
         remember("stop");
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "recording: %zu events", recorder_->eventsWritten());
+        if (stopping) stop();
     }
 }
 

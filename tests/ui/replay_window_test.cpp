@@ -24,12 +24,13 @@ namespace {
 using test::ViewerProcess;
 using test::VirtualDisplay;
 
-// The plate faces a camera on +z, 200 mm away, inside a translucent gel.
+// The plate faces a camera on +z, 200 mm away, inside a translucent gel; at
+// 0.27 mm a pixel it spans 220 pixels, more than the handles cover.
 const char* const kScene = R"({
   "volumes": [{"name": "gel", "procedural": {"kind": "box", "dims": [16, 16, 16], "spacing": [4, 4, 4], "value": 1},
                "transform": {"translate": [-32, -32, -32]},
                "transfer_function": {"points": [[0, 0.2, 0.5, 1.0, 0.01], [1, 0.2, 0.5, 1.0, 0.01]]}}],
-  "meshes": [{"name": "plate", "procedural": {"kind": "box", "size": [30, 20, 4]},
+  "meshes": [{"name": "plate", "procedural": {"kind": "box", "size": [60, 40, 4]},
               "transform": {"translate": [5, 0, 0]}, "color": [1.0, 0.7, 0.2, 0.6]}],
   "camera": {"eye": [0, 0, 200], "center": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 30},
   "render": {"width": 400, "height": 400, "slices": 32, "msaa": 1}
@@ -134,8 +135,8 @@ void expectWindowShows(const nlohmann::json& state, const std::string& shot, con
                 worst = std::max(worst, error);
                 over += error > 1.0 / 255.0 + 1e-6;
             }
-            darkest = std::min(darkest, double(b.r));
-            brightest = std::max(brightest, double(b.r));
+            darkest = std::min(darkest, double(b.g));
+            brightest = std::max(brightest, double(b.g));
         }
     EXPECT_GT(compared, size_t(frame.width * frame.height / 2)) << "the overlays cover most of the image";
     EXPECT_GT(brightest - darkest, 0.1) << "a flat image proves nothing";
