@@ -15,3 +15,10 @@ target_include_directories(order_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(session_recording_benchmark session_recording_benchmark.cpp)
 target_link_libraries(session_recording_benchmark PRIVATE dovetail_edit benchmark::benchmark)
 target_include_directories(session_recording_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Replay's cost per frame against render's on the same states (bench/replay_overhead.sh).
+if(TARGET dovetail_ui_support)
+  add_executable(replay_overhead_benchmark replay_overhead_benchmark.cpp ${PROJECT_SOURCE_DIR}/app/renderer_update.cpp)
+  target_link_libraries(replay_overhead_benchmark PRIVATE dovetail_ui_support dovetail_render dovetail_edit dovetail_io)
+  target_include_directories(replay_overhead_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
