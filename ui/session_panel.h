@@ -28,6 +28,7 @@ public:
     // `view --record`: the document as the scene file gave it, recorded from now.
     void recordFromStart(const std::string& sessionPath, ViewerMessages& messages);
 
+    bool replaying() const { return timeline_ != nullptr; }
     bool playing() const { return timeline_ && timeline_->playing(); }
     // Each frame: the timeline moves on by the wall clock since the last call.
     void advance();

@@ -403,7 +403,8 @@ void ViewerWindow::panel(const FrameInput& input) {
     }
     if (workspace_) {
         ViewerContext& context = workspace_->context;
-        workspace_->sessions.draw(messages_);
+        // A replay's timeline first; otherwise Record last, leaving the editors where they were.
+        if (workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
         volumePanel_.draw(context, input);
@@ -411,6 +412,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (lastInteractiveMs_ > 0.0)
             ImGui::TextDisabled("last drag: %.0f ms a frame, %d slices, %.0f%% resolution", lastInteractiveMs_,
                                 lastInteractive_.slices, 100.0 * lastInteractive_.resolutionScale);
+        if (!workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
     }
     ImGui::PopItemWidth();
     ImGui::End();
