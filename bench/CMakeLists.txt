@@ -33,3 +33,10 @@ target_link_libraries(transfer_edit_benchmark PRIVATE dovetail_render dovetail_i
 target_include_directories(transfer_edit_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 # The sample scenes are found in the source tree it was built from (or $DOVETAIL_SOURCE).
 target_compile_definitions(transfer_edit_benchmark PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Replay's cost per frame against render's on the same states (bench/replay_overhead.sh).
+if(TARGET dovetail_ui_support)
+  add_executable(replay_overhead_benchmark replay_overhead_benchmark.cpp)
+  target_link_libraries(replay_overhead_benchmark PRIVATE dovetail_ui_support dovetail_render dovetail_edit dovetail_io)
+  target_include_directories(replay_overhead_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

@@ -36,6 +36,7 @@
 #include "ui/plan_saving.h"
 #include "ui/scene_loading.h"
 #include "ui/scene_panel.h"
+#include "ui/session_panel.h"
 #include "ui/volume_panel.h"
 
 namespace dovetail {
@@ -67,8 +68,9 @@ struct RefusedOption : std::runtime_error {
 struct Workspace {
     Document document;
     ViewerContext context;
-    std::unique_ptr<SessionRecorder> recorder;  // last: stops listening before the document goes
-    Workspace(Scene scene, ViewerMessages& messages) : document(std::move(scene)), context(document, messages) {
+    SessionPanel sessions;  // last: stops listening before the document goes
+    Workspace(Scene scene, const std::string& path, ViewerMessages& messages)
+        : document(std::move(scene)), context(document, messages), sessions(document, path) {
         if (!document.scene().meshes.empty()) context.selectedMesh = document.scene().meshes.front().id;
     }
 };
@@ -129,6 +131,7 @@ private:
     int framesOfScene_ = 0;
     bool done_ = false;
     bool recordingStarted_ = false;
+    bool replayStarted_ = false;
     int exitCode_ = 0;
     std::string shownTitle_;  // the title last given to the window
 };
@@ -185,7 +188,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     if (options_.height > 0) asked.height = options_.height;
     for (const std::string& lowered : clampToContext(asked, limits_)) messages_.warnings.push_back(lowered);
     try {
-        auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), messages_);
+        auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), loaded.path, messages_);
         rendererUpdate_.restart();  // a new scene: uploaded whole
         rendererUpdate_.apply(*renderer_, workspace->document.scene(), workspace->document.changes());
         workspace->document.clearChanges();
@@ -196,11 +199,11 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     }
     if (!options_.recordPath.empty() && !recordingStarted_) {
         recordingStarted_ = true;  // a session names one scene: another opened later is not recorded
-        try {
-            workspace_->recorder = std::make_unique<SessionRecorder>(workspace_->document, options_.recordPath, loaded.path);
-        } catch (const std::exception& error) {
-            messages_.error(std::string("Cannot record the session: ") + error.what());
-        }
+        workspace_->sessions.recordFromStart(options_.recordPath, messages_);
+    }
+    if (!options_.replayPath.empty() && !replayStarted_) {
+        replayStarted_ = true;  // the session's scene, opened first
+        workspace_->sessions.startReplay(options_.replayPath, messages_);
     }
     const Scene& scene = workspace_->document.scene();
     // The image area takes the plan's size, so the view is what `dovetail render` gives.
@@ -228,7 +231,8 @@ int ViewerWindow::run() {
     startLoading(options_.scenePath);
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
-        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0;
+        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0 ||
+                          (workspace_ && workspace_->sessions.playing());
         if (busy) {
             glfwPollEvents();
         } else {
@@ -266,6 +270,7 @@ void ViewerWindow::frame() {
     area.pixelsPerUnit = pixelsPerUnit_;
 
     const FrameInput input = input_.take();
+    if (workspace_) workspace_->sessions.advance();
     keys(input);
     if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
     panel(input);
@@ -325,6 +330,7 @@ void ViewerWindow::keys(const FrameInput& input) {
         return;
     }
     camera_.keys(context, viewWidth_, viewHeight_, input);
+    workspace_->sessions.keys(input);
     const std::pair<int, NudgeKey> nudges[] = {{GLFW_KEY_LEFT, NudgeKey::Left},
                                                {GLFW_KEY_RIGHT, NudgeKey::Right},
                                                {GLFW_KEY_UP, NudgeKey::Up},
@@ -422,6 +428,8 @@ void ViewerWindow::panel(const FrameInput& input) {
     }
     if (workspace_) {
         ViewerContext& context = workspace_->context;
+        // A replay's timeline first; otherwise Record last, leaving the editors where they were.
+        if (workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
         volumePanel_.draw(context, input);
@@ -429,6 +437,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (lastInteractiveMs_ > 0.0)
             ImGui::TextDisabled("last drag: %.0f ms a frame, %d slices, %.0f%% resolution", lastInteractiveMs_,
                                 lastInteractive_.slices, 100.0 * lastInteractive_.resolutionScale);
+        if (!workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
     }
     ImGui::PopItemWidth();
     ImGui::End();
@@ -522,6 +531,7 @@ void ViewerWindow::writeState() {
     state["last_interactive"] = {{"slices", lastInteractive_.slices}, {"resolution_scale", lastInteractive_.resolutionScale},
                                  {"frame_ms", lastInteractiveMs_}};
     state["camera"] = cameraJson(scene.camera);
+    state["session"] = workspace_->sessions.state(pixelsPerUnit_);
     // Overlays, in window pixels: the parts of the image the panels cover.
     auto box = [&](const ImVec4& b) {
         return nlohmann::json::array({b.x * pixelsPerUnit_, b.y * pixelsPerUnit_, b.z * pixelsPerUnit_, b.w * pixelsPerUnit_});

@@ -22,6 +22,8 @@ struct ViewerOptions {
     // render.height replaced. Beyond the window context's limits the viewer
     // exits with 2 before its window shows.
     int msaa = 0, width = 0, height = 0;
+    // Plays this session (ui/replay_timeline.h) on its scene, `scenePath`.
+    std::string replayPath;
 };
 
 // Returns the exit code (0; 1 when no window can be opened; 2 when the
