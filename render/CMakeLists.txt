@@ -21,6 +21,7 @@ add_library(dovetail_render
   frame_view.cpp
   mesh_origin.cpp
   order_bound.cpp
+  quality_model.cpp
   slab_layout.cpp
   slab_buckets.cpp
   bsp_tree.cpp

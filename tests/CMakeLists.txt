@@ -23,7 +23,7 @@ dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/sessi
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
-  render/order_bound_test.cpp)
+  render/order_bound_test.cpp render/quality_model_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp)
