@@ -8,6 +8,7 @@ add_executable(dovetail
   make_samples_command.cpp
   stats_output.cpp
   context_limits.cpp
+  quality_budget.cpp
   sweep_command.cpp
   sweep_plan.cpp
   sweep_plot.cpp

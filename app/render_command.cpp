@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include "app/command_line.h"
 #include "app/context_limits.h"
+#include "app/quality_budget.h"
 #include "app/stats_output.h"
 #include "io/image_file.h"
 #include "io/input_error.h"
@@ -26,6 +28,11 @@ const char* const kRenderUsage =
     "dovetail render SCENE.json -o OUT.png|OUT.pfm [options]\n"
     "  --width W --height H   image size (overrides render.width/height)\n"
     "  --slices N             slice count (overrides render.slices)\n"
+    "  --max-error E          the fewest slices whose RMSE against the exact reference is at most E\n"
+    "                         (linear RGB 0..1, as sweep's rmse; measured on a sub-sampled image, MSAA 1)\n"
+    "  --target-ms T          the most slices (least error) whose frame takes at most T ms here\n"
+    "                         (time ~ a + b x slices x pixels from timed frames; the choice goes to stderr\n"
+    "                         and --stats)\n"
     "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16, as many as the GL context gives\n"
     "  --order none|bsp|adaptive|per-pixel  intra-slab order (overrides render.intra_slab_order)\n"
     "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
@@ -161,9 +168,10 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     Scene scene;
     std::string output;
     ReferenceOptions reference;
+    QualityBudget budget;
     try {
         line = CommandLine::parse(arguments,
-                                  {"--output", "--width", "--height", "--slices", "--msaa", "--order", "--attenuation-correction", "--slab-assignment",
+                                  {"--output", "--width", "--height", "--slices", "--max-error", "--target-ms", "--msaa", "--order", "--attenuation-correction", "--slab-assignment",
                                    "--stats", "--bench", "--backend", "--reference", "--error-vs",
                                    "--step-fraction", "--threads"},
                                   {"--verbose", "--json"});
@@ -176,6 +184,9 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
         scene = loadSceneFile(line.positionals[0]);
         for (const std::string& warning : scene.warnings) std::cerr << "dovetail render: warning: " << warning << "\n";
         applyOverrides(line, scene.render);
+        budget = parseQualityBudget(line);
+        if (budget.any() && line.value("--reference"))
+            throw UsageError("--max-error and --target-ms choose the GL renderer's slices: not with --reference");
         line.integer("--bench", 1, 100000);
         line.integer("--threads", 1, 256);
         for (const char* option : {"--reference", "--error-vs"})
@@ -224,13 +235,22 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     try {
         SlabRenderer renderer;
         renderer.setScene(scene);
+        std::optional<BudgetChoice> chosen;
+        if (budget.any()) {
+            chosen = budget.maxError ? chooseForMaxError(renderer, scene, *budget.maxError, reference)
+                                     : chooseForTargetMs(renderer, scene, *budget.targetMs, reference);
+            scene.render.slices = chosen->slices;
+            std::cerr << "dovetail render: " << chosen->line() << "\n";
+        }
         if (auto frames = line.integer("--bench", 1, 100000)) runBench(renderer, scene, *frames);
         renderer.render(scene);
         Image image;
         renderer.readImage(image);
         if (!output.empty()) writeImage(image, output);
         if (line.value("--error-vs")) reportError(scene, reference, renderer.stats(), image, line.has("--json"));
-        if (auto stats = line.value("--stats")) writeTextFile(*stats, statsJson(renderer.stats()));
+        if (auto stats = line.value("--stats"))
+            writeTextFile(*stats, chosen ? statsWithBudget(statsJson(renderer.stats()), *chosen)
+                                         : statsJson(renderer.stats()));
         // Per-pixel lists that overflowed: grown and drawn again, or drawn in the bsp order.
         if (std::string report = fragmentListReport(renderer.stats()); !report.empty())
             std::cerr << "dovetail render: " << report << "\n";

@@ -104,3 +104,9 @@ target_link_libraries(allocation_tests PRIVATE dovetail_render)
 
 dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
+
+# Quality by budget (issue 12, item 2): the choice against measured errors, and the options.
+dovetail_test(quality_budget_tests app/quality_budget_test.cpp ${PROJECT_SOURCE_DIR}/app/quality_budget.cpp
+  ${PROJECT_SOURCE_DIR}/app/command_line.cpp)
+target_link_libraries(quality_budget_tests PRIVATE dovetail_render dovetail_io nlohmann_json::nlohmann_json)
+add_dependencies(quality_budget_tests dovetail)
