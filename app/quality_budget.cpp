@@ -13,13 +13,19 @@
 
 namespace dovetail {
 
+std::optional<double> parseMaxError(const CommandLine& line) {
+    std::optional<double> maxError = line.number("--max-error");
+    if (maxError && !(*maxError > 0.0 && *maxError <= 1.0))
+        throw UsageError("--max-error: expected an RMSE in (0, 1] (linear RGB), got '" + *line.value("--max-error") + "'");
+    return maxError;
+}
+
 QualityBudget parseQualityBudget(const CommandLine& line) {
     QualityBudget budget;
     budget.maxError = line.number("--max-error");
     budget.targetMs = line.number("--target-ms");
     if (budget.maxError && budget.targetMs) throw UsageError("--max-error and --target-ms exclude each other");
-    if (budget.maxError && !(*budget.maxError > 0.0 && *budget.maxError <= 1.0))
-        throw UsageError("--max-error: expected an RMSE in (0, 1] (linear RGB), got '" + *line.value("--max-error") + "'");
+    budget.maxError = parseMaxError(line);
     if (budget.targetMs && !(*budget.targetMs > 0.0))
         throw UsageError("--target-ms: expected milliseconds above 0, got '" + *line.value("--target-ms") + "'");
     if (budget.any() && line.value("--slices"))

@@ -39,6 +39,8 @@ struct QualityBudget {
 // --max-error and --target-ms from `line`: UsageError for both, for a value
 // not above 0 (or an RMSE above 1), or for either with --slices.
 QualityBudget parseQualityBudget(const CommandLine& line);
+// --max-error alone (the viewer's idle quality): UsageError outside (0, 1].
+std::optional<double> parseMaxError(const CommandLine& line);
 
 constexpr int kMostBudgetSlices = 2048;  // the search stops here
 

@@ -11,6 +11,8 @@ const char* const kViewUsage =
     "usage: dovetail view SCENE.json [--target-ms MS] [--screenshot OUT.png|pfm --frames N]\n"
     "                                [--state-file STATE.json [--screenshot OUT.png|pfm]] [--record S.jsonl]\n"
     "  --target-ms MS      frame time to hold while dragging (default 60)\n"
+    "  --max-error E       idle quality: the fewest slices whose RMSE against the exact reference is at\n"
+    "                      most E (linear RGB 0..1; chosen offscreen before the window opens)\n"
     "  --frames N          quit after N frames of the scene, writing --screenshot\n"
     "  --state-file PATH   for tests: F12 writes the viewer's state (and --screenshot)\n"
     "  --record S.jsonl    record every edit of the scene, the camera included, as a session\n"

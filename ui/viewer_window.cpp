@@ -162,6 +162,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     for (const std::string& clash : nameClashes(loaded.scene))
         messages_.warnings.push_back(clash + " (sessions and plans name objects: rename one)");
     try {
+        if (options_.idleSlices > 0) loaded.scene.render.slices = options_.idleSlices;  // view --max-error
         auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), messages_);
         renderer_->setScene(workspace->document.scene());
         workspace_ = std::move(workspace);

@@ -11,6 +11,7 @@ struct ViewerOptions {
     std::string screenshot;  // with frames: written after that many frames; with stateFile: on F12
     int frames = 0;          // > 0: quit after this many frames of the loaded scene
     double targetMs = 60.0;  // the frame time to hold while the user drags
+    int idleSlices = 0;      // > 0: the scene's slices replaced (view --max-error, app/quality_budget.h)
     // For the window tests: F12 writes the viewer's state here as JSON (and
     // the window image to `screenshot` when given), once every pending frame
     // is drawn at full quality.

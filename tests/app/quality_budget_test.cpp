@@ -137,6 +137,12 @@ TEST(QualityBudget, OptionErrorsExit2AndWriteNothing) {
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
         EXPECT_FALSE(fs::exists(out)) << c.arguments;
     }
+    // The viewer's idle quality by budget: refused before any window opens.
+    for (const std::string& value : {"0", "-1", "1.5"}) {
+        Result r = run("view " + scene + " --max-error " + value);
+        EXPECT_EQ(r.code, 2) << value << "\n" << r.output;
+        EXPECT_NE(r.output.find("--max-error: expected an RMSE in (0, 1]"), std::string::npos) << r.output;
+    }
     fs::remove_all(folder);
 }
 
