@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,27 @@ int probeSampleStep(int width, int height) {
     for (int k = 1; k <= common; ++k)
         if (common % k == 0 && static_cast<long>(width / k) * (height / k) >= kProbeSamples) best = k;
     return best;
+}
+
+double rmseUpperBound(const Image& image, const Image& reference, double z) {
+    const size_t n = image.pixels.size();
+    if (n == 0 || reference.pixels.size() != n) throw std::invalid_argument("rmseUpperBound: image sizes differ");
+    std::vector<double> squared(n);
+    double sum = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        double squares = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            double d = double(image.pixels[i][c]) - reference.pixels[i][c];
+            squares += d * d;
+        }
+        squared[i] = squares / 3.0;
+        sum += squared[i];
+    }
+    const double mean = sum / n;
+    double deviations = 0.0;  // two passes: no cancellation when every pixel errs alike
+    for (double value : squared) deviations += (value - mean) * (value - mean);
+    const double variance = n > 1 ? deviations / (n - 1) : 0.0;
+    return std::sqrt(mean + z * std::sqrt(variance / n));
 }
 
 glm::dvec2 probeSampleOffset(int step) {
@@ -101,7 +123,9 @@ public:
         scene_.render.slices = slices;
         renderer_.render(scene_);
         renderer_.readImage(image_);
-        double error = compareImages(subsample(image_, step_), reference_).rmse;
+        // The whole image: its RMSE; a sample of its pixels: the bound on it.
+        double error = step_ == 1 ? compareImages(image_, reference_).rmse
+                                  : rmseUpperBound(subsample(image_, step_), reference_, kProbeConfidenceZ);
         choice_.measured.push_back({slices, error});
         return error;
     }
@@ -222,7 +246,9 @@ std::string BudgetChoice::line() const {
                            predictedMs, timeFit.a, timeFit.b * 1e6);
     n += std::snprintf(text + n, sizeof(text) - n, "predicted RMSE %.4g (fit %.3g / slices^%.3f", predictedError,
                        errorFit.c, errorFit.p);
-    if (measuredError >= 0.0) n += std::snprintf(text + n, sizeof(text) - n, "; measured %.4g", measuredError);
+    if (measuredError >= 0.0)
+        n += std::snprintf(text + n, sizeof(text) - n, "; measured %.4g%s", measuredError,
+                           sampleStep > 1 ? " (upper bound, z = 2)" : "");
     std::snprintf(text + n, sizeof(text) - n, ", on %dx%d pixels (every %d of each side), MSAA 1; reference %.2f s)",
                   probeWidth, probeHeight, sampleStep, referenceSeconds);
     return text;

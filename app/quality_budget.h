@@ -12,7 +12,8 @@
 // fit error ~ c / slices^p; the fit predicts a count, which a search over
 // measured counts then checks (a sweep at the probe pixels): it ends on a
 // count n measured at most E with n - 1 measured above E (or on 1, or on
-// kMostBudgetSlices when even that errs by more).
+// kMostBudgetSlices when even that errs by more). Sub-sampled, "measured" is
+// the RMSE's upper confidence bound (rmseUpperBound), the stated margin.
 //
 // --target-ms: frames timed at the final size and MSAA at two slice counts
 // fit time ~ a + b x slices x pixels x samples, solved for T; the error fit
@@ -76,6 +77,13 @@ int probeSampleStep(int width, int height);
 // (rounded down), the pixel whose centre the reference traced (with its
 // half-pixel offset for even k, see the .cpp).
 Image subsample(const Image& image, int step);
+// With a sub-sampled probe (step > 1) the full image's RMSE is estimated
+// from a sample of its pixels: `sqrt(m + z s / sqrt(N))`, m and s the mean and
+// standard deviation of the N pixels' squared errors (mean over RGB, as
+// compareImages), is its upper confidence bound (z = 2: about 97.7% one-sided
+// when the central limit theorem holds). The search holds that bound to E.
+double rmseUpperBound(const Image& image, const Image& reference, double z);
+constexpr double kProbeConfidenceZ = 2.0;
 // The reference's sample offset (in probe pixels) that puts its samples on those pixels' centres.
 glm::dvec2 probeSampleOffset(int step);
 

@@ -1,5 +1,6 @@
 // Quality by budget: the slice count --max-error chooses against measured
 // errors, the probe's sub-sampled reference, and the options' errors.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -68,6 +69,23 @@ TEST(QualityBudget, ChosenSlicesMeetTheErrorAndOneFewerDoesNot) {
     // within a quarter (the search corrects the rest).
     EXPECT_GT(choice.errorFit.p, 0.8);
     EXPECT_NEAR(choice.predictedError / maxError, 1.0, 0.25);
+}
+
+TEST(QualityBudget, RmseUpperBoundIsTheMeanPlusZStandardErrors) {
+    // Half the pixels off by e in every channel, half exact: squared errors
+    // e^2 and 0, mean e^2 / 2, sample variance (N / (N - 1)) e^4 / 4.
+    const int n = 100;
+    const double e = 0.1;
+    Image image(n, 1), reference(n, 1);
+    for (int x = 0; x < n; x += 2) image.at(x, 0) = glm::vec4(glm::vec3(float(e)), 1.0f);
+    const double ef = double(float(e));  // the image holds floats
+    const double mean = ef * ef / 2, sd = std::sqrt(double(n) / (n - 1) * ef * ef * ef * ef / 4);
+    EXPECT_NEAR(rmseUpperBound(image, reference, 0.0), compareImages(image, reference).rmse, 1e-12);
+    EXPECT_NEAR(rmseUpperBound(image, reference, 2.0), std::sqrt(mean + 2.0 * sd / std::sqrt(double(n))), 1e-12);
+    // Every pixel off alike: no spread, no margin.
+    Image even(n, 1), zero(n, 1);
+    for (glm::vec4& pixel : even.pixels) pixel = glm::vec4(0.2f);
+    EXPECT_NEAR(rmseUpperBound(even, zero, 2.0), compareImages(even, zero).rmse, 1e-9);
 }
 
 TEST(QualityBudget, ProbeStepLeavesEnoughSamplesAndDividesBothSides) {
