@@ -71,6 +71,24 @@ TEST(QualityBudget, ChosenSlicesMeetTheErrorAndOneFewerDoesNot) {
     EXPECT_NEAR(choice.predictedError / maxError, 1.0, 0.25);
 }
 
+TEST(QualityBudget, SubsampledChoiceMeetsTheErrorOnTheFullImage) {
+    context();
+    // 256 x 256: the probe traces 128 x 128 (k = 2) and holds the RMSE's
+    // upper confidence bound to E; the full image at the chosen count must
+    // then be within E (the bound's purpose; a statistical margin, so this is
+    // one deterministic case, not a proof).
+    Scene scene = phantom(256);
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    const double maxError = 0.01;
+    BudgetChoice choice = chooseForMaxError(renderer, scene, maxError, ReferenceOptions{});
+    ASSERT_EQ(choice.sampleStep, 2);
+    Image reference = renderReference(scene, ReferenceOptions{});
+    SlabRenderer fresh;
+    fresh.setScene(scene);
+    EXPECT_LE(measuredRmse(fresh, scene, choice.slices, reference), maxError) << choice.line();
+}
+
 TEST(QualityBudget, RmseUpperBoundIsTheMeanPlusZStandardErrors) {
     // Half the pixels off by e in every channel, half exact: squared errors
     // e^2 and 0, mean e^2 / 2, sample variance (N / (N - 1)) e^4 / 4.
