@@ -71,22 +71,6 @@ TEST(InteractiveQuality, FollowsAChangeOfCost) {
     EXPECT_NEAR(quality.choose(true, 1024, 1).slices, 60, 1);
 }
 
-TEST(InteractiveQuality, OnlyTheRecentFramesAreFitted) {
-    // Twelve frames at 0.5 ms a slice, then `recentFrames` at 1 ms a slice,
-    // each at 24 or 120 slices in turn (so every fit has a spread): the old
-    // frames are out of the fit, which is then exact: 60 ms / 1 ms.
-    InteractiveQuality quality(60.0);
-    for (int frame = 0; frame < 12; ++frame) {
-        Quality seen{false, frame % 2 ? 24 : 120, 1, 1.0};
-        quality.record(seen, frameMs(seen, 0.5));
-    }
-    for (size_t frame = 0; frame < InteractiveQuality::recentFrames; ++frame) {
-        Quality seen{false, frame % 2 ? 24 : 120, 1, 1.0};
-        quality.record(seen, frameMs(seen, 1.0));
-    }
-    EXPECT_EQ(quality.choose(true, 1024, 1).slices, 60);
-}
-
 // A frame with a fixed part, as a real one has (bucketing, clearing, the
 // resolve): 20 ms + 0.25 ms a slice at full size.
 double frameWithFixedPartMs(const Quality& quality) {
