@@ -10,10 +10,6 @@ foreach(shader ${shader_sources})
   list(APPEND shader_headers ${output})
 endforeach()
 
-# The quality models (GL-free): render --max-error / --target-ms and the viewer's interactive quality.
-add_library(dovetail_quality_model quality_model.cpp)
-target_include_directories(dovetail_quality_model PUBLIC ${PROJECT_SOURCE_DIR})
-
 add_library(dovetail_render
   ${shader_headers}
   gl_functions.cpp
@@ -25,6 +21,7 @@ add_library(dovetail_render
   frame_view.cpp
   mesh_origin.cpp
   order_bound.cpp
+  quality_model.cpp
   slab_layout.cpp
   slab_buckets.cpp
   bsp_tree.cpp
@@ -42,5 +39,5 @@ add_library(dovetail_render
   error_metrics.cpp
   reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry dovetail_quality_model
+target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW Threads::Threads)

@@ -8,7 +8,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # transfer-function point edits, histograms and the interactive quality.
 add_library(dovetail_ui_math camera_orbit.cpp standard_views.cpp axis_frames.cpp handle_geometry.cpp
   handle_drag.cpp handle_settings.cpp transfer_editing.cpp volume_histogram.cpp interactive_quality.cpp)
-target_link_libraries(dovetail_ui_math PUBLIC dovetail_scene dovetail_quality_model)
+target_link_libraries(dovetail_ui_math PUBLIC dovetail_scene)
 
 # What the window needs beside ImGui: loading off the UI thread, saving, the title.
 add_library(dovetail_ui_support scene_loading.cpp plan_saving.cpp)

@@ -8,31 +8,31 @@ namespace dovetail {
 Quality InteractiveQuality::choose(bool interacting, int fullSlices, int fullMsaa) const {
     if (!interacting) return Quality{true, fullSlices, fullMsaa, 1.0};
     Quality quality{false, std::min(fullSlices, minimumSlices), 1, 1.0};
-    if (model_.b <= 0.0) return quality;  // nothing measured yet: start low
-    // At full resolution (pixel share 1): a + b x slices = target.
-    int slices = model_.slicesFor(targetMs_, 1.0, fullSlices);
-    if (slices >= minimumSlices || slices == fullSlices) {
-        quality.slices = slices;
+    if (msPerSlicePixelShare_ <= 0.0) return quality;  // nothing measured yet: start low
+    // slices x scale^2 x cost = target.
+    double slices = targetMs_ / msPerSlicePixelShare_;
+    if (slices >= minimumSlices) {
+        quality.slices = std::min(fullSlices, static_cast<int>(slices));
         return quality;
     }
-    // a + b x slices x scale^2 = target, at the kept slices.
-    double room = targetMs_ - model_.a;
-    double scale = room > 0.0 ? std::sqrt(room / (model_.b * quality.slices)) : 0.0;
+    quality.slices = std::min(fullSlices, minimumSlices);
+    double scale = std::sqrt(targetMs_ / (msPerSlicePixelShare_ * quality.slices));
     quality.resolutionScale = std::clamp(scale, lowestScale, 1.0);
     if (scale < lowestScale) {
         // Still too slow at the lowest resolution: fewer slices again, down to the floor.
-        int slicesAtLowest = model_.slicesFor(targetMs_, lowestScale * lowestScale, fullSlices);
-        quality.slices = std::min(fullSlices, std::max(fewestSlices, slicesAtLowest));
+        double slicesAtLowest = targetMs_ / (msPerSlicePixelShare_ * lowestScale * lowestScale);
+        quality.slices = std::min(fullSlices, std::max(fewestSlices, static_cast<int>(slicesAtLowest)));
     }
     return quality;
 }
 
 void InteractiveQuality::record(const Quality& quality, double frameMs) {
-    double share = quality.resolutionScale * quality.resolutionScale * std::max(1, quality.msaa);
-    if (quality.slices <= 0 || share <= 0.0 || !(frameMs > 0.0) || !std::isfinite(frameMs)) return;
-    recent_.push_back({double(quality.slices), share, frameMs});
-    if (recent_.size() > recentFrames) recent_.erase(recent_.begin());
-    model_ = fitTimeModel(recent_);
+    double share = quality.slices * quality.resolutionScale * quality.resolutionScale;
+    if (share <= 0.0 || !(frameMs > 0.0) || !std::isfinite(frameMs)) return;
+    // Multisampling multiplies the shading; a full frame's measure is scaled to one sample.
+    double perShare = frameMs / share / std::max(1, quality.msaa);
+    // Halfway towards the newest frame: steady under noise, quick after a change of scene.
+    msPerSlicePixelShare_ = msPerSlicePixelShare_ > 0.0 ? 0.5 * (msPerSlicePixelShare_ + perShare) : perShare;
 }
 
 }  // namespace dovetail

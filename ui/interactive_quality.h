@@ -6,19 +6,12 @@
 //
 // A slab frame costs about a fixed part plus a part in proportion to
 // slices x pixels (every slice is a full-screen polygon, and llvmpipe shades
-// per pixel): the time model of render --target-ms (render/quality_model.h),
-// time ~ a + b x slices x pixel share x samples, fitted by least squares to
-// the last few frames seen (through the origin while they all did the same
-// work). The controller picks the most slices that meet the target at full
-// resolution; below `minimumSlices` it
+// per pixel). The controller fits that proportion from the frames it has seen
+// (the last frame's time over its slices x pixel share) and picks the most
+// slices that meet the target at full resolution; below `minimumSlices` it
 // keeps those and lowers the resolution instead (down to `lowestScale` of
 // each side), presented scaled up; at that resolution, slices drop again
 // (down to `fewestSlices`).
-#include <cstddef>
-#include <vector>
-
-#include "render/quality_model.h"
-
 namespace dovetail {
 
 struct Quality {
@@ -42,14 +35,10 @@ public:
     static constexpr int minimumSlices = 24;   // kept while the resolution can drop instead
     static constexpr double lowestScale = 0.25;
     static constexpr int fewestSlices = 8;     // below the lowest resolution, slices drop to this
-    static constexpr size_t recentFrames = 6;  // the fit's frames: enough to average, few enough to follow a change
-
-    const TimeModel& model() const { return model_; }
 
 private:
     double targetMs_;
-    std::vector<TimedFrame> recent_;  // pixels: the share of the view's pixels x samples
-    TimeModel model_;                 // b = 0: no frame seen yet
+    double msPerSlicePixelShare_ = 0.0;  // 0: no frame seen yet
 };
 
 }  // namespace dovetail

@@ -71,36 +71,5 @@ TEST(InteractiveQuality, FollowsAChangeOfCost) {
     EXPECT_NEAR(quality.choose(true, 1024, 1).slices, 60, 1);
 }
 
-// A frame with a fixed part, as a real one has (bucketing, clearing, the
-// resolve): 20 ms + 0.25 ms a slice at full size.
-double frameWithFixedPartMs(const Quality& quality) {
-    return 20.0 + 0.25 * quality.slices * quality.resolutionScale * quality.resolutionScale * quality.msaa;
-}
-
-TEST(InteractiveQuality, TwoFramesAtOtherSliceCountsGiveTheFixedPartAndMeetTheTarget) {
-    // The same time model as render --target-ms (render/quality_model.h):
-    // time ~ a + b x slices x pixels, fitted to the frames seen. Two frames at
-    // 320 and 24 slices determine a = 20 and b = 0.25 exactly, so the next
-    // choice is (60 - 20) / 0.25 = 160 slices, taking exactly the target.
-    InteractiveQuality quality(60.0);
-    Quality full{true, 320, 1, 1.0};
-    quality.record(full, frameWithFixedPartMs(full));
-    Quality first = quality.choose(true, 320, 1);
-    quality.record(first, frameWithFixedPartMs(first));
-    Quality next = quality.choose(true, 320, 1);
-    EXPECT_EQ(next.slices, 160);
-    EXPECT_EQ(next.resolutionScale, 1.0);
-    EXPECT_NEAR(frameWithFixedPartMs(next), 60.0, 1e-9);
-}
-
-TEST(InteractiveQuality, AFixedPartOverTheTargetGivesTheFloors) {
-    // 80 ms whatever the slices: nothing meets 60 ms; the fewest slices at the lowest resolution.
-    InteractiveQuality quality(60.0);
-    for (int slices : {320, 24}) quality.record({false, slices, 1, 1.0}, 80.0 + 0.01 * slices);
-    Quality next = quality.choose(true, 320, 1);
-    EXPECT_EQ(next.slices, InteractiveQuality::fewestSlices);
-    EXPECT_EQ(next.resolutionScale, InteractiveQuality::lowestScale);
-}
-
 }  // namespace
 }  // namespace dovetail
