@@ -7,6 +7,7 @@ add_executable(dovetail
   info_command.cpp
   make_samples_command.cpp
   stats_output.cpp
+  quality_budget.cpp
   sweep_command.cpp
   sweep_plan.cpp
   plot_script.cpp

@@ -2,11 +2,17 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "app/command_line.h"
 #include "scene/render_settings.h"
 #include "io/input_error.h"
 #include "io/session_file.h"
+#include "app/quality_budget.h"
+#include "io/scene_file.h"
+#include "render/gl_context.h"
+#include "render/slab_renderer.h"
 #include "ui/viewer.h"
 #include "ui/viewer_window.h"
 
@@ -43,9 +49,10 @@ std::string replayedScene(const std::string& sessionPath, const std::string& giv
 // window opens; ui/viewer.cpp keeps the usage text.
 int runViewCommand(const std::vector<std::string>& arguments) {
     ViewerOptions options;
+    std::optional<double> maxError;
     try {
         CommandLine line = CommandLine::parse(
-            arguments, {"--screenshot", "--frames", "--target-ms", "--state-file", "--record", "--replay", "--msaa",
+            arguments, {"--screenshot", "--frames", "--target-ms", "--state-file", "--record", "--replay", "--max-error", "--msaa",
                         "--width", "--height"},
             {"--verbose", "--force"});
         options.replayPath = line.value("--replay").value_or("");
@@ -71,12 +78,32 @@ int runViewCommand(const std::vector<std::string>& arguments) {
         }
         if (!options.replayPath.empty())
             options.scenePath = replayedScene(options.replayPath, options.scenePath, line.has("--force"));
+        maxError = parseMaxError(line);
     } catch (const UsageError& error) {
         std::cerr << "dovetail view: " << error.what() << "\n\n" << kViewUsage;
         return 2;
     } catch (const InputError& error) {
         std::cerr << "dovetail view: " << error.what() << "\n";
         return 2;
+    }
+    // The idle quality by budget, chosen offscreen before the window opens
+    // (app/quality_budget.h; the drag's quality follows --target-ms).
+    if (maxError) {
+        try {
+            Scene scene = loadSceneFile(options.scenePath);
+            std::unique_ptr<GLContext> context = createContext("auto");
+            SlabRenderer renderer;
+            renderer.setScene(scene);
+            BudgetChoice choice = chooseForMaxError(renderer, scene, *maxError, ReferenceOptions{});
+            options.idleSlices = choice.slices;
+            std::cerr << "dovetail view: " << choice.line() << "\n";
+        } catch (const InputError& error) {
+            std::cerr << "dovetail view: " << error.what() << "\n";
+            return 2;
+        } catch (const std::exception& error) {
+            std::cerr << "dovetail view: " << error.what() << "\n";
+            return 1;
+        }
     }
     return runViewerWindow(options);
 }

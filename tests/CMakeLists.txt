@@ -26,7 +26,7 @@ target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp)  # issue 13, item
 target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
-  render/order_bound_test.cpp)
+  render/order_bound_test.cpp render/quality_model_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/distance_transform_test.cpp
@@ -124,3 +124,9 @@ dovetail_test(planning_tests planning/registration_test.cpp planning/picking_tes
 target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
 add_dependencies(planning_tests dovetail)
 target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)
+
+# Quality by budget (issue 12, item 2): the choice against measured errors, and the options.
+dovetail_test(quality_budget_tests app/quality_budget_test.cpp ${PROJECT_SOURCE_DIR}/app/quality_budget.cpp
+  ${PROJECT_SOURCE_DIR}/app/command_line.cpp)
+target_link_libraries(quality_budget_tests PRIVATE dovetail_render dovetail_io nlohmann_json::nlohmann_json)
+add_dependencies(quality_budget_tests dovetail)

@@ -14,6 +14,8 @@ const char* const kViewUsage =
     "  --target-ms MS      frame time to hold while dragging (default 60)\n"
     "  --msaa S, --width W, --height H  replace the plan's render settings (as many as the\n"
     "                      GL context gives: else exit 2)\n"
+    "  --max-error E       idle quality: the fewest slices whose RMSE against the exact reference is at\n"
+    "                      most E (linear RGB 0..1; chosen offscreen before the window opens)\n"
     "  --frames N          quit after N frames of the scene, writing --screenshot\n"
     "  --state-file PATH   for tests: F12 writes the viewer's state (and --screenshot)\n"
     "  --record S.jsonl    record every edit of the scene, the camera included, as a session\n"

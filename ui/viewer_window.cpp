@@ -188,6 +188,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     if (options_.height > 0) asked.height = options_.height;
     for (const std::string& lowered : clampToContext(asked, limits_)) messages_.warnings.push_back(lowered);
     try {
+        if (options_.idleSlices > 0) loaded.scene.render.slices = options_.idleSlices;  // view --max-error
         auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), loaded.path, messages_);
         rendererUpdate_.restart();  // a new scene: uploaded whole
         rendererUpdate_.apply(*renderer_, workspace->document.scene(), workspace->document.changes());
