@@ -26,7 +26,11 @@ dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cp
   render/order_bound_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
-dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp)
+dovetail_test(planning_tests planning/slice_image_test.cpp)
+target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_io)
+
+dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/half_edge_mesh_test.cpp
+  geometry/mesh_cross_section_test.cpp)
 target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
