@@ -250,3 +250,45 @@ TEST(SliceImage, MarkerAtAKnownPatientPositionAppearsAtTheExpectedPixel) {
     // Sagittal: anterior (4 mm) to the left, superior up.
     EXPECT_EQ(markerPixel(SliceOrientation::Sagittal), glm::ivec2(32 - 4, 32 - 5));
 }
+
+// The view perpendicular to a path: its normal is the path, superior up as
+// far as the plane allows; along the head-to-foot axis it is the axial view.
+TEST(SliceImage, ObliqueViewLooksAlongItsNormalWithSuperiorUp) {
+    const glm::dmat4 identity(1.0);
+    SliceAxes alongAxis = obliqueSliceAxes({0, 0, 3}, identity);
+    SliceAxes axial = patientSliceAxes(SliceOrientation::Axial, identity);
+    EXPECT_NEAR(glm::length(alongAxis.right - axial.right), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(alongAxis.down - axial.down), 0.0, 1e-12);
+    // A path from the front and above (45 degrees): the image's up is
+    // superior tilted toward the back, perpendicular to the path.
+    const glm::dvec3 path = glm::normalize(glm::dvec3(0, 1, -1));
+    SliceAxes oblique = obliqueSliceAxes(path, identity);
+    EXPECT_NEAR(glm::length(oblique.normal() - path), 0.0, 1e-12);
+    EXPECT_NEAR(glm::dot(oblique.right, oblique.down), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(-oblique.down - glm::normalize(glm::dvec3(0, 1, 1))), 0.0, 1e-12);
+    EXPECT_NEAR(oblique.right.x, 1.0, 1e-12);  // the patient's left still on the image right
+    // Pixels and world points map both ways.
+    SliceFrame frame = sliceFrame(oblique, {3, 4, 5}, {0, 0, 0}, 100.0, 80, 50);
+    double depth = 1.0;
+    glm::dvec2 back = frame.pixel(frame.world({12.25, 40.5}), &depth);
+    EXPECT_NEAR(back.x, 12.25, 1e-12);
+    EXPECT_NEAR(back.y, 40.5, 1e-12);
+    EXPECT_NEAR(depth, 0.0, 1e-12);
+    EXPECT_NEAR(glm::dot(frame.centre - glm::dvec3(3, 4, 5), path), 0.0, 1e-12);  // the plane passes the point
+}
+
+// With the transfer function a voxel shows its colour as a layer of unit
+// distance does over black: rgb times opacity; outside the volume alpha is 0.
+TEST(SliceImage, TransferFunctionShowsColourTimesOpacity) {
+    Volume volume = phantom({3, 3, 3}, {1, 1, 1}, glm::dmat4(1.0));
+    volume.transfer.points = {{0.0, {0.0, 0.0, 0.0, 0.0}}, {100.0, {1.0, 0.5, 0.25, 0.8}}};
+    SliceFrame frame = sliceFrame(patientSliceAxes(SliceOrientation::Axial, volume.transform), {1, 1, 1}, {1, 1, 1},
+                                  5.0, 5, 5);
+    Image image = sliceImage(volume, frame, SliceShading{SliceShading::Mode::TransferFunction});
+    const glm::vec4 centre = image.at(2, 2);
+    EXPECT_FLOAT_EQ(centre.r, 0.8f);
+    EXPECT_FLOAT_EQ(centre.g, 0.4f);
+    EXPECT_FLOAT_EQ(centre.b, 0.2f);
+    EXPECT_EQ(centre.a, 1.0f);
+    EXPECT_EQ(image.at(0, 0).a, 0.0f);  // 2 mm from the centre voxel along x and y: beyond the bounds (1.5 mm)
+}
