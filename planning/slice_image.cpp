@@ -79,6 +79,16 @@ double volumeDiagonal(const Volume& volume) {
     return glm::length(corners[7] - corners[0]);
 }
 
+double volumeField(const Volume& volume, const SliceAxes& axes) {
+    glm::dvec2 low(std::numeric_limits<double>::infinity()), high(-std::numeric_limits<double>::infinity());
+    for (const glm::dvec3& corner : volume.worldCorners()) {
+        glm::dvec2 along(glm::dot(corner, axes.right), glm::dot(corner, axes.down));
+        low = glm::min(low, along);
+        high = glm::max(high, along);
+    }
+    return std::max(high.x - low.x, high.y - low.y);
+}
+
 glm::dvec3 volumeCentre(const Volume& volume) {
     std::array<glm::dvec3, 8> corners = volume.worldCorners();
     return 0.5 * (corners[0] + corners[7]);
@@ -92,7 +102,8 @@ SliceShading defaultWindow(const Volume& volume) {
     } else {
         glm::dvec2 range = volume.scalarRange();
         shading.windowCenter = 0.5 * (range.x + range.y);
-        shading.windowWidth = std::max(range.y - range.x, std::numeric_limits<double>::min());
+        // A constant volume shows mid-grey (a width of 1 around its value).
+        shading.windowWidth = range.y > range.x ? range.y - range.x : 1.0;
     }
     return shading;
 }

@@ -63,6 +63,9 @@ SliceFrame sliceFrame(const SliceAxes& axes, const glm::dvec3& through, const gl
 
 // The field that shows every voxel of the volume in any plane: its diagonal.
 double volumeDiagonal(const Volume& volume);
+// The field that shows the volume's box in planes of these axes: its widest
+// extent along the image's right or down.
+double volumeField(const Volume& volume, const SliceAxes& axes);
 glm::dvec3 volumeCentre(const Volume& volume);
 
 // How sampled scalars become display values.
@@ -71,7 +74,7 @@ struct SliceShading {
     double windowCenter = 0.0, windowWidth = 1.0;  // grey = (v - (centre - width / 2)) / width, clamped
 };
 
-// The file's window, else the scalar range.
+// The file's window, else the scalar range (a constant volume: mid-grey).
 SliceShading defaultWindow(const Volume& volume);
 
 // Trilinear samples of `volume` at every pixel centre (Volume::sampleIndex);

@@ -28,6 +28,7 @@ add_library(dovetail_render
   brick_occupancy.cpp
   slice_polygons.cpp
   slice_shader.cpp
+  image_texture.cpp
   shader_program.cpp
   render_target.cpp
   sample_positions.cpp

@@ -100,6 +100,10 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
   target_link_libraries(window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(window_tests dovetail)
+  # The slice views and their linked cursor (issue 13, item 4).
+  dovetail_test(slice_view_window_tests ui/slice_view_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(slice_view_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(slice_view_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.

@@ -15,6 +15,6 @@ add_library(dovetail_ui_support scene_loading.cpp plan_saving.cpp)
 target_link_libraries(dovetail_ui_support PUBLIC dovetail_edit dovetail_io Threads::Threads)
 
 add_library(dovetail_ui viewer.cpp viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
-  mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp)
+  mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp slice_views.cpp)
 target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math dovetail_ui_support
-  PRIVATE dovetail_io dovetail_edit dovetail_render PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+  PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_planning PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})

@@ -33,6 +33,7 @@
 #include "ui/plan_saving.h"
 #include "ui/scene_loading.h"
 #include "ui/scene_panel.h"
+#include "ui/slice_views.h"
 #include "ui/volume_panel.h"
 
 namespace dovetail {
@@ -100,6 +101,7 @@ private:
     CameraControls camera_;
     HandlesOverlay handles_;
     InteractiveQuality quality_;
+    SliceViews slices_;
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -114,6 +116,8 @@ private:
     Clock::time_point lastChange_ = Clock::now();
     HandlePart hovered_;
     ImVec4 markerBox_{0, 0, 0, 0};
+    ImVec4 cursorBox_{0, 0, 0, 0};  // the slice cursor in the 3D view
+    int slicePixels_ = 0;           // the slice views' column right of the image
     bool stateRequested_ = false;
     int statesWritten_ = 0;
     int framesOfScene_ = 0;
@@ -181,8 +185,11 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     // The image area takes the plan's size, so the view is what `dovetail render` gives.
     int width = 0, height = 0;
     glfwGetWindowSize(window_.window(), &width, &height);
-    glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width,
-                      std::max(scene.render.height, kSmallestWindowHeight));
+    const int windowHeight = std::max(scene.render.height, kSmallestWindowHeight);
+    glfwSetWindowSize(window_.window(),
+                      ScenePanel::kPanelWidth + scene.render.width + int(SliceViews::columnWidth(float(windowHeight))),
+                      windowHeight);
+    slices_.reset();
     haveFrame_ = false;
     framesOfScene_ = 0;
 }
@@ -229,7 +236,8 @@ void ViewerWindow::frame() {
     glfwGetWindowSize(window_.window(), &logicalWidth, &logicalHeight);
     pixelsPerUnit_ = logicalWidth > 0 ? double(windowWidth_) / logicalWidth : 1.0;
     panelPixels_ = static_cast<int>(std::lround(ScenePanel::kPanelWidth * pixelsPerUnit_));
-    viewWidth_ = std::max(0, windowWidth_ - panelPixels_);
+    slicePixels_ = static_cast<int>(std::lround(SliceViews::columnWidth(float(logicalHeight)) * pixelsPerUnit_));
+    viewWidth_ = std::max(0, windowWidth_ - panelPixels_ - slicePixels_);
     viewHeight_ = windowHeight_;
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -334,6 +342,7 @@ void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
             }
             continue;
         }
+        if (event.pressed && !popupOpen && event.button == GLFW_MOUSE_BUTTON_LEFT && slices_.press(at)) continue;
         if (!event.pressed || popupOpen || !area.contains(at)) continue;
         if (event.button == GLFW_MOUSE_BUTTON_LEFT) {
             if (!handles_.press(context, view, pixel))
@@ -417,7 +426,11 @@ void ViewerWindow::overlays(const ImageArea& area) {
     HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
     handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
     markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
+    cursorBox_ = slices_.drawCursor(draw, view, area);
     draw->PopClipRect();
+    const ImVec2 column(area.origin.x + area.size.x, 0.0f);
+    slices_.layout(context.document.scene(), column, ImVec2(float(slicePixels_ / pixelsPerUnit_), area.size.y), pixelsPerUnit_);
+    slices_.draw(draw);
 }
 
 // The one place that brings the renderer up to date with the document: it
@@ -552,6 +565,8 @@ void ViewerWindow::writeState() {
                                pivot.y + reach});
         }
     }
+    covered.push_back(box(cursorBox_));
+    state["slices"] = slices_.stateJson(pixelsPerUnit_);
     state["covered"] = covered;
     // Each volume's transfer function and, where its editor is on screen, the
     // canvas and its points in window pixels.

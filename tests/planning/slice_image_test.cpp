@@ -277,6 +277,15 @@ TEST(SliceImage, ObliqueViewLooksAlongItsNormalWithSuperiorUp) {
     EXPECT_NEAR(glm::dot(frame.centre - glm::dvec3(3, 4, 5), path), 0.0, 1e-12);  // the plane passes the point
 }
 
+// A 40 x 44 x 48 mm box: the axial view's field is its 44 mm along y, the
+// sagittal's its 48 mm along z; the diagonal holds it in any plane.
+TEST(SliceImage, FieldsHoldTheVolumesBox) {
+    Volume volume = phantom({40, 44, 48}, {0, 0, 0}, glm::dmat4(1.0));
+    EXPECT_NEAR(volumeField(volume, patientSliceAxes(SliceOrientation::Axial, volume.transform)), 44.0, 1e-12);
+    EXPECT_NEAR(volumeField(volume, patientSliceAxes(SliceOrientation::Sagittal, volume.transform)), 48.0, 1e-12);
+    EXPECT_NEAR(volumeDiagonal(volume), std::sqrt(40.0 * 40 + 44 * 44 + 48 * 48), 1e-12);
+}
+
 // With the transfer function a voxel shows its colour as a layer of unit
 // distance does over black: rgb times opacity; outside the volume alpha is 0.
 TEST(SliceImage, TransferFunctionShowsColourTimesOpacity) {
@@ -291,4 +300,15 @@ TEST(SliceImage, TransferFunctionShowsColourTimesOpacity) {
     EXPECT_FLOAT_EQ(centre.b, 0.2f);
     EXPECT_EQ(centre.a, 1.0f);
     EXPECT_EQ(image.at(0, 0).a, 0.0f);  // 2 mm from the centre voxel along x and y: beyond the bounds (1.5 mm)
+}
+
+// A volume of one value (a procedural box) has no range to window: it shows
+// mid-grey, not black.
+TEST(SliceImage, ConstantVolumeShowsMidGrey) {
+    Volume volume = phantom({4, 4, 4}, {0, 0, 0}, glm::dmat4(1.0));
+    for (size_t i = 0; i < volume.voxels.count(); ++i) volume.voxels.set<uint8_t>(i, 7);
+    SliceFrame frame = sliceFrame(patientSliceAxes(SliceOrientation::Axial, volume.transform), {1.5, 1.5, 1.5},
+                                  {1.5, 1.5, 1.5}, 4.0, 4, 4);
+    Image image = sliceImage(volume, frame, defaultWindow(volume));
+    EXPECT_FLOAT_EQ(image.at(1, 1).r, 0.5f);
 }
