@@ -108,6 +108,13 @@ TEST_F(SliceViewWindowTest, ClickInTheAxialViewMovesTheLinkedCursor) {
     EXPECT_NEAR(cursorPixel("sagittal").x, sagittal.x + 0.5 * sagittal.width - up / millimetresPerPixel, 1e-2);
     EXPECT_NEAR(cursorPixel("axial").x, clickX, 1e-2);
     EXPECT_NEAR(cursorPixel("axial").y, clickY, 1e-2);
+    // Their planes moved with it: the coronal plane y = cursor.y and the
+    // sagittal x = cursor.x now pass more than 10 mm from the ball's centre,
+    // missing it; the axial plane still cuts it.
+    ASSERT_GT(std::abs(cursor.y - kCentre.y), 10.0);
+    EXPECT_EQ(clicked["slices"]["views"]["coronal"]["outlines"].size(), 0u);
+    EXPECT_EQ(clicked["slices"]["views"]["sagittal"]["outlines"].size(), 0u);
+    EXPECT_EQ(clicked["slices"]["views"]["axial"]["outlines"].size(), 1u);
 
     // The 3D view marks it: from above, at 268 mm, one pixel spans
     // 2 * 268 tan(15 deg) / 400 mm (scene/view_ray.h); the marker's ring
