@@ -3,6 +3,8 @@
 #include <map>
 #include <utility>
 
+#include <OpenMesh/Core/System/omstream.hh>
+
 namespace dovetail {
 namespace {
 
@@ -63,7 +65,22 @@ size_t countNonManifoldVertices(const std::vector<glm::ivec3>& corners, size_t v
 
 }  // namespace
 
+// OpenMesh prints a line on its error stream for every face it refuses (a
+// damaged file would print thousands, each time a view is cut); they are
+// counted in rejectedTriangles instead.
+class QuietOpenMeshErrors {
+public:
+    QuietOpenMeshErrors() : wasEnabled_(omerr().is_enabled()) { omerr().disable(); }
+    ~QuietOpenMeshErrors() {
+        if (wasEnabled_) omerr().enable();
+    }
+
+private:
+    bool wasEnabled_;
+};
+
 WeldedMesh weldTriangles(const std::vector<glm::dvec3>& positions) {
+    QuietOpenMeshErrors quiet;
     WeldedMesh welded;
     std::vector<glm::dvec3> vertices;
     const std::vector<glm::ivec3> corners = weldedCorners(positions, vertices);
@@ -77,8 +94,8 @@ WeldedMesh weldTriangles(const std::vector<glm::dvec3>& positions) {
             welded.faceOfTriangle.emplace_back();
             continue;
         }
-        // OpenMesh refuses (prints "complex edge" and returns an invalid
-        // handle) what a half-edge structure cannot hold; that is counted.
+        // OpenMesh refuses (returns an invalid handle for) what a half-edge
+        // structure cannot hold: a third face on an edge, a reversed neighbour.
         OpenMesh::FaceHandle face = welded.mesh.add_face(handles[c.x], handles[c.y], handles[c.z]);
         if (!face.is_valid()) ++welded.rejectedTriangles;
         welded.faceOfTriangle.push_back(face);

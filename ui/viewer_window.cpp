@@ -118,6 +118,9 @@ private:
     ImVec4 markerBox_{0, 0, 0, 0};
     ImVec4 cursorBox_{0, 0, 0, 0};  // the slice cursor in the 3D view
     int slicePixels_ = 0;           // the slice views' column right of the image
+    bool showSlices_ = false;       // View: Slice views (F6)
+    int sliceColumn(int height) const { return showSlices_ ? int(SliceViews::columnWidth(float(height))) : 0; }
+    void toggleSlices();
     bool stateRequested_ = false;
     int statesWritten_ = 0;
     int framesOfScene_ = 0;
@@ -186,8 +189,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     int width = 0, height = 0;
     glfwGetWindowSize(window_.window(), &width, &height);
     const int windowHeight = std::max(scene.render.height, kSmallestWindowHeight);
-    glfwSetWindowSize(window_.window(),
-                      ScenePanel::kPanelWidth + scene.render.width + int(SliceViews::columnWidth(float(windowHeight))),
+    glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width + sliceColumn(windowHeight),
                       windowHeight);
     slices_.reset();
     haveFrame_ = false;
@@ -236,7 +238,7 @@ void ViewerWindow::frame() {
     glfwGetWindowSize(window_.window(), &logicalWidth, &logicalHeight);
     pixelsPerUnit_ = logicalWidth > 0 ? double(windowWidth_) / logicalWidth : 1.0;
     panelPixels_ = static_cast<int>(std::lround(ScenePanel::kPanelWidth * pixelsPerUnit_));
-    slicePixels_ = static_cast<int>(std::lround(SliceViews::columnWidth(float(logicalHeight)) * pixelsPerUnit_));
+    slicePixels_ = static_cast<int>(std::lround(sliceColumn(logicalHeight) * pixelsPerUnit_));
     viewWidth_ = std::max(0, windowWidth_ - panelPixels_ - slicePixels_);
     viewHeight_ = windowHeight_;
 
@@ -297,10 +299,21 @@ void ViewerWindow::frame() {
     window_.swapBuffers();
 }
 
+// The slice column opens beside the 3D view: the window grows by it (and
+// shrinks back), so the 3D view keeps its size.
+void ViewerWindow::toggleSlices() {
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_.window(), &width, &height);
+    const int before = sliceColumn(height);
+    showSlices_ = !showSlices_;
+    glfwSetWindowSize(window_.window(), width - before + sliceColumn(height), height);
+}
+
 void ViewerWindow::keys(const FrameInput& input) {
     Document* document = workspace_ ? &workspace_->document : nullptr;
     files_.keys(document, messages_, input);
     if (!options_.stateFile.empty() && input.pressed(GLFW_KEY_F12)) stateRequested_ = true;
+    if (workspace_ && input.pressed(GLFW_KEY_F6)) toggleSlices();
     if (!workspace_ || ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
     ViewerContext& context = workspace_->context;
     if (handles_.dragging()) {
@@ -342,7 +355,8 @@ void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
             }
             continue;
         }
-        if (event.pressed && !popupOpen && event.button == GLFW_MOUSE_BUTTON_LEFT && slices_.press(at)) continue;
+        if (showSlices_ && event.pressed && !popupOpen && event.button == GLFW_MOUSE_BUTTON_LEFT && slices_.press(at))
+            continue;
         if (!event.pressed || popupOpen || !area.contains(at)) continue;
         if (event.button == GLFW_MOUSE_BUTTON_LEFT) {
             if (!handles_.press(context, view, pixel))
@@ -382,6 +396,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (workspace_ && ImGui::BeginMenu("View")) {
             ImGui::MenuItem("Handles", nullptr, &workspace_->context.showHandles);
             ImGui::MenuItem("Orientation marker", nullptr, &workspace_->context.showMarker);
+            if (ImGui::MenuItem("Slice views", "F6", showSlices_)) toggleSlices();
             ImGui::EndMenu();
         }
         ImGui::EndMenuBar();
@@ -426,8 +441,9 @@ void ViewerWindow::overlays(const ImageArea& area) {
     HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
     handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
     markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
-    cursorBox_ = slices_.drawCursor(draw, view, area);
+    cursorBox_ = showSlices_ ? slices_.drawCursor(draw, view, area) : ImVec4(0, 0, 0, 0);
     draw->PopClipRect();
+    if (!showSlices_) return;
     const ImVec2 column(area.origin.x + area.size.x, 0.0f);
     slices_.layout(context.document.scene(), column, ImVec2(float(slicePixels_ / pixelsPerUnit_), area.size.y), pixelsPerUnit_);
     slices_.draw(draw);
@@ -565,8 +581,10 @@ void ViewerWindow::writeState() {
                                pivot.y + reach});
         }
     }
-    covered.push_back(box(cursorBox_));
-    state["slices"] = slices_.stateJson(pixelsPerUnit_);
+    if (showSlices_) {
+        covered.push_back(box(cursorBox_));
+        state["slices"] = slices_.stateJson(pixelsPerUnit_);
+    }
     state["covered"] = covered;
     // Each volume's transfer function and, where its editor is on screen, the
     // canvas and its points in window pixels.

@@ -1,5 +1,5 @@
-// The slice views in the workstation's window, driven by real X input: a
-// click in the axial view moves the linked cursor to the world point under
+// The slice views in the workstation's window, driven by real X input: F6
+// opens them, a click in the axial view moves the linked cursor to the world point under
 // it (patient left on the image right, anterior up), the coronal and
 // sagittal views follow, and the 3D view marks the point.
 #include <gtest/gtest.h>
@@ -61,9 +61,13 @@ TEST_F(SliceViewWindowTest, ClickInTheAxialViewMovesTheLinkedCursor) {
     std::ofstream(scene) << kScene;
     ViewerProcess viewer(scene, folder + "/state.json", shot);
     ASSERT_FALSE(viewer.window().empty()) << viewer.log();
+    nlohmann::json closed = viewer.state();
+    ASSERT_FALSE(closed.empty()) << viewer.log();
+    EXPECT_FALSE(closed.contains("slices")) << "the slice views open on F6 (View: Slice views)";
+    viewer.key("F6");
     nlohmann::json opened = viewer.state();
     ASSERT_FALSE(opened.empty()) << viewer.log();
-    // The 3D view keeps the plan's size; the slices sit in a column right of it.
+    // The 3D view keeps the plan's size; the slices open in a column right of it.
     EXPECT_EQ(opened["image"]["width"], 400);
     const nlohmann::json& views = opened["slices"]["views"];
     const Rect axial = rectOf(views["axial"]), coronal = rectOf(views["coronal"]), sagittal = rectOf(views["sagittal"]);
@@ -130,8 +134,6 @@ TEST_F(SliceViewWindowTest, ClickInTheAxialViewMovesTheLinkedCursor) {
             marked += p.r > 0.85f && p.g > 0.7f && p.b < 0.45f;
         }
     EXPECT_GT(marked, 10) << "no cursor mark around (" << markX << ", " << markY << ") in " << shot;
-    std::filesystem::copy_file(shot, std::filesystem::temp_directory_path() / "dovetail_slice_view_window.png",
-                               std::filesystem::copy_options::overwrite_existing);
     viewer.key("ctrl+q");
     EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
 }
