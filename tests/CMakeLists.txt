@@ -30,7 +30,7 @@ dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cp
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/distance_transform_test.cpp
-  geometry/closest_point_test.cpp)
+  geometry/closest_point_test.cpp geometry/half_edge_mesh_test.cpp geometry/mesh_cross_section_test.cpp)
 target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
@@ -109,6 +109,10 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   dovetail_test(replay_window_tests ui/replay_window_test.cpp ui/window_driver.cpp)
   target_link_libraries(replay_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(replay_window_tests dovetail)
+  # The slice views and their linked cursor (issue 13, item 4).
+  dovetail_test(slice_view_window_tests ui/slice_view_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(slice_view_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(slice_view_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.
@@ -120,7 +124,7 @@ target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
 # Planning tools (issue 13) against closed forms: registration, picking, measurements, clearance, the scalpel path.
 dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
-  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp)
+  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp)
 target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
 add_dependencies(planning_tests dovetail)
 target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)

@@ -37,6 +37,7 @@
 #include "ui/scene_loading.h"
 #include "ui/scene_panel.h"
 #include "ui/session_panel.h"
+#include "ui/slice_views.h"
 #include "ui/volume_panel.h"
 
 namespace dovetail {
@@ -112,6 +113,7 @@ private:
     CameraControls camera_;
     HandlesOverlay handles_;
     InteractiveQuality quality_;
+    SliceViews slices_;
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -126,6 +128,11 @@ private:
     Clock::time_point lastChange_ = Clock::now();
     HandlePart hovered_;
     ImVec4 markerBox_{0, 0, 0, 0};
+    ImVec4 cursorBox_{0, 0, 0, 0};  // the slice cursor in the 3D view
+    int slicePixels_ = 0;           // the slice views' column right of the image
+    bool showSlices_ = false;       // View: Slice views (F6)
+    int sliceColumn(int height) const { return showSlices_ ? int(SliceViews::columnWidth(float(height))) : 0; }
+    void toggleSlices();
     bool stateRequested_ = false;
     int statesWritten_ = 0;
     int framesOfScene_ = 0;
@@ -210,8 +217,10 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     // The image area takes the plan's size, so the view is what `dovetail render` gives.
     int width = 0, height = 0;
     glfwGetWindowSize(window_.window(), &width, &height);
-    glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width,
-                      std::max(scene.render.height, kSmallestWindowHeight));
+    const int windowHeight = std::max(scene.render.height, kSmallestWindowHeight);
+    glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width + sliceColumn(windowHeight),
+                      windowHeight);
+    slices_.reset();
     haveFrame_ = false;
     framesOfScene_ = 0;
 }
@@ -259,7 +268,8 @@ void ViewerWindow::frame() {
     glfwGetWindowSize(window_.window(), &logicalWidth, &logicalHeight);
     pixelsPerUnit_ = logicalWidth > 0 ? double(windowWidth_) / logicalWidth : 1.0;
     panelPixels_ = static_cast<int>(std::lround(ScenePanel::kPanelWidth * pixelsPerUnit_));
-    viewWidth_ = std::max(0, windowWidth_ - panelPixels_);
+    slicePixels_ = static_cast<int>(std::lround(sliceColumn(logicalHeight) * pixelsPerUnit_));
+    viewWidth_ = std::max(0, windowWidth_ - panelPixels_ - slicePixels_);
     viewHeight_ = windowHeight_;
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -320,10 +330,21 @@ void ViewerWindow::frame() {
     window_.swapBuffers();
 }
 
+// The slice column opens beside the 3D view: the window grows by it (and
+// shrinks back), so the 3D view keeps its size.
+void ViewerWindow::toggleSlices() {
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_.window(), &width, &height);
+    const int before = sliceColumn(height);
+    showSlices_ = !showSlices_;
+    glfwSetWindowSize(window_.window(), width - before + sliceColumn(height), height);
+}
+
 void ViewerWindow::keys(const FrameInput& input) {
     Document* document = workspace_ ? &workspace_->document : nullptr;
     files_.keys(document, messages_, input);
     if (!options_.stateFile.empty() && input.pressed(GLFW_KEY_F12)) stateRequested_ = true;
+    if (workspace_ && input.pressed(GLFW_KEY_F6)) toggleSlices();
     if (!workspace_ || ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
     ViewerContext& context = workspace_->context;
     if (handles_.dragging()) {
@@ -366,6 +387,8 @@ void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
             }
             continue;
         }
+        if (showSlices_ && event.pressed && !popupOpen && event.button == GLFW_MOUSE_BUTTON_LEFT && slices_.press(at))
+            continue;
         if (!event.pressed || popupOpen || !area.contains(at)) continue;
         if (event.button == GLFW_MOUSE_BUTTON_LEFT) {
             if (!handles_.press(context, view, pixel))
@@ -405,6 +428,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (workspace_ && ImGui::BeginMenu("View")) {
             ImGui::MenuItem("Handles", nullptr, &workspace_->context.showHandles);
             ImGui::MenuItem("Orientation marker", nullptr, &workspace_->context.showMarker);
+            if (ImGui::MenuItem("Slice views", "F6", showSlices_)) toggleSlices();
             ImGui::EndMenu();
         }
         ImGui::EndMenuBar();
@@ -452,7 +476,12 @@ void ViewerWindow::overlays(const ImageArea& area) {
     HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
     handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
     markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
+    cursorBox_ = showSlices_ ? slices_.drawCursor(draw, view, area) : ImVec4(0, 0, 0, 0);
     draw->PopClipRect();
+    if (!showSlices_) return;
+    const ImVec2 column(area.origin.x + area.size.x, 0.0f);
+    slices_.layout(context.document.scene(), column, ImVec2(float(slicePixels_ / pixelsPerUnit_), area.size.y), pixelsPerUnit_);
+    slices_.draw(draw);
 }
 
 // Brings the renderer up to date with the document as dovetail replay does
@@ -574,6 +603,10 @@ void ViewerWindow::writeState() {
             covered.push_back({pivot.x + panelPixels_ - reach, pivot.y - reach, pivot.x + panelPixels_ + reach,
                                pivot.y + reach});
         }
+    }
+    if (showSlices_) {
+        covered.push_back(box(cursorBox_));
+        state["slices"] = slices_.stateJson(pixelsPerUnit_);
     }
     state["covered"] = covered;
     // Each volume's transfer function and, where its editor is on screen, the
