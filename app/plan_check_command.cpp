@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command_line.h"
+#include "app/plan_check_clearance.h"
 #include "io/input_error.h"
 #include "io/scene_file.h"
+#include "planning/clearance_report.h"
 #include "planning/landmark_fit.h"
 #include "planning/measurements.h"
 #include "scene/scene_objects.h"
@@ -23,11 +25,28 @@ const char* const kPlanCheckUsage =
     "                   residual, the expected TRE at the mesh's centre (Fitzpatrick, West and\n"
     "                   Maurer 1998), and the residuals at the pose the plan holds\n"
     "    measurements   each distance (mm) and angle (degrees)\n"
+    "    clearances     per set-up: the least distance from the mesh to its structure, the\n"
+    "                   two nearest points, the vertices per band\n"
+    "    scalpel_paths  per path: the clearance profile along it and the first depth under\n"
+    "                   its margin\n"
     "  --json: the same as one JSON object, a key per section.\n";
 
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+// Each line two spaces in: the report's lines under their section's heading.
+std::string indented(const std::string& text) {
+    std::string out;
+    size_t start = 0;
+    while (start < text.size()) {
+        size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size() - 1;
+        out += "  " + text.substr(start, end - start + 1);
+        start = end + 1;
+    }
+    return out;
+}
 
 // One section of the report: its text lines and its JSON value.
 struct PlanCheckSection {
@@ -97,8 +116,31 @@ PlanCheckSection measurementSection(const Scene& scene) {
     return section;
 }
 
-// The sections in print order, each a function of the plan. The clearance
-// and scalpel-path sections belong here too, one function each.
+PlanCheckSection clearanceSection(const Scene& scene) {
+    PlanCheckSection section{"clearances:\n", Json::array()};
+    ClearanceCache cache;
+    std::vector<ClearanceReport> reports = clearanceReports(scene, cache);
+    if (reports.empty()) section.text += "  none\n";
+    for (const ClearanceReport& report : reports) {
+        section.text += indented(clearanceReportText(report));
+        section.json.push_back(Json(clearanceReportJson(report)));
+    }
+    return section;
+}
+
+PlanCheckSection pathSection(const Scene& scene) {
+    PlanCheckSection section{"scalpel paths:\n", Json::array()};
+    ClearanceCache cache;
+    std::vector<PathReport> reports = pathReports(scene, cache);
+    if (reports.empty()) section.text += "  none\n";
+    for (const PathReport& report : reports) {
+        section.text += indented(pathReportText(report));
+        section.json.push_back(Json(pathReportJson(report)));
+    }
+    return section;
+}
+
+// The sections in print order, each a function of the plan.
 struct NamedSection {
     const char* key;
     PlanCheckSection (*build)(const Scene&);
@@ -106,6 +148,8 @@ struct NamedSection {
 const NamedSection kSections[] = {
     {"registrations", registrationSection},
     {"measurements", measurementSection},
+    {"clearances", clearanceSection},
+    {"scalpel_paths", pathSection},
 };
 
 }  // namespace
@@ -129,6 +173,9 @@ int runPlanCheckCommand(const std::vector<std::string>& arguments) {
         return 2;
     } catch (const InputError& error) {
         std::cerr << "dovetail plan-check: " << error.what() << "\n";
+        return 2;
+    } catch (const std::invalid_argument& error) {  // a set-up the plan's objects cannot measure
+        std::cerr << "dovetail plan-check: " << arguments.front() << ": " << error.what() << "\n";
         return 2;
     }
     return 0;

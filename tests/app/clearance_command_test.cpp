@@ -108,3 +108,42 @@ TEST(ClearanceCommand, BadInputExitsWithTwoNamingTheFileAndTheField) {
     EXPECT_EQ(out.code, 2);
     EXPECT_NE(out.text.find("missing.json"), std::string::npos) << out.text;
 }
+
+// plan-check reports the plan's clearance and scalpel-path set-ups: the same
+// spheres, with "other" as the blade lowered along the z axis onto the bone.
+TEST(PlanCheckCommand, ReportsTheClearancesAndScalpelPathsOfAPlan) {
+    fs::path plan = sceneFile().parent_path() / "planned.json";
+    nlohmann::json scene = nlohmann::json::parse(std::ifstream(sceneFile()));
+    scene["clearances"] = {{{"mesh", "probe"}, {"volume", "bone"}, {"threshold", 0.5}},
+                           {{"mesh", "probe"}, {"to_mesh", "other"}}};
+    scene["scalpel_paths"] = {{{"mesh", "other"}, {"entry", {16, 16, 60}}, {"target", {16, 16, 24.5}},
+                               {"volume", "bone"}, {"threshold", 0.5}, {"margin", 2}, {"profile_samples", 256}}};
+    std::ofstream(plan) << scene.dump();
+    Output out = dovetail("plan-check " + plan.string() + " --json");
+    ASSERT_EQ(out.code, 0) << out.text;
+    nlohmann::json j = nlohmann::json::parse(out.text);
+    const double h = std::sqrt(3.0) / 2.0;  // the distance field's bound, as above
+    ASSERT_EQ(j["clearances"].size(), 2u);
+    EXPECT_GE(j["clearances"][0]["minimum_mm"].get<double>(), 3.0 - 1e-9);
+    EXPECT_LE(j["clearances"][0]["minimum_mm"].get<double>(), 3.0 + h);
+    EXPECT_NEAR(j["clearances"][1]["minimum_mm"].get<double>(), 2.5, 1e-9);  // pole to pole, exact
+    // The blade (a radius 4 sphere about its tip) at depth d has its centre at
+    // z = 60 - d, 60 - d - 16 from the bone's centre: the gap between the two
+    // spheres is 32 - d, under the 2 mm margin from d = 30. Reported distances
+    // exceed the true ones by at most h plus nothing (the pole is a vertex),
+    // so the first depth under the margin is at most h later, and the depth
+    // sampling and bisection place it within the profile's sampling bound.
+    ASSERT_EQ(j["scalpel_paths"].size(), 1u);
+    const nlohmann::json& path = j["scalpel_paths"][0];
+    ASSERT_TRUE(path["first_depth_under_margin_mm"].is_number()) << path.dump();
+    double first = path["first_depth_under_margin_mm"].get<double>();
+    double slack = path["sampling_bound_mm"].get<double>() + 1e-6;
+    EXPECT_GE(first, 30.0 - slack);
+    EXPECT_LE(first, 30.0 + h + slack);
+    EXPECT_EQ(path["profile"].size(), 256u);
+
+    Output text = dovetail("plan-check " + plan.string());
+    EXPECT_EQ(text.code, 0);
+    EXPECT_NE(text.text.find("clearances:\n  clearance of mesh 'probe'"), std::string::npos) << text.text;
+    EXPECT_NE(text.text.find("scalpel paths:\n"), std::string::npos) << text.text;
+}
