@@ -70,6 +70,7 @@ nlohmann::json renderSettingsJson(const RenderSettings& settings) {
             {"msaa", settings.msaa},
             {"intra_slab_order", intraSlabOrderName(settings.intraSlabOrder)},
             {"attenuation_correction", settings.attenuationCorrection},
+            {"preintegration", settings.preintegration},
             {"adaptive_tolerance", settings.adaptiveTolerance},
             {"slab_assignment", slabAssignmentName(settings.slabAssignment)},
             {"fragment_budget", settings.fragmentBudget}};

@@ -41,6 +41,9 @@ add_library(dovetail_render
   adaptive_order.cpp
   fragment_lists.cpp
   volume_sampling.cpp
+  preintegration_table.cpp
+  preintegration_textures.cpp
+  preintegration_shader.cpp
   slab_renderer.cpp
   window_present.cpp
   error_metrics.cpp

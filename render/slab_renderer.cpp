@@ -144,6 +144,10 @@ SlabOrdering& SlabRenderer::ordering(const RenderSettings& settings) {
 
 void SlabRenderer::render(const Scene& scene) {
     order_ = scene.render.intraSlabOrder;
+    if (scene.render.preintegration != sampling_.preintegrated()) {  // other shaders, and the tables
+        buildMediumPrograms(scene);
+        updateTransferFunctions(scene);
+    }
     stats_.fragmentOverflow = 0;
     stats_.fragmentListsRedrawn = stats_.fragmentFallbackToBsp = false;
     renderOnce(scene);

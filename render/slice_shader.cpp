@@ -2,11 +2,13 @@
 
 #include <algorithm>
 
+#include "render/preintegration_shader.h"
+
 namespace dovetail {
 
 namespace {
 
-std::string mediumPrelude(const std::vector<int>& pointCounts, bool forSlices) {
+std::string mediumPrelude(const std::vector<int>& pointCounts, bool forSlices, bool preintegrated) {
     int volumes = std::max<int>(1, static_cast<int>(pointCounts.size()));
     int points = 1;
     for (int count : pointCounts) points = std::max(points, count);
@@ -32,6 +34,7 @@ float opticalDepth(float a) {
     return a < 0.01 ? series : -log(1.0 - a);
 }
 )glsl";
+    if (preintegrated) return text + preintegratedMediumCode(static_cast<int>(pointCounts.size()), forSlices);
     std::string calls;
     for (size_t i = 0; i < pointCounts.size(); ++i) {
         std::string v = std::to_string(i);
@@ -66,7 +69,11 @@ float opticalDepth(float a) {
 
 }  // namespace
 
-std::string sliceShaderPrelude(const std::vector<int>& pointCounts) { return mediumPrelude(pointCounts, true); }
-std::string polygonShaderPrelude(const std::vector<int>& pointCounts) { return mediumPrelude(pointCounts, false); }
+std::string sliceShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated) {
+    return mediumPrelude(pointCounts, true, preintegrated);
+}
+std::string polygonShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated) {
+    return mediumPrelude(pointCounts, false, preintegrated);
+}
 
 }  // namespace dovetail

@@ -12,7 +12,9 @@ namespace dovetail {
 //   slice shader:   ACCUMULATE_VOLUMES, from the interpolated textureCoordinate[i];
 //   polygon shader: MEDIUM_AT(eyePoint), from the textureFromEye[i] uniforms
 //                   (the medium a fragment's slab correction needs).
-std::string sliceShaderPrelude(const std::vector<int>& pointCounts);
-std::string polygonShaderPrelude(const std::vector<int>& pointCounts);
+// preintegrated: the medium of each slice's share, and of a fragment's wrong
+// part, from pre-integration tables instead (preintegration_shader.h).
+std::string sliceShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated = false);
+std::string polygonShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated = false);
 
 }  // namespace dovetail

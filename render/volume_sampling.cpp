@@ -15,6 +15,7 @@ void MediumUniforms::locate(const ShaderProgram& program, int count) {
     valueToScalar.clear();
     unitDistance.clear();
     extinctionScale.clear();
+    tableFromValue.clear();
     program.use();
     for (int i = 0; i < count; ++i) {
         std::string index = "[" + std::to_string(i) + "]";
@@ -23,12 +24,16 @@ void MediumUniforms::locate(const ShaderProgram& program, int count) {
         unitDistance.push_back(program.location(("unitDistance" + index).c_str()));
         extinctionScale.push_back(program.location(("extinctionScale" + index).c_str()));
         setUniform(program.location(("voxels" + index).c_str()), i);
+        tableFromValue.push_back(program.location(("tableFromValue" + index).c_str()));
+        setUniform(program.location(("preintegrationTable" + index).c_str()), count + i);
     }
 }
 
 void VolumeSampling::configure(const Scene& scene) {
     pointCounts_.clear();
     pointCapacity_ = 1;
+    preintegrated_ = scene.render.preintegration;
+    if (!preintegrated_) tables_.release();
     for (const Volume& volume : scene.volumes) {
         pointCounts_.push_back(static_cast<int>(volume.transfer.points.size()));
         pointCapacity_ = std::max(pointCapacity_, pointCounts_.back());
@@ -36,7 +41,7 @@ void VolumeSampling::configure(const Scene& scene) {
 }
 
 bool VolumeSampling::fits(const Scene& scene) const {
-    if (scene.volumes.size() != pointCounts_.size()) return false;
+    if (scene.volumes.size() != pointCounts_.size() || scene.render.preintegration != preintegrated_) return false;
     for (size_t v = 0; v < scene.volumes.size(); ++v)
         if (static_cast<int>(scene.volumes[v].transfer.points.size()) != pointCounts_[v]) return false;
     return true;
@@ -45,8 +50,8 @@ bool VolumeSampling::fits(const Scene& scene) const {
 std::string VolumeSampling::sliceVertexPrelude() const {
     return "#define VOLUME_COUNT " + std::to_string(std::max<size_t>(1, pointCounts_.size())) + "\n";
 }
-std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCounts_); }
-std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_); }
+std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCounts_, preintegrated_); }
+std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_, preintegrated_); }
 
 void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs) {
     const int count = std::max<int>(1, static_cast<int>(pointCounts_.size()));
@@ -70,12 +75,14 @@ void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextur
         std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * pointCapacity_);
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
     }
+    if (preintegrated_) tables_.upload(scene, textures);  // a transfer function changed: its table too
     for (const Attached& attached : programs_) {
         attached.program->use();
         const MediumUniforms& medium = attached.uniforms;
         for (size_t i = 0; i < scene.volumes.size(); ++i) {
             setUniform(medium.unitDistance[i], functions[i].unitDistance);
             setUniform(medium.valueToScalar[i], textures.valueToScalar(i));
+            if (preintegrated_) setUniform(medium.tableFromValue[i], tables_.tableFromValue(i));
         }
         if (!segments.empty()) {
             gl::Uniform2fv(medium.transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
@@ -92,6 +99,7 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
     for (size_t i = 0; i < scene.volumes.size(); ++i)
         textureFromEye_[i] = glm::mat4(textures.textureFromIndex(i) * glm::inverse(scene.volumes[i].indexToWorld()) *
                                        worldFromEye);
+    if (preintegrated_) tables_.bind(std::max<int>(1, static_cast<int>(scene.volumes.size())));
     // Opacity scales and visibility: read each frame, like the placements.
     for (const Attached& attached : programs_) {
         attached.program->use();

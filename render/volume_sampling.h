@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "render/frame_view.h"
+#include "render/preintegration_textures.h"
 #include "render/shader_program.h"
 #include "render/volume_textures.h"
 #include "scene/scene.h"
@@ -21,6 +22,7 @@ namespace dovetail {
 struct MediumUniforms {
     GLint transferSegment = -1, transferDelta = -1;
     std::vector<GLint> textureFromEye, valueToScalar, unitDistance, extinctionScale;
+    std::vector<GLint> tableFromValue;  // pre-integration (absent otherwise: -1)
     void locate(const ShaderProgram& program, int count);
 };
 
@@ -29,8 +31,9 @@ public:
     // The code samples the scene's volumes, each unrolled for its point count.
     void configure(const Scene& scene);
     // Whether the code built by configure() still fits the scene's transfer
-    // functions (the same point counts).
+    // functions (the same point counts) and its render.preintegration.
     bool fits(const Scene& scene) const;
+    bool preintegrated() const { return preintegrated_; }
     // Preludes for the programs (right after #version): the slice vertex
     // shader's VOLUME_COUNT, and the fragment code for slices and polygons.
     std::string sliceVertexPrelude() const;
@@ -50,6 +53,8 @@ private:
         const ShaderProgram* program;
         MediumUniforms uniforms;
     };
+    bool preintegrated_ = false;    // render.preintegration, as the code was generated
+    PreintegrationTextures tables_;  // when preintegrated_, on the units after the volumes'
     std::vector<int> pointCounts_;  // each volume's transfer points, as the code was generated
     int pointCapacity_ = 1;         // the most of any volume: the uniform arrays' stride
     std::vector<Attached> programs_;

@@ -46,6 +46,10 @@ struct RenderSettings {
     // Corrects each polygon fragment for the part of its slab's medium on the
     // wrong side of it (removes the paper's Fig. 13 step).
     bool attenuationCorrection = true;
+    // Pre-integrated transfer functions (Engel, Kraus and Ertl 2001): each
+    // slice's share of the ray, and a fragment's part of it, takes its medium
+    // from the scalars at its two ends (render/preintegration_table.h).
+    bool preintegration = false;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab

@@ -23,7 +23,7 @@ dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/sessi
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
-  render/order_bound_test.cpp)
+  render/order_bound_test.cpp render/preintegration_table_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
 dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp)
@@ -33,7 +33,7 @@ target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
   io/plan_render_test.cpp render/sample_positions_test.cpp render/volume_limit_test.cpp
-  render/exact_reference_test.cpp)
+  render/exact_reference_test.cpp render/preintegration_test.cpp)
 add_dependencies(gl_tests dovetail)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit dovetail_paper_assignments)
 # Precision and correctness of the GL path (issue 9).

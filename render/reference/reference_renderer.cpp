@@ -11,6 +11,7 @@
 
 #include "render/frame_view.h"
 #include "geometry/triangle_bvh.h"
+#include "render/preintegration_table.h"
 #include "render/shown_objects.h"
 #include "scene/view_ray.h"
 
@@ -68,6 +69,12 @@ public:
         for (const Volume& volume : scene.volumes) worldToIndex_.push_back(glm::inverse(volume.indexToWorld()));
         setUpSlices();
         setUpExactSteps();
+        // The GL path's tables (render.preintegration), read the same way.
+        if (options_.mode == ReferenceMode::Slab && scene.render.preintegration)
+            for (const Volume& volume : scene.volumes) {
+                glm::dvec2 range = volume.scalarRange();
+                tables_.emplace_back(volume.transfer, range.x, range.y);
+            }
     }
 
     glm::dvec3 tracePixel(int x, int y, std::vector<RayHit>& hits) const {
@@ -131,6 +138,10 @@ private:
         double t = volumeStartT(tNear, depthPerT, origin);
         int nextSlice = 0;  // slab mode: slices run front to back from the last one
         if (options_.mode == ReferenceMode::Slab) nextSlice = sliceCount_ - 1;
+        if (!tables_.empty() && scene_.render.attenuationCorrection) {
+            compositeRewrittenShares(volumes, volumeCount, origin, direction, depthPerT, hits, color, transmittance);
+            return color + transmittance * scene_.background;
+        }
         for (const RayHit& hit : hits) {
             integrate(volumes, volumeCount, origin, direction, depthPerT, t, hit.t, nextSlice, color,
                       transmittance, false);
@@ -236,7 +247,8 @@ private:
                 if (!last && t > t1 + 1e-9 * std::max(1.0, std::abs(t1))) break;
                 double sigma;
                 glm::dvec3 emission;
-                medium(volumes, count, t, sigma, emission);
+                if (tables_.empty()) medium(volumes, count, t, sigma, emission);
+                else shareMedium(volumes, count, t, t - 0.5 * rayLength, t + 0.5 * rayLength, sigma, emission);
                 if (sigma > 0) {
                     double alpha = -std::expm1(-sigma * rayLength);
                     color += transmittance * emission / sigma * alpha;
@@ -392,6 +404,100 @@ private:
         }
     }
 
+    // Pre-integrated (render.preintegration): the medium of the piece of ray
+    // [tFront, tBack] from each volume's table at the scalars of its ends,
+    // clamped to the volume, as GL's clamped texture reads them; whether the
+    // piece is inside a volume is decided at tCentre (the slice's plane), as
+    // for the one sample without pre-integration.
+    void shareMedium(const VolumeOnRay* volumes, size_t count, double tCentre, double tFront, double tBack,
+                     double& sigma, glm::dvec3& emission) const {
+        sigma = 0.0;
+        emission = glm::dvec3(0.0);
+        for (size_t i = 0; i < count; ++i) {
+            if (tCentre < volumes[i].tEnter || tCentre > volumes[i].tExit) continue;
+            const Volume& volume = scene_.volumes[i];
+            if (!contributes(volume)) continue;
+            bool inside = false;
+            volume.sampleIndex(volumes[i].origin + volumes[i].direction * tCentre, inside);
+            if (!inside) continue;
+            auto scalarAt = [&](double t) {
+                glm::dvec3 index = glm::clamp(volumes[i].origin + volumes[i].direction * t, glm::dvec3(-0.5),
+                                              glm::dvec3(volume.dims) - 0.5);
+                bool within = false;
+                return volume.sampleIndex(index, within);
+            };
+            glm::dvec4 mean = tables_[i].lookup(scalarAt(tFront), scalarAt(tBack));
+            sigma += extinctionScale(volume) * mean.a;
+            emission += extinctionScale(volume) * glm::dvec3(mean);
+        }
+    }
+
+    // Slab mode, corrected and pre-integrated: exactly what the GL path
+    // composites. Each slice's whole share (half a slab either side of its
+    // plane) is one pre-integrated medium W; a hit inside a share is the
+    // fragment rewritten by the correction for the part M of the share on the
+    // wrong side of it (polygon.frag), M pre-integrated from the scalars at
+    // its own ends: a hit in front of the slice, drawn after it, as
+    // (1 - a_M) c + a m_M; one behind it, drawn before it, as
+    // (c - a m_M) / (1 - a_M). As maps on the colour below that is M c M^-1
+    // and M^-1 c M (docs/design.md): in a homogeneous medium the split shares
+    // of the unintegrated reference; with a ramp, M and the rest of W are no
+    // longer two pieces of one ramp, so this and not the split is GL's image.
+    void compositeRewrittenShares(const VolumeOnRay* volumes, size_t count, const glm::dvec3& origin,
+                                  const glm::dvec3& direction, double depthPerT, const std::vector<RayHit>& hits,
+                                  glm::dvec3& color, double& transmittance) const {
+        const double depthAtOrigin = glm::dot(origin - frame_.eye, frame_.forward);
+        auto tAtDepth = [&](double depth) { return (depth - depthAtOrigin) / depthPerT; };
+        auto depthOf = [&](const RayHit& hit) { return depthAtOrigin + hit.t * depthPerT; };
+        // The premultiplied medium of [tFront, tBack] and its opacity.
+        auto piece = [&](double tCentre, double tFront, double tBack, glm::dvec3& premultiplied) {
+            double sigma;
+            glm::dvec3 emission;
+            shareMedium(volumes, count, tCentre, tFront, tBack, sigma, emission);
+            if (!(sigma > 0)) {
+                premultiplied = glm::dvec3(0.0);
+                return 0.0;
+            }
+            double alpha = -std::expm1(-sigma * (tBack - tFront));
+            premultiplied = emission / sigma * alpha;
+            return alpha;
+        };
+        // A hit, its colour rewritten for the medium m of opacity aM.
+        auto compositeHit = [&](const RayHit& hit, const glm::dvec3& m, double aM, bool behindSlice) {
+            glm::dvec4 surface = shade(hit, direction);
+            glm::dvec3 c = glm::dvec3(surface) * surface.a;
+            if (aM > 0) c = behindSlice ? (c - surface.a * m) / std::max(1.0 - aM, 1e-4) : (1.0 - aM) * c + surface.a * m;
+            color += transmittance * c;
+            transmittance *= 1.0 - surface.a;
+        };
+        const double cutoff = options_.transmittanceCutoff;
+        glm::dvec3 m(0.0);
+        size_t next = 0;
+        for (; next < hits.size() && depthOf(hits[next]) < volumeFront_; ++next) {
+            compositeHit(hits[next], m, 0.0, false);
+            if (transmittance < cutoff) return;
+        }
+        for (int share = sliceCount_ - 1; share >= 0; --share) {
+            const double sliceDepth = sliceBack_ - (share + 0.5) * sliceSpacing_;
+            const double tFront = tAtDepth(sliceDepth - 0.5 * sliceSpacing_), tCentre = tAtDepth(sliceDepth),
+                         tBack = tAtDepth(sliceDepth + 0.5 * sliceSpacing_);
+            for (; next < hits.size() && depthOf(hits[next]) < sliceDepth; ++next) {
+                double aM = piece(tCentre, tFront, hits[next].t, m);
+                compositeHit(hits[next], m, aM, false);
+                if (transmittance < cutoff) return;
+            }
+            double aW = piece(tCentre, tFront, tBack, m);
+            color += transmittance * m;
+            transmittance *= 1.0 - aW;
+            for (; next < hits.size() && depthOf(hits[next]) < sliceDepth + 0.5 * sliceSpacing_; ++next) {
+                double aM = piece(tCentre, hits[next].t, tBack, m);
+                compositeHit(hits[next], m, aM, true);
+            }
+            if (transmittance < cutoff) return;
+        }
+        for (; next < hits.size() && transmittance >= cutoff; ++next) compositeHit(hits[next], m, 0.0, false);
+    }
+
     // Colour (not premultiplied) and opacity of a surface hit, as the GL shader shades it.
     glm::dvec4 shade(const RayHit& hit, const glm::dvec3& direction) const {
         const SceneTriangle& triangle = triangles_[hit.triangle];
@@ -425,6 +531,7 @@ private:
     static constexpr int kDeepestHalving = 12;
     double exactStep_ = 1, opticalDepthStep_ = 1e-3;
     std::vector<double> scalarStep_;
+    std::vector<PreintegrationTable> tables_;  // slab mode with render.preintegration, per volume
 };
 
 }  // namespace

@@ -102,9 +102,17 @@ vec4 correctForSlab(vec4 color, float depth, vec2 slab) {
     vec3 slicePoint = orthographic ? vec3(eyePosition.xy, -sliceDepth) : ray * sliceDepth;
     float extinction;
     vec3 emission;
+    float nearEnd = behindNearSlice ? depth : slab.y - halfSlab, farEnd = behindNearSlice ? slab.x + halfSlab : depth;
+#ifdef PREINTEGRATED
+    // The wrong part from the scalars at its two ends (preintegration_shader.h).
+    vec3 nearPoint = orthographic ? vec3(eyePosition.xy, -nearEnd) : ray * nearEnd;
+    vec3 farPoint = orthographic ? vec3(eyePosition.xy, -farEnd) : ray * farEnd;
+    mediumBetween(slicePoint, nearPoint, farPoint, extinction, emission);
+#else
     mediumAt(slicePoint, extinction, emission);
+#endif
     if (extinction <= 0.0) return color;
-    float wrongSide = (behindNearSlice ? slab.x + halfSlab - depth : depth - (slab.y - halfSlab)) * perDepth;
+    float wrongSide = (farEnd - nearEnd) * perDepth;
     float mediumAlpha = 1.0 - exp(-extinction * wrongSide);
     vec3 medium = emission / extinction * mediumAlpha;
     if (behindNearSlice) color.rgb = (color.rgb - color.a * medium) / max(1.0 - mediumAlpha, 1e-4);

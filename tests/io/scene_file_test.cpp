@@ -255,3 +255,11 @@ TEST(SceneFile, ExtensionInCapitalsKeepsTheUnit) {
         EXPECT_EQ(scene.meshes[0].positions[1], glm::dvec3(1000, 0, 0)) << name;  // 1 m
     }
 }
+
+TEST(SceneFile, PreintegrationIsABooleanOffByDefault) {
+    EXPECT_FALSE(parseSceneText("{" + kCamera + "}", "scene.json", ".").render.preintegration);
+    EXPECT_TRUE(parseSceneText("{" + kCamera + R"(, "render": {"preintegration": true}})", "scene.json", ".")
+                    .render.preintegration);
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"preintegration": 1}})"),
+              "scene.json: render.preintegration: expected true or false");
+}
