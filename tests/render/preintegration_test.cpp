@@ -81,7 +81,7 @@ TEST(Preintegration, ARampThroughOneSlabIsTheIntegralOverTheRamp) {
 // table's float entries (2^-24 relative in sigma, times an optical depth of at
 // most 64 mm of 0.02 per mm: 1e-7, to 1e-6 with the colour).
 TEST(Preintegration, AHomogeneousGelIsUnchanged) {
-    for (double z : {30.3, 31.9, 36.0}) {
+    for (double z : {30.3, 31.9, 33.0, 36.0}) {  // in front of the far slice (3), behind the near one (33)
         Scene scene = headOnScene(16, 16, false);
         scene.render.attenuationCorrection = true;
         scene.background = kBackground;
