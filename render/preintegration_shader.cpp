@@ -31,7 +31,10 @@ vec4 tableLookup(sampler2D table, vec2 coordinate) {
                 "    float inside = float(all(greaterThanEqual(centre, vec3(0.0))) && all(lessThanEqual(centre, vec3(1.0))));\n"
                 "    vec2 ends = vec2(textureLod(voxels[" + v + "], front, 0.0).r, textureLod(voxels[" + v + "], back, 0.0).r)\n"
                 "                * tableFromValue[" + v + "].x + tableFromValue[" + v + "].y;\n"
-                "    vec4 mean = tableLookup(preintegrationTable[" + v + "], ends);\n"
+                "    float middle = textureLod(voxels[" + v + "], 0.5 * (front + back), 0.0).r * tableFromValue[" + v + "].x\n"
+                "                   + tableFromValue[" + v + "].y;\n"
+                "    vec4 mean = 0.5 * (tableLookup(preintegrationTable[" + v + "], vec2(ends.x, middle)) +\n"
+                "                       tableLookup(preintegrationTable[" + v + "], vec2(middle, ends.y)));\n"
                 "    float scale = inside * extinctionScale[" + v + "];\n"
                 "    extinction += scale * mean.a;\n"
                 "    emission += scale * mean.rgb;\n}\n";

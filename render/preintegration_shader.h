@@ -9,7 +9,8 @@ namespace dovetail {
 
 // Defines, per volume i < volumeCount, accumulateShare<i>(centre, front, back,
 // extinction, emission) over texture coordinates (the centre decides whether
-// the piece is inside the volume, as the one sample of the unintegrated code),
+// the piece is inside the volume, as the one sample of the unintegrated code):
+// two ramps, front to middle and middle to back, the scalar read at all three,
 // and:
 //   slices:   ACCUMULATE_VOLUMES, over the slice's share of the ray (half a
 //             slab either side of its plane, from eyePosition, sliceSpacing

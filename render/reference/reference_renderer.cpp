@@ -405,7 +405,8 @@ private:
     }
 
     // Pre-integrated (render.preintegration): the medium of the piece of ray
-    // [tFront, tBack] from each volume's table at the scalars of its ends,
+    // [tFront, tBack] from each volume's table, as two ramps between the
+    // scalars at its ends and its middle,
     // clamped to the volume, as GL's clamped texture reads them; whether the
     // piece is inside a volume is decided at tCentre (the slice's plane), as
     // for the one sample without pre-integration.
@@ -426,7 +427,9 @@ private:
                 bool within = false;
                 return volume.sampleIndex(index, within);
             };
-            glm::dvec4 mean = tables_[i].lookup(scalarAt(tFront), scalarAt(tBack));
+            // Two ramps, front to middle and middle to back, as GL reads them.
+            const double middle = scalarAt(0.5 * (tFront + tBack));
+            glm::dvec4 mean = 0.5 * (tables_[i].lookup(scalarAt(tFront), middle) + tables_[i].lookup(middle, scalarAt(tBack)));
             sigma += extinctionScale(volume) * mean.a;
             emission += extinctionScale(volume) * glm::dvec3(mean);
         }
