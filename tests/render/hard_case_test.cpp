@@ -530,7 +530,7 @@ TEST_P(LitHardCases, EveryOrderStaysWithinItsBoundOfTheCorrectedSlabReference) {
 TEST_P(LitHardCases, PreintegratedNoiseStaysWithinItsBoundOfTheSlabReference) {
     Scene scene = loadCaseAsWritten(GetParam().name);
     if (scene.render.msaa > 1) GTEST_SKIP() << "the MSAA bound is for homogeneous media";
-    // Not yet explained: bsp and per-pixel 0.21/255 (8.2e-4) off the slab
+    // Not yet explained: bsp and per-pixel 0.2/255 (8.0e-4) off the slab
     // reference on this case's worst pixel, 8 times the float bound.
     if (std::string(GetParam().name) == "lit_spheres_in_gel") GTEST_SKIP() << "open: 8.2e-4 off, see the report";
     scene.render.preintegration = true;
