@@ -56,7 +56,7 @@ double floatBound(const Scene& scene) { return scene.render.slices * std::ldexp(
 }  // namespace
 
 // Without pre-integration the one slice samples the scalar 31.5 at its plane
-// and takes it as homogeneous: 0.17 off in blue.
+// and takes it as homogeneous: 0.076 off in red and in blue (the same sums).
 TEST(Preintegration, ARampThroughOneSlabIsTheIntegralOverTheRamp) {
     const glm::dvec3 expected = rampSlabOverBackground();
     Scene scene = rampScene(true);
