@@ -22,3 +22,21 @@ target_include_directories(order_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(session_recording_benchmark session_recording_benchmark.cpp)
 target_link_libraries(session_recording_benchmark PRIVATE dovetail_edit benchmark::benchmark)
 target_include_directories(session_recording_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(clearance_benchmark clearance_benchmark.cpp)
+target_link_libraries(clearance_benchmark PRIVATE dovetail_planning benchmark::benchmark)
+target_include_directories(clearance_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+# A transfer-function edit against a frame (issue 10): OpenGL through OSMesa.
+add_executable(transfer_edit_benchmark transfer_edit_benchmark.cpp)
+target_link_libraries(transfer_edit_benchmark PRIVATE dovetail_render dovetail_io dovetail_edit benchmark::benchmark)
+target_include_directories(transfer_edit_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+# The sample scenes are found in the source tree it was built from (or $DOVETAIL_SOURCE).
+target_compile_definitions(transfer_edit_benchmark PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Replay's cost per frame against render's on the same states (bench/replay_overhead.sh).
+if(TARGET dovetail_ui_support)
+  add_executable(replay_overhead_benchmark replay_overhead_benchmark.cpp)
+  target_link_libraries(replay_overhead_benchmark PRIVATE dovetail_ui_support dovetail_render dovetail_edit dovetail_io)
+  target_include_directories(replay_overhead_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

@@ -4,8 +4,11 @@ add_library(dovetail_edit
   change_report.cpp
   command_registry.cpp
   scene_commands.cpp
+  plan_commands.cpp
   undo_history.cpp
   document.cpp
   session_recorder.cpp
-  session_player.cpp)
-target_link_libraries(dovetail_edit PUBLIC dovetail_scene dovetail_io nlohmann_json::nlohmann_json)
+  session_player.cpp
+  scalpel_depth_command.cpp)
+target_link_libraries(dovetail_edit PUBLIC dovetail_scene dovetail_io nlohmann_json::nlohmann_json
+  PRIVATE dovetail_planning)  # the scalpel's pose on its path

@@ -14,7 +14,9 @@
 #include "io/input_error.h"
 #include "io/json_fields.h"
 #include "io/mesh_file.h"
+#include "io/plan_objects_json.h"
 #include "io/scene_values.h"
+#include "io/planning_setups_file.h"
 #include "io/volume_file.h"
 #include "scene/procedural.h"
 #include "scene/scene_objects.h"
@@ -456,7 +458,8 @@ struct SceneReader {
     }
 
     Scene scene(const JsonFields& root) const {
-        root.expectObject({"volumes", "meshes", "camera", "background", "render"});
+        root.expectObject({"volumes", "meshes", "camera", "background", "render", "landmarks", "measurements",
+                           "clearances", "scalpel_paths"});
         Scene scene;
         if (root.has("volumes")) {
             JsonFields list = root.child("volumes");
@@ -479,6 +482,8 @@ struct SceneReader {
         }
         if (root.has("render")) scene.render = render(root.child("render"));
         objectIds(root, scene);
+        readPlanningSetups(root, scene);
+        readPlanObjects(root, scene);  // after the ids: landmarks refer to meshes
         return scene;
     }
 

@@ -21,6 +21,7 @@ add_library(dovetail_render
   frame_view.cpp
   mesh_origin.cpp
   order_bound.cpp
+  quality_model.cpp
   slab_layout.cpp
   slab_buckets.cpp
   bsp_tree.cpp
@@ -28,6 +29,7 @@ add_library(dovetail_render
   brick_occupancy.cpp
   slice_polygons.cpp
   slice_shader.cpp
+  image_texture.cpp
   shader_program.cpp
   render_target.cpp
   sample_positions.cpp
@@ -44,10 +46,18 @@ add_library(dovetail_render
   preintegration_table.cpp
   preintegration_textures.cpp
   preintegration_shader.cpp
+  medium_programs.cpp
   slab_renderer.cpp
+  renderer_update.cpp
   window_present.cpp
+  context_limits.cpp
   error_metrics.cpp
   reference/reference_renderer.cpp)
 target_include_directories(dovetail_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry
+target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry dovetail_exact_integration
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::GLFW Threads::Threads)
+
+# The exact reference's volume integration without OpenGL: the reference
+# renderer and picking (planning/) composite volumes with the same code.
+add_library(dovetail_exact_integration reference/exact_volume_integration.cpp)
+target_link_libraries(dovetail_exact_integration PUBLIC dovetail_scene)

@@ -26,7 +26,7 @@ void FrameSlices::classifyBricks(const Scene& scene, int volume) {
     bricks_.classify(scene.volumes[volume].transfer);
 }
 
-void FrameSlices::build(const Scene& scene, const FrameView& view) {
+void FrameSlices::build(const Scene& scene, const FrameView& view, int sliceCount) {
     // Only the volumes that contribute set the slices (shown_objects.h).
     contributing_.clear();
     for (size_t v = 0; v < scene.volumes.size(); ++v)
@@ -44,7 +44,7 @@ void FrameSlices::build(const Scene& scene, const FrameView& view) {
         }
     // A camera inside the volumes sees only what lies beyond the near plane.
     double front = view.orthographic ? low : std::max(low, view.nearDepth * (1.0 + 1e-6));
-    layout_.rebuild(front, high, scene.render.slices);
+    layout_.rebuild(front, high, sliceCount);
 
     // The proxy box, in the first contributing volume's index space.
     const Volume& first = scene.volumes[contributing_[0]];

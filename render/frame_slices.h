@@ -20,7 +20,7 @@ public:
     void setScene(const Scene& scene);
     // The transfer functions changed: the bricks are classified again.
     void transferFunctionsChanged(const Scene& scene);
-    void build(const Scene& scene, const FrameView& view);
+    void build(const Scene& scene, const FrameView& view, int sliceCount);
 
     const SlabLayout& layout() const { return layout_; }
     const SlicePolygons& polygons() const { return polygons_; }

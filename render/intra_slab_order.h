@@ -41,6 +41,7 @@ struct ExtraTriangles {
 // What an ordering sees of the frame.
 struct OrderingFrame {
     const Scene& scene;
+    const RenderSettings& settings;  // the frame's (SlabRenderer::render may be given others than the scene's)
     const FrameView& view;
     const SlabLayout& layout;
     const TriangleBucketing& storage;  // the storage-order triangles and their buckets

@@ -12,15 +12,16 @@ void PreintegrationTextures::release() {
     tableFromValue_.clear();
 }
 
-void PreintegrationTextures::upload(const Scene& scene, const VolumeTextures& textures) {
+void PreintegrationTextures::upload(const Scene& scene, const std::vector<size_t>& volumes,
+                                    const VolumeTextures& textures) {
     release();
-    for (size_t i = 0; i < scene.volumes.size(); ++i) {
-        const Volume& volume = scene.volumes[i];
+    for (size_t v : volumes) {
+        const Volume& volume = scene.volumes[v];
         glm::dvec2 range = volume.scalarRange();
         PreintegrationTable table(volume.transfer, range.x, range.y);
         const int size = table.size();
         // Node k's texel centre at (k + 0.5) / size; scalar = value * a + b.
-        glm::dvec2 valueToScalar(textures.valueToScalar(i));
+        glm::dvec2 valueToScalar(textures.valueToScalar(v));
         double perScalar = range.y > range.x ? (size - 1) / (range.y - range.x) : 0.0;
         tableFromValue_.push_back(glm::vec2(valueToScalar.x * perScalar / size,
                                             ((valueToScalar.y - range.x) * perScalar + 0.5) / size));

@@ -20,9 +20,10 @@ public:
     PreintegrationTextures(const PreintegrationTextures&) = delete;
     PreintegrationTextures& operator=(const PreintegrationTextures&) = delete;
 
-    void upload(const Scene& scene, const VolumeTextures& textures);
+    // One table per slot: slot i's of scene volume volumes[i].
+    void upload(const Scene& scene, const std::vector<size_t>& volumes, const VolumeTextures& textures);
     void release();
-    // Binds volume i's table to texture unit firstUnit + i.
+    // Binds slot i's table to texture unit firstUnit + i.
     void bind(int firstUnit) const;
     size_t count() const { return textures_.size(); }
     // From the volume texture's value to the table's texture coordinate.

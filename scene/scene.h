@@ -6,6 +6,8 @@
 
 #include "scene/camera.h"
 #include "scene/mesh.h"
+#include "scene/planning_setups.h"
+#include "scene/plan_objects.h"
 #include "scene/render_settings.h"
 #include "scene/volume.h"
 
@@ -29,6 +31,11 @@ struct Scene {
     Camera camera;
     glm::dvec3 background{0.0, 0.0, 0.0};
     RenderSettings render;
+    // The planning tools' set-ups, saved with the plan.
+    std::vector<ClearanceSetup> clearances;
+    std::vector<ScalpelPath> scalpelPaths;
+    // Landmarks and measurements (scene/plan_objects.h).
+    PlanObjects plan;
     // What the readers found while loading (a slice missing, a spacing
     // assumed) and what was done, each naming its volume: for the user.
     std::vector<std::string> warnings;

@@ -14,19 +14,23 @@ dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp
   scene/transfer_presets_test.cpp)
 
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp
-  io/plan_file_test.cpp io/dicom_geometry_test.cpp io/synthetic_dicom.cpp io/anatomy_test.cpp)
+  io/plan_file_test.cpp io/dicom_geometry_test.cpp io/synthetic_dicom.cpp io/anatomy_test.cpp
+  io/sample_sessions_test.cpp)
 target_link_libraries(io_tests PRIVATE dovetail_io dovetail_edit ${OpenCV_LIBS} gdcmMSFF gdcmDSED gdcmCommon)
 target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 
 dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/session_file_test.cpp
   edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
+target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp)  # issue 13, item 5
+target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
-  render/order_bound_test.cpp render/preintegration_table_test.cpp)
+  render/order_bound_test.cpp render/quality_model_test.cpp render/preintegration_table_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
 
-dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp)
+dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/distance_transform_test.cpp
+  geometry/closest_point_test.cpp geometry/half_edge_mesh_test.cpp geometry/mesh_cross_section_test.cpp)
 target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 
 # Image tests: rendered through OSMesa (no display, no GPU).
@@ -42,6 +46,7 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
   render/eye_plane_test.cpp render/per_pixel_test.cpp)
 # Visibility, opacity scale and incremental updates (issue 10, item 2).
 target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
+target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
@@ -51,9 +56,10 @@ if(TARGET dovetail_ui_math)
   target_link_libraries(ui_math_tests PRIVATE dovetail_ui_math dovetail_render)
 endif()
 
-dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp ${PROJECT_SOURCE_DIR}/app/context_limits.cpp)
+dovetail_test(cli_tests app/cli_test.cpp app/context_limits_test.cpp)
 target_link_libraries(cli_tests PRIVATE dovetail_render)
 target_sources(cli_tests PRIVATE app/per_pixel_report_test.cpp)  # issue 9, item 11
+target_sources(cli_tests PRIVATE app/clearance_command_test.cpp)  # issue 13, item 3
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests dovetail)
 
@@ -84,7 +90,8 @@ endif()
 # The workstation's logic without a window: transfer-function edits, the
 # histogram, the interactive quality, saving, the title, loading.
 if(TARGET dovetail_ui_support)
-  dovetail_test(ui_logic_tests ui/transfer_editing_test.cpp ui/interactive_quality_test.cpp ui/viewer_logic_test.cpp)
+  dovetail_test(ui_logic_tests ui/transfer_editing_test.cpp ui/interactive_quality_test.cpp ui/viewer_logic_test.cpp
+    ui/replay_timeline_test.cpp)
   target_link_libraries(ui_logic_tests PRIVATE dovetail_ui_math dovetail_ui_support dovetail_edit dovetail_io)
 endif()
 
@@ -93,9 +100,19 @@ find_program(XVFB Xvfb)
 find_program(XDOTOOL xdotool)
 if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   dovetail_test(window_tests ui/window_test.cpp ui/window_driver.cpp)
+  target_sources(window_tests PRIVATE ui/context_limits_window_test.cpp)  # issue 10: the context's limits
+  target_sources(window_tests PRIVATE ui/acceptance_window_test.cpp)  # issue 10: done when
   pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
   target_link_libraries(window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(window_tests dovetail)
+  # dovetail view --replay against dovetail replay of the same session.
+  dovetail_test(replay_window_tests ui/replay_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(replay_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(replay_window_tests dovetail)
+  # The slice views and their linked cursor (issue 13, item 4).
+  dovetail_test(slice_view_window_tests ui/slice_view_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(slice_view_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(slice_view_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.
@@ -104,3 +121,16 @@ target_link_libraries(allocation_tests PRIVATE dovetail_render)
 
 dovetail_test(corrupt_input_tests io/corrupt_input_test.cpp)
 target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
+
+# Planning tools (issue 13) against closed forms: registration, picking, measurements, clearance, the scalpel path.
+dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
+  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp)
+target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
+add_dependencies(planning_tests dovetail)
+target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)
+
+# Quality by budget (issue 12, item 2): the choice against measured errors, and the options.
+dovetail_test(quality_budget_tests app/quality_budget_test.cpp ${PROJECT_SOURCE_DIR}/app/quality_budget.cpp
+  ${PROJECT_SOURCE_DIR}/app/command_line.cpp)
+target_link_libraries(quality_budget_tests PRIVATE dovetail_render dovetail_io nlohmann_json::nlohmann_json)
+add_dependencies(quality_budget_tests dovetail)

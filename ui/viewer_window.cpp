@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -21,6 +22,8 @@
 #include "io/scene_values.h"
 #include "io/whole_file.h"
 #include "render/context/glfw_context.h"
+#include "render/context_limits.h"
+#include "render/renderer_update.h"
 #include "render/slab_renderer.h"
 #include "render/window_present.h"
 #include "scene/scene_objects.h"
@@ -33,6 +36,8 @@
 #include "ui/plan_saving.h"
 #include "ui/scene_loading.h"
 #include "ui/scene_panel.h"
+#include "ui/session_panel.h"
+#include "ui/slice_views.h"
 #include "ui/volume_panel.h"
 
 namespace dovetail {
@@ -55,12 +60,18 @@ std::vector<std::string> readerWarnings(const LoadedScene& scene) {
     else return {};
 }
 
+// The command line asks more than the window's context gives (exit 2).
+struct RefusedOption : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 // Everything that belongs to one loaded scene.
 struct Workspace {
     Document document;
     ViewerContext context;
-    std::unique_ptr<SessionRecorder> recorder;  // last: stops listening before the document goes
-    Workspace(Scene scene, ViewerMessages& messages) : document(std::move(scene)), context(document, messages) {
+    SessionPanel sessions;  // last: stops listening before the document goes
+    Workspace(Scene scene, const std::string& path, ViewerMessages& messages)
+        : document(std::move(scene)), context(document, messages), sessions(document, path) {
         if (!document.scene().meshes.empty()) context.selectedMesh = document.scene().meshes.front().id;
     }
 };
@@ -91,6 +102,8 @@ private:
     GlfwWindowContext window_;
     InputQueue input_;
     std::unique_ptr<SlabRenderer> renderer_;
+    ContextLimits limits_;
+    RendererUpdate rendererUpdate_;
     ViewerMessages messages_;
     SceneLoading loading_;
     std::unique_ptr<Workspace> workspace_;
@@ -100,6 +113,7 @@ private:
     CameraControls camera_;
     HandlesOverlay handles_;
     InteractiveQuality quality_;
+    SliceViews slices_;
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -114,11 +128,17 @@ private:
     Clock::time_point lastChange_ = Clock::now();
     HandlePart hovered_;
     ImVec4 markerBox_{0, 0, 0, 0};
+    ImVec4 cursorBox_{0, 0, 0, 0};  // the slice cursor in the 3D view
+    int slicePixels_ = 0;           // the slice views' column right of the image
+    bool showSlices_ = false;       // View: Slice views (F6)
+    int sliceColumn(int height) const { return showSlices_ ? int(SliceViews::columnWidth(float(height))) : 0; }
+    void toggleSlices();
     bool stateRequested_ = false;
     int statesWritten_ = 0;
     int framesOfScene_ = 0;
     bool done_ = false;
     bool recordingStarted_ = false;
+    bool replayStarted_ = false;
     int exitCode_ = 0;
     std::string shownTitle_;  // the title last given to the window
 };
@@ -126,10 +146,18 @@ private:
 ViewerWindow::ViewerWindow(const ViewerOptions& options)
     : options_(options),
       window_(ScenePanel::kPanelWidth + kDefaultImageSize, kDefaultImageSize, windowTitle(options.scenePath, false),
-              true),
+              false),
       files_(options.scenePath),
       quality_(options.targetMs) {
     loadFunctionsFor(window_);
+    // The command line against the context, before the window shows (as dovetail render does).
+    limits_ = queryContextLimits();
+    RenderSettings asked;
+    asked.msaa = std::max(1, options.msaa);
+    asked.width = std::max(1, options.width);
+    asked.height = std::max(1, options.height);
+    if (std::string refused = contextRefuses(asked, limits_); !refused.empty()) throw RefusedOption(refused);
+    glfwShowWindow(window_.window());
     input_.install(window_.window());
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -161,9 +189,17 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     messages_.warnings = readerWarnings(loaded.scene);
     for (const std::string& clash : nameClashes(loaded.scene))
         messages_.warnings.push_back(clash + " (sessions and plans name objects: rename one)");
+    RenderSettings& asked = loaded.scene.render;
+    if (options_.msaa > 0) asked.msaa = options_.msaa;
+    if (options_.width > 0) asked.width = options_.width;
+    if (options_.height > 0) asked.height = options_.height;
+    for (const std::string& lowered : clampToContext(asked, limits_)) messages_.warnings.push_back(lowered);
     try {
-        auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), messages_);
-        renderer_->setScene(workspace->document.scene());
+        if (options_.idleSlices > 0) loaded.scene.render.slices = options_.idleSlices;  // view --max-error
+        auto workspace = std::make_unique<Workspace>(std::move(loaded.scene), loaded.path, messages_);
+        rendererUpdate_.restart();  // a new scene: uploaded whole
+        rendererUpdate_.apply(*renderer_, workspace->document.scene(), workspace->document.changes());
+        workspace->document.clearChanges();
         workspace_ = std::move(workspace);
     } catch (const std::exception& error) {
         messages_.error("Could not show " + loaded.path + ": " + error.what());
@@ -171,18 +207,20 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     }
     if (!options_.recordPath.empty() && !recordingStarted_) {
         recordingStarted_ = true;  // a session names one scene: another opened later is not recorded
-        try {
-            workspace_->recorder = std::make_unique<SessionRecorder>(workspace_->document, options_.recordPath, loaded.path);
-        } catch (const std::exception& error) {
-            messages_.error(std::string("Cannot record the session: ") + error.what());
-        }
+        workspace_->sessions.recordFromStart(options_.recordPath, messages_);
+    }
+    if (!options_.replayPath.empty() && !replayStarted_) {
+        replayStarted_ = true;  // the session's scene, opened first
+        workspace_->sessions.startReplay(options_.replayPath, messages_);
     }
     const Scene& scene = workspace_->document.scene();
     // The image area takes the plan's size, so the view is what `dovetail render` gives.
     int width = 0, height = 0;
     glfwGetWindowSize(window_.window(), &width, &height);
-    glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width,
-                      std::max(scene.render.height, kSmallestWindowHeight));
+    const int windowHeight = std::max(scene.render.height, kSmallestWindowHeight);
+    glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width + sliceColumn(windowHeight),
+                      windowHeight);
+    slices_.reset();
     haveFrame_ = false;
     framesOfScene_ = 0;
 }
@@ -203,7 +241,8 @@ int ViewerWindow::run() {
     startLoading(options_.scenePath);
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
-        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0;
+        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0 ||
+                          (workspace_ && workspace_->sessions.playing());
         if (busy) {
             glfwPollEvents();
         } else {
@@ -229,7 +268,8 @@ void ViewerWindow::frame() {
     glfwGetWindowSize(window_.window(), &logicalWidth, &logicalHeight);
     pixelsPerUnit_ = logicalWidth > 0 ? double(windowWidth_) / logicalWidth : 1.0;
     panelPixels_ = static_cast<int>(std::lround(ScenePanel::kPanelWidth * pixelsPerUnit_));
-    viewWidth_ = std::max(0, windowWidth_ - panelPixels_);
+    slicePixels_ = static_cast<int>(std::lround(sliceColumn(logicalHeight) * pixelsPerUnit_));
+    viewWidth_ = std::max(0, windowWidth_ - panelPixels_ - slicePixels_);
     viewHeight_ = windowHeight_;
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -241,6 +281,7 @@ void ViewerWindow::frame() {
     area.pixelsPerUnit = pixelsPerUnit_;
 
     const FrameInput input = input_.take();
+    if (workspace_) workspace_->sessions.advance();
     keys(input);
     if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
     panel(input);
@@ -289,10 +330,21 @@ void ViewerWindow::frame() {
     window_.swapBuffers();
 }
 
+// The slice column opens beside the 3D view: the window grows by it (and
+// shrinks back), so the 3D view keeps its size.
+void ViewerWindow::toggleSlices() {
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_.window(), &width, &height);
+    const int before = sliceColumn(height);
+    showSlices_ = !showSlices_;
+    glfwSetWindowSize(window_.window(), width - before + sliceColumn(height), height);
+}
+
 void ViewerWindow::keys(const FrameInput& input) {
     Document* document = workspace_ ? &workspace_->document : nullptr;
     files_.keys(document, messages_, input);
     if (!options_.stateFile.empty() && input.pressed(GLFW_KEY_F12)) stateRequested_ = true;
+    if (workspace_ && input.pressed(GLFW_KEY_F6)) toggleSlices();
     if (!workspace_ || ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
     ViewerContext& context = workspace_->context;
     if (handles_.dragging()) {
@@ -300,6 +352,7 @@ void ViewerWindow::keys(const FrameInput& input) {
         return;
     }
     camera_.keys(context, viewWidth_, viewHeight_, input);
+    workspace_->sessions.keys(input);
     const std::pair<int, NudgeKey> nudges[] = {{GLFW_KEY_LEFT, NudgeKey::Left},
                                                {GLFW_KEY_RIGHT, NudgeKey::Right},
                                                {GLFW_KEY_UP, NudgeKey::Up},
@@ -334,6 +387,8 @@ void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
             }
             continue;
         }
+        if (showSlices_ && event.pressed && !popupOpen && event.button == GLFW_MOUSE_BUTTON_LEFT && slices_.press(at))
+            continue;
         if (!event.pressed || popupOpen || !area.contains(at)) continue;
         if (event.button == GLFW_MOUSE_BUTTON_LEFT) {
             if (!handles_.press(context, view, pixel))
@@ -373,6 +428,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (workspace_ && ImGui::BeginMenu("View")) {
             ImGui::MenuItem("Handles", nullptr, &workspace_->context.showHandles);
             ImGui::MenuItem("Orientation marker", nullptr, &workspace_->context.showMarker);
+            if (ImGui::MenuItem("Slice views", "F6", showSlices_)) toggleSlices();
             ImGui::EndMenu();
         }
         ImGui::EndMenuBar();
@@ -397,6 +453,8 @@ void ViewerWindow::panel(const FrameInput& input) {
     }
     if (workspace_) {
         ViewerContext& context = workspace_->context;
+        // A replay's timeline first; otherwise Record last, leaving the editors where they were.
+        if (workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
         volumePanel_.draw(context, input);
@@ -404,6 +462,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (lastInteractiveMs_ > 0.0)
             ImGui::TextDisabled("last drag: %.0f ms a frame, %d slices, %.0f%% resolution", lastInteractiveMs_,
                                 lastInteractive_.slices, 100.0 * lastInteractive_.resolutionScale);
+        if (!workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
     }
     ImGui::PopItemWidth();
     ImGui::End();
@@ -417,16 +476,19 @@ void ViewerWindow::overlays(const ImageArea& area) {
     HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
     handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
     markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
+    cursorBox_ = showSlices_ ? slices_.drawCursor(draw, view, area) : ImVec4(0, 0, 0, 0);
     draw->PopClipRect();
+    if (!showSlices_) return;
+    const ImVec2 column(area.origin.x + area.size.x, 0.0f);
+    slices_.layout(context.document.scene(), column, ImVec2(float(slicePixels_ / pixelsPerUnit_), area.size.y), pixelsPerUnit_);
+    slices_.draw(draw);
 }
 
-// The one place that brings the renderer up to date with the document: it
-// redoes only what the change report asks for (a transfer function's
-// uniforms, a mesh's triangles); poses, colours, visibility and the camera it
-// reads each frame.
+// Brings the renderer up to date with the document as dovetail replay does
+// (render/renderer_update.h): only what the change report asks for.
 void ViewerWindow::syncRenderer() {
     Document& document = workspace_->document;
-    renderer_->update(document.scene(), document.changes());
+    rendererUpdate_.apply(*renderer_, document.scene(), document.changes());
     document.clearChanges();
 }
 
@@ -450,27 +512,16 @@ void ViewerWindow::renderScene() {
 }
 
 void ViewerWindow::renderAt(const Quality& quality) {
-    // The renderer reads the image size and the slice count from the scene.
-    // The view's own (the window's image area, the quality of the moment) are
-    // not edits of the plan: they go into the document's scene for this one
-    // call and come out again, unseen by its history and listeners.
-    Scene& scene = const_cast<Scene&>(workspace_->document.scene());
+    // The view's own size (the window's image area) and the quality of the
+    // moment are not edits of the plan: the renderer takes them beside the scene.
+    const Scene& scene = workspace_->document.scene();
     RenderSettings display = scene.render;
     display.width = std::max(1, static_cast<int>(std::lround(viewWidth_ * quality.resolutionScale)));
     display.height = std::max(1, static_cast<int>(std::lround(viewHeight_ * quality.resolutionScale)));
     display.slices = quality.slices;
     display.msaa = quality.msaa;
-    std::swap(scene.render, display);
-    try {
-        renderer_->render(scene);
-        if (options_.verbose)
-            std::cerr << "dovetail view: rendered " << scene.render.width << "x" << scene.render.height << std::endl;
-    } catch (...) {
-        std::swap(scene.render, display);
-        throw;
-    }
-    std::swap(scene.render, display);
-    // `display` holds the view's settings again.
+    renderer_->render(scene, display);
+    if (options_.verbose) std::cerr << "dovetail view: rendered " << display.width << "x" << display.height << std::endl;
     renderedWidth_ = display.width;
     renderedHeight_ = display.height;
     quality_.record(quality, renderer_->stats().frameMs());
@@ -510,6 +561,7 @@ void ViewerWindow::writeState() {
     state["last_interactive"] = {{"slices", lastInteractive_.slices}, {"resolution_scale", lastInteractive_.resolutionScale},
                                  {"frame_ms", lastInteractiveMs_}};
     state["camera"] = cameraJson(scene.camera);
+    state["session"] = workspace_->sessions.state(pixelsPerUnit_);
     // Overlays, in window pixels: the parts of the image the panels cover.
     auto box = [&](const ImVec4& b) {
         return nlohmann::json::array({b.x * pixelsPerUnit_, b.y * pixelsPerUnit_, b.z * pixelsPerUnit_, b.w * pixelsPerUnit_});
@@ -552,6 +604,10 @@ void ViewerWindow::writeState() {
                                pivot.y + reach});
         }
     }
+    if (showSlices_) {
+        covered.push_back(box(cursorBox_));
+        state["slices"] = slices_.stateJson(pixelsPerUnit_);
+    }
     state["covered"] = covered;
     // Each volume's transfer function and, where its editor is on screen, the
     // canvas and its points in window pixels.
@@ -580,6 +636,9 @@ int runViewerWindow(const ViewerOptions& options) {
     try {
         ViewerWindow window(options);
         return window.run();
+    } catch (const RefusedOption& refused) {
+        std::cerr << "dovetail view: " << refused.what() << "\n";
+        return 2;
     } catch (const std::exception& error) {
         std::cerr << "dovetail view: " << error.what() << "\n";
         return 1;
