@@ -91,6 +91,21 @@ TEST(Visibility, HiddenVolumeRendersAsTheSceneWithoutIt) {
     EXPECT_EQ(renderStats(scene).slices, 0);
 }
 
+// Pre-integrated too: slot i's table is its volume's (the two gels differ in
+// colour and opacity, so the other volume's table would show), on units after
+// every volume's, so hiding one leaves the same bytes as leaving it out.
+TEST(Visibility, HiddenVolumeRendersAsTheSceneWithoutItPreintegrated) {
+    for (IntraSlabOrder order : {IntraSlabOrder::None, IntraSlabOrder::Bsp})
+        for (size_t hidden = 0; hidden < 2; ++hidden) {
+            Scene scene = busyScene(order);
+            scene.render.preintegration = true;
+            Scene without = scene;
+            without.volumes.erase(without.volumes.begin() + static_cast<std::ptrdiff_t>(hidden));
+            scene.volumes[hidden].visible = false;
+            EXPECT_TRUE(sameBytes(render(scene), render(without))) << "order " << int(order) << ", volume " << hidden;
+        }
+}
+
 // Opacity scale s multiplies the extinction: a gel of opacity a per mm at
 // scale s is Beer-Lambert with s * extinction(a). Quad in the gel, seen with
 // the slab correction: GL within float32 (2e-4, as in reference_test.cpp),
@@ -181,6 +196,28 @@ TEST(Visibility, ProgramsAreBuiltOncePerSetOfContributingVolumes) {
     scene.volumes[1].visible = false;
     renderer.render(scene);
     EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 3);  // the first alone
+}
+
+// render.preintegration is in the programs' key: toggling it on a live
+// renderer draws what a fresh one draws, and toggling back rebuilds nothing.
+TEST(Visibility, PreintegrationTogglePicksItsOwnPrograms) {
+    Scene scene = busyScene(IntraSlabOrder::None);
+    Scene preintegrated = scene;
+    preintegrated.render.preintegration = true;
+    const Image plain = render(scene), withTables = render(preintegrated);  // the shared context, current
+    ASSERT_FALSE(sameBytes(plain, withTables));  // else the toggle proves nothing
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    Image image;
+    for (int round = 0; round < 2; ++round) {
+        renderer.render(scene, preintegrated.render);
+        renderer.readImage(image);
+        EXPECT_TRUE(sameBytes(image, withTables)) << "round " << round;
+        renderer.render(scene, scene.render);
+        renderer.readImage(image);
+        EXPECT_TRUE(sameBytes(image, plain)) << "round " << round;
+    }
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 2);  // one set each way
 }
 
 TEST(Visibility, ReferenceLeavesOutHiddenObjects) {
