@@ -43,6 +43,9 @@ add_library(dovetail_render
   adaptive_order.cpp
   fragment_lists.cpp
   volume_sampling.cpp
+  preintegration_table.cpp
+  preintegration_textures.cpp
+  preintegration_shader.cpp
   medium_programs.cpp
   slab_renderer.cpp
   renderer_update.cpp

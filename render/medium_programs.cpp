@@ -1,5 +1,7 @@
 #include "render/medium_programs.h"
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "shaders/polygon.frag.h"
@@ -10,8 +12,17 @@
 
 namespace dovetail {
 
-MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes) {
-    sampling.configure(scene, volumes);
+MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated) {
+    if (preintegrated) {  // a table per slot, on the units after every volume's
+        GLint units = 0;
+        gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+        if (static_cast<GLint>(scene.volumes.size() + volumes.size()) > units)
+            throw std::runtime_error("this GL context can sample at most " + std::to_string(units) +
+                                     " textures at once: too few for render.preintegration with " +
+                                     std::to_string(volumes.size()) + " of " + std::to_string(scene.volumes.size()) +
+                                     " volumes shown");
+    }
+    sampling.configure(scene, volumes, preintegrated);
     slice = ShaderProgram(k_slice_vert, k_slice_frag, sampling.sliceVertexPrelude(), sampling.slicePrelude());
     polygon = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling.polygonPrelude());
     list = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling.polygonPrelude() + "#define FRAGMENT_LISTS 1\n");
@@ -43,17 +54,18 @@ bool MediumProgramCache::fits(const Scene& scene) const {
 
 void MediumProgramCache::transferFunctionsChanged(const Scene& scene, const VolumeTextures& textures) {
     ++transferVersion_;
-    forScene(scene, textures);
+    forScene(scene, textures, current_ ? current_->sampling.preintegrated() : scene.render.preintegration);
 }
 
-MediumPrograms& MediumProgramCache::forScene(const Scene& scene, const VolumeTextures& textures) {
+MediumPrograms& MediumProgramCache::forScene(const Scene& scene, const VolumeTextures& textures, bool preintegrated) {
     key_.clear();
     for (size_t v = 0; v < scene.volumes.size(); ++v)
         if (contributes(scene.volumes[v])) key_.push_back(v);
-    if (!current_ || current_->sampling.volumes() != key_) {
-        auto found = programs_.find(key_);
+    if (!current_ || current_->sampling.volumes() != key_ || current_->sampling.preintegrated() != preintegrated) {
+        auto found = programs_.find({preintegrated, key_});
         if (found == programs_.end()) {
-            found = programs_.emplace(key_, std::make_unique<MediumPrograms>(scene, key_)).first;
+            found = programs_.emplace(std::pair{preintegrated, key_},
+                                      std::make_unique<MediumPrograms>(scene, key_, preintegrated)).first;
             ++built_;
         }
         current_ = found->second.get();

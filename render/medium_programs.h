@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "render/shader_program.h"
@@ -25,8 +26,9 @@ struct SliceUniforms {
 };
 
 struct MediumPrograms {
-    // `volumes`: the scene's volumes the code samples, in slot order.
-    MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes);
+    // `volumes`: the scene's volumes the code samples, in slot order;
+    // `preintegrated`: render.preintegration (other code, and its tables).
+    MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated);
     ShaderProgram slice, polygon, list;  // list: polygon.frag storing per-pixel lists
     SliceUniforms sliceUniforms;
     PolygonUniforms polygonUniforms{}, listUniforms{};
@@ -45,16 +47,18 @@ public:
     // of this frame's set now (they throw if a function gained points), in
     // the others when next used.
     void transferFunctionsChanged(const Scene& scene, const VolumeTextures& textures);
-    // The programs for the scene's contributing volumes, built on the set's
+    // The programs for the scene's contributing volumes and `preintegrated`
+    // (render.preintegration of the settings rendered), built on the set's
     // first use, their transfer functions up to date.
-    MediumPrograms& forScene(const Scene& scene, const VolumeTextures& textures);
+    MediumPrograms& forScene(const Scene& scene, const VolumeTextures& textures, bool preintegrated);
     // Sets built since the renderer was made.
     int built() const { return built_; }
     // The contributing volumes of the last forScene.
     const std::vector<size_t>& volumes() const { return key_; }
 
 private:
-    std::map<std::vector<size_t>, std::unique_ptr<MediumPrograms>> programs_;
+    // Keyed by render.preintegration and the set: the code differs in both.
+    std::map<std::pair<bool, std::vector<size_t>>, std::unique_ptr<MediumPrograms>> programs_;
     std::vector<int> pointCounts_;  // every volume's, as the programs were built
     std::vector<size_t> key_;       // per frame, kept for its capacity
     MediumPrograms* current_ = nullptr;

@@ -58,7 +58,7 @@ void SlabRenderer::setScene(const Scene& scene) {
 
     // The programs for the volumes that contribute now, rather than in the first frame.
     programCache_.reset(scene);
-    programs_ = &programCache_.forScene(scene, volumes_);
+    programs_ = &programCache_.forScene(scene, volumes_, scene.render.preintegration);
     lists_.resetLayers();
     slices_.setScene(scene);
     bucketing_.resize(scene.meshes.size());
@@ -166,7 +166,7 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     const RenderSettings& settings = settings_;
     Clock::time_point start = Clock::now();
     view_ = makeFrameView(scene, settings.width, settings.height);
-    programs_ = &programCache_.forScene(scene, volumes_);
+    programs_ = &programCache_.forScene(scene, volumes_, settings.preintegration);
     stats_.mediumProgramsBuilt = programCache_.built();
     slices_.build(scene, view_, settings.slices);
     SlabOrdering& ordering = this->ordering(settings);

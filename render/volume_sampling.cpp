@@ -8,13 +8,14 @@
 
 namespace dovetail {
 
-void MediumUniforms::locate(const ShaderProgram& program, const std::vector<size_t>& volumes) {
+void MediumUniforms::locate(const ShaderProgram& program, const std::vector<size_t>& volumes, int tableUnit) {
     transferSegment = program.location("transferSegment");
     transferDelta = program.location("transferDelta");
     textureFromEye.clear();
     valueToScalar.clear();
     unitDistance.clear();
     extinctionScale.clear();
+    tableFromValue.clear();
     program.use();
     for (size_t i = 0; i < volumes.size(); ++i) {
         std::string index = "[" + std::to_string(i) + "]";
@@ -23,13 +24,18 @@ void MediumUniforms::locate(const ShaderProgram& program, const std::vector<size
         unitDistance.push_back(program.location(("unitDistance" + index).c_str()));
         extinctionScale.push_back(program.location(("extinctionScale" + index).c_str()));
         setUniform(program.location(("voxels" + index).c_str()), static_cast<int>(volumes[i]));  // its texture unit
+        tableFromValue.push_back(program.location(("tableFromValue" + index).c_str()));
+        setUniform(program.location(("preintegrationTable" + index).c_str()), tableUnit + static_cast<int>(i));
     }
 }
 
-void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& volumes) {
+void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated) {
     volumes_ = volumes;
     pointCounts_.clear();
     pointCapacity_ = 1;
+    preintegrated_ = preintegrated;
+    tableUnit_ = static_cast<int>(scene.volumes.size());
+    if (!preintegrated_) tables_.release();
     for (size_t v : volumes) {
         pointCounts_.push_back(static_cast<int>(scene.volumes[v].transfer.points.size()));
         pointCapacity_ = std::max(pointCapacity_, pointCounts_.back());
@@ -39,14 +45,14 @@ void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& vo
 std::string VolumeSampling::sliceVertexPrelude() const {
     return "#define VOLUME_COUNT " + std::to_string(std::max<size_t>(1, pointCounts_.size())) + "\n";
 }
-std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCounts_); }
-std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_); }
+std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCounts_, preintegrated_); }
+std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_, preintegrated_); }
 
 void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs) {
     programs_.clear();
     for (const ShaderProgram* program : programs) {
         programs_.push_back({program, {}});
-        programs_.back().uniforms.locate(*program, volumes_);
+        programs_.back().uniforms.locate(*program, volumes_, tableUnit_);
     }
 }
 
@@ -63,12 +69,14 @@ void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextur
         std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * pointCapacity_);
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
     }
+    if (preintegrated_) tables_.upload(scene, volumes_, textures);  // a transfer function changed: its table too
     for (const Attached& attached : programs_) {
         attached.program->use();
         const MediumUniforms& medium = attached.uniforms;
         for (size_t i = 0; i < volumes_.size(); ++i) {
             setUniform(medium.unitDistance[i], functions[i].unitDistance);
             setUniform(medium.valueToScalar[i], textures.valueToScalar(volumes_[i]));
+            if (preintegrated_) setUniform(medium.tableFromValue[i], tables_.tableFromValue(i));
         }
         if (!segments.empty()) {
             gl::Uniform2fv(medium.transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
@@ -87,6 +95,7 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
         textureFromEye_[i] =
             glm::mat4(textures.textureFromIndex(v) * glm::inverse(scene.volumes[v].indexToWorld()) * worldFromEye);
     }
+    if (preintegrated_) tables_.bind(tableUnit_);
     // Opacity scales: read each frame, like the placements.
     for (const Attached& attached : programs_) {
         attached.program->use();

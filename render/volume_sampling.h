@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "render/frame_view.h"
+#include "render/preintegration_textures.h"
 #include "render/shader_program.h"
 #include "render/volume_textures.h"
 #include "scene/scene.h"
@@ -21,15 +22,19 @@ namespace dovetail {
 struct MediumUniforms {
     GLint transferSegment = -1, transferDelta = -1;
     std::vector<GLint> textureFromEye, valueToScalar, unitDistance, extinctionScale;
-    void locate(const ShaderProgram& program, const std::vector<size_t>& volumes);
+    std::vector<GLint> tableFromValue;  // pre-integration (absent otherwise: -1)
+    // `tableUnit`: the texture unit of slot 0's pre-integration table.
+    void locate(const ShaderProgram& program, const std::vector<size_t>& volumes, int tableUnit);
 };
 
 class VolumeSampling {
 public:
     // The code samples `volumes` of the scene (indices, in slot order), each
     // unrolled for its point count; the others are not in it at all.
-    void configure(const Scene& scene, const std::vector<size_t>& volumes);
+    // `preintegrated`: render.preintegration of the settings rendered (other code).
+    void configure(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated);
     const std::vector<size_t>& volumes() const { return volumes_; }
+    bool preintegrated() const { return preintegrated_; }
     // Preludes for the programs (right after #version): the slice vertex
     // shader's VOLUME_COUNT, and the fragment code for slices and polygons.
     std::string sliceVertexPrelude() const;
@@ -51,6 +56,11 @@ private:
         MediumUniforms uniforms;
     };
     std::vector<size_t> volumes_;   // the scene's volume in each slot
+    bool preintegrated_ = false;    // render.preintegration, as the code was generated
+    // When preintegrated_: slot i's table on unit tableUnit_ + i, after every
+    // scene volume's unit (the volumes keep their scene index's unit).
+    PreintegrationTextures tables_;
+    int tableUnit_ = 0;
     std::vector<int> pointCounts_;  // each slot's transfer points, as the code was generated
     int pointCapacity_ = 1;         // the most of any volume: the uniform arrays' stride
     std::vector<Attached> programs_;
