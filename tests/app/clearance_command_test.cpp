@@ -11,23 +11,21 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/run_dovetail.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
+// The command's exit status and its stdout and stderr together.
 struct Output {
     int code;
     std::string text;
 };
 
-Output dovetail(const std::string& arguments) {
-    std::string command = std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string text;
-    char buffer[512];
-    while (fgets(buffer, sizeof(buffer), pipe)) text += buffer;
-    int status = pclose(pipe);
-    return {WEXITSTATUS(status), text};
+Output runCommand(const std::string& arguments) {
+    dovetail::test::CommandResult result = dovetail::test::runDovetail(arguments);
+    return {result.code, result.output};
 }
 
 // A binary sphere volume (radius 8 mm about (16, 16, 16), 1 mm voxels whose
@@ -55,7 +53,7 @@ fs::path sceneFile() {
 }  // namespace
 
 TEST(ClearanceCommand, MeshToVolumeGivesTheGapWithinHalfAVoxelDiagonal) {
-    Output out = dovetail("clearance " + sceneFile().string() + " --mesh probe --volume bone --threshold 0.5 --json");
+    Output out = runCommand("clearance " + sceneFile().string() + " --mesh probe --volume bone --threshold 0.5 --json");
     ASSERT_EQ(out.code, 0) << out.text;
     nlohmann::json j = nlohmann::json::parse(out.text);
     // Reported distances lie in [true, true + h], h = sqrt(3) / 2 mm (docs/design.md, "Clearance").
@@ -77,7 +75,7 @@ TEST(ClearanceCommand, MeshToVolumeGivesTheGapWithinHalfAVoxelDiagonal) {
 }
 
 TEST(ClearanceCommand, MeshToMeshGivesTheGapAndBandsAsAsked) {
-    Output out = dovetail("clearance " + sceneFile().string() + " --mesh probe --to-mesh other --bands 3,6");
+    Output out = runCommand("clearance " + sceneFile().string() + " --mesh probe --to-mesh other --bands 3,6");
     ASSERT_EQ(out.code, 0) << out.text;
     // Pole to pole: both vertices, exactly 2.5 mm apart.
     EXPECT_NE(out.text.find("minimum 2.5000 mm"), std::string::npos) << out.text;
@@ -89,22 +87,22 @@ TEST(ClearanceCommand, MeshToMeshGivesTheGapAndBandsAsAsked) {
 
 TEST(ClearanceCommand, BadInputExitsWithTwoNamingTheFileAndTheField) {
     std::string scene = sceneFile().string();
-    Output out = dovetail("clearance " + scene + " --mesh nothing --to-mesh other");
+    Output out = runCommand("clearance " + scene + " --mesh nothing --to-mesh other");
     EXPECT_EQ(out.code, 2);
     EXPECT_NE(out.text.find(scene + ": --mesh: no mesh named 'nothing' (the scene has 'probe', 'other')"),
               std::string::npos)
         << out.text;
-    out = dovetail("clearance " + scene + " --mesh probe --volume bone --threshold 5");
+    out = runCommand("clearance " + scene + " --mesh probe --volume bone --threshold 5");
     EXPECT_EQ(out.code, 2);
     EXPECT_NE(out.text.find(scene + ": --threshold: no voxel of volume 'bone' is at or above 5"), std::string::npos)
         << out.text;
-    out = dovetail("clearance " + scene + " --mesh probe --volume bone");
+    out = runCommand("clearance " + scene + " --mesh probe --volume bone");
     EXPECT_EQ(out.code, 2);
     EXPECT_NE(out.text.find("--volume needs --threshold T"), std::string::npos) << out.text;
-    out = dovetail("clearance " + scene + " --mesh probe --to-mesh other --bands 5,2");
+    out = runCommand("clearance " + scene + " --mesh probe --to-mesh other --bands 5,2");
     EXPECT_EQ(out.code, 2);
     EXPECT_NE(out.text.find("--bands: expected RED,AMBER"), std::string::npos) << out.text;
-    out = dovetail("clearance missing.json --mesh probe --to-mesh other");
+    out = runCommand("clearance missing.json --mesh probe --to-mesh other");
     EXPECT_EQ(out.code, 2);
     EXPECT_NE(out.text.find("missing.json"), std::string::npos) << out.text;
 }
@@ -119,7 +117,7 @@ TEST(PlanCheckCommand, ReportsTheClearancesAndScalpelPathsOfAPlan) {
     scene["scalpel_paths"] = {{{"mesh", "other"}, {"entry", {16, 16, 60}}, {"target", {16, 16, 24.5}},
                                {"volume", "bone"}, {"threshold", 0.5}, {"margin", 2}, {"profile_samples", 256}}};
     std::ofstream(plan) << scene.dump();
-    Output out = dovetail("plan-check " + plan.string() + " --json");
+    Output out = runCommand("plan-check " + plan.string() + " --json");
     ASSERT_EQ(out.code, 0) << out.text;
     nlohmann::json j = nlohmann::json::parse(out.text);
     const double h = std::sqrt(3.0) / 2.0;  // the distance field's bound, as above
@@ -142,7 +140,7 @@ TEST(PlanCheckCommand, ReportsTheClearancesAndScalpelPathsOfAPlan) {
     EXPECT_LE(first, 30.0 + h + slack);
     EXPECT_EQ(path["profile"].size(), 256u);
 
-    Output text = dovetail("plan-check " + plan.string());
+    Output text = runCommand("plan-check " + plan.string());
     EXPECT_EQ(text.code, 0);
     EXPECT_NE(text.text.find("clearances:\n  clearance of mesh 'probe'"), std::string::npos) << text.text;
     EXPECT_NE(text.text.find("scalpel paths:\n"), std::string::npos) << text.text;

@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/run_dovetail.h"
+
 #include "io/plan_file.h"
 #include "io/scene_file.h"
 
@@ -18,20 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int code;
-    std::string output;
-};
-
-Result run(const std::string& arguments) {
-    std::string command = std::string(DOVETAIL_BINARY) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    char buffer[512];
-    while (fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-    int status = pclose(pipe);
-    return {WEXITSTATUS(status), output};
-}
+using Result = dovetail::test::CommandResult;
+using dovetail::test::runDovetail;
 
 fs::path folder() {
     fs::path path = fs::temp_directory_path() / ("dovetail_planning_cli_" + std::to_string(::getpid()));
@@ -57,7 +47,7 @@ TEST(RegisterCommand, PrintsTheTransformMappingMovingOntoFixed) {
     std::vector<glm::dvec3> moving = {{0, 0, 0}, {30, 0, 0}, {0, 20, 0}, {0, 0, 10}}, fixed;
     for (const glm::dvec3& p : moving) fixed.push_back(glm::dvec3(motion * glm::dvec4(p, 1.0)));
     fs::path f = write("fixed.json", pointsJson(fixed)), m = write("moving.json", pointsJson(moving));
-    Result r = run("register --fixed " + f.string() + " --moving " + m.string() + " --target 0,0,100 --json");
+    Result r = runDovetail("register --fixed " + f.string() + " --moving " + m.string() + " --target 0,0,100 --json");
     ASSERT_EQ(r.code, 0) << r.output;
     nlohmann::json out = nlohmann::json::parse(r.output);
     ASSERT_EQ(out["transform"].size(), 16u);
@@ -71,7 +61,7 @@ TEST(RegisterCommand, PrintsTheTransformMappingMovingOntoFixed) {
     // Exact points: no localisation error to predict.
     EXPECT_LT(out["tre_mm"].get<double>(), 1e-6);
 
-    Result text = run("register --fixed " + f.string() + " --moving " + m.string());
+    Result text = runDovetail("register --fixed " + f.string() + " --moving " + m.string());
     EXPECT_EQ(text.code, 0);
     EXPECT_NE(text.output.find("FRE"), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("expected TRE at (7.5, 5, 2.5)"), std::string::npos) << text.output;  // the centroid
@@ -80,23 +70,23 @@ TEST(RegisterCommand, PrintsTheTransformMappingMovingOntoFixed) {
 TEST(RegisterCommand, BadInputExitsWith2NamingTheFileAndTheField) {
     fs::path good = write("good.json", "[[0,0,0],[10,0,0],[0,10,0]]");
     fs::path bad = write("bad.json", "[[0,0,0],[10,0],[0,10,0]]");
-    Result r = run("register --fixed " + good.string() + " --moving " + bad.string());
+    Result r = runDovetail("register --fixed " + good.string() + " --moving " + bad.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find(bad.string() + ": [1]"), std::string::npos) << r.output;
     fs::path object = write("object.json", R"({"points": []})");
-    r = run("register --fixed " + object.string() + " --moving " + good.string());
+    r = runDovetail("register --fixed " + object.string() + " --moving " + good.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find(object.string() + ": (top level): expected a list of points"), std::string::npos)
         << r.output;
     fs::path line = write("line.json", "[[0,0,0],[10,0,0],[20,0,0]]");
-    r = run("register --fixed " + line.string() + " --moving " + good.string());
+    r = runDovetail("register --fixed " + line.string() + " --moving " + good.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("fixed points are nearly collinear"), std::string::npos) << r.output;
     fs::path two = write("two.json", "[[0,0,0],[10,0,0]]");
-    r = run("register --fixed " + two.string() + " --moving " + two.string());
+    r = runDovetail("register --fixed " + two.string() + " --moving " + two.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("at least 3 landmark pairs"), std::string::npos) << r.output;
-    r = run("register --fixed " + (folder() / "missing.json").string() + " --moving " + good.string());
+    r = runDovetail("register --fixed " + (folder() / "missing.json").string() + " --moving " + good.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("missing.json: cannot be opened"), std::string::npos) << r.output;
 }
@@ -117,7 +107,7 @@ TEST(PlanCheckCommand, ReportsRegistrationsAndMeasurementsOfASavedPlan) {
     fs::path plan = folder() / "plan.json";
     dovetail::savePlanFile(scene, plan.string());
 
-    Result r = run("plan-check " + plan.string() + " --json");
+    Result r = runDovetail("plan-check " + plan.string() + " --json");
     ASSERT_EQ(r.code, 0) << r.output;
     nlohmann::json out = nlohmann::json::parse(r.output);
     ASSERT_EQ(out["registrations"].size(), 1u);
@@ -132,13 +122,13 @@ TEST(PlanCheckCommand, ReportsRegistrationsAndMeasurementsOfASavedPlan) {
     EXPECT_EQ(out["measurements"][1]["kind"], "angle");
     EXPECT_NEAR(out["measurements"][1]["value"].get<double>(), 90.0, 1e-12);
 
-    Result text = run("plan-check " + plan.string());
+    Result text = runDovetail("plan-check " + plan.string());
     EXPECT_EQ(text.code, 0);
     EXPECT_NE(text.output.find("mesh 'implant'"), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("gap: 5.00 mm"), std::string::npos) << text.output;
 
     fs::path broken = write("broken.json", R"({"camera": {"eye": [0, 0, 9], "center": [0, 0, 0]}, "landmarks": [{"name": "x"}]})");
-    Result bad = run("plan-check " + broken.string());
+    Result bad = runDovetail("plan-check " + broken.string());
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.output.find(broken.string() + ": landmarks[0]: expected \"mesh\""), std::string::npos) << bad.output;
 }
