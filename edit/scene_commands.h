@@ -1,4 +1,6 @@
 #pragma once
+#include <memory>
+#include <vector>
 // The workstation's edits of the scene, each a SetProperty (property_command.h),
 // with their JSON forms (a session file's events, less their "t"):
 //
@@ -162,5 +164,9 @@ extern template class SetProperty<CameraProperty>;
 
 // Registers every command above (CommandRegistry::standard holds them).
 void addSceneCommands(CommandRegistry& registry);
+
+// Commands that set every recordable property of `scene` to its current
+// value: a recording's starting state, a replay's reset.
+std::vector<std::unique_ptr<Command>> currentStateCommands(const Scene& scene);
 
 }  // namespace dovetail

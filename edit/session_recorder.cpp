@@ -20,24 +20,6 @@ std::string sceneFromSession(const std::string& sessionPath, const std::string& 
     return fs::absolute(fs::path(scenePath)).lexically_normal().lexically_relative(folder.lexically_normal()).string();
 }
 
-// Commands that set every recordable property to its current value.
-std::vector<std::unique_ptr<Command>> currentState(const Scene& scene) {
-    std::vector<std::unique_ptr<Command>> commands;
-    commands.push_back(std::make_unique<SetRenderSettings>(scene.render));
-    commands.push_back(std::make_unique<SetCamera>(scene.camera));
-    for (const Volume& volume : scene.volumes) {
-        commands.push_back(std::make_unique<SetVolumeTransferFunction>(volume.id, volume.transfer));
-        commands.push_back(std::make_unique<SetVolumeOpacityScale>(volume.id, volume.opacityScale));
-        commands.push_back(std::make_unique<SetVolumeVisibility>(volume.id, volume.visible));
-    }
-    for (const Mesh& mesh : scene.meshes) {
-        commands.push_back(std::make_unique<SetMeshPose>(mesh.id, mesh.transform));
-        commands.push_back(std::make_unique<SetMeshAppearance>(mesh.id, MeshAppearance{mesh.color, mesh.lit}));
-        commands.push_back(std::make_unique<SetMeshVisibility>(mesh.id, mesh.visible));
-    }
-    return commands;
-}
-
 }  // namespace
 
 SessionRecorder::Clock SessionRecorder::steadyClock() {
@@ -69,7 +51,7 @@ SessionRecorder::SessionRecorder(Document& document, const std::string& sessionP
     }
     const double stateTime = leadingEvents.empty() ? 0.0 : std::max(lastTime_, clock_());
     if (writeCurrentState)
-        for (const auto& command : currentState(document.scene())) write(stateTime, *command);
+        for (const auto& command : currentStateCommands(document.scene())) write(stateTime, *command);
     listener_ = document_.addListener([this](const Command& command, CommandOrigin) {
         // A clock that steps back (a test's, a changed one) must not break the file's order.
         write(std::max(lastTime_, clock_()), command);

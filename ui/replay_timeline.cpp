@@ -8,21 +8,8 @@
 namespace dovetail {
 
 std::vector<nlohmann::json> stateChanges(const Scene& scene) {
-    std::vector<std::unique_ptr<Command>> commands;
-    commands.push_back(std::make_unique<SetRenderSettings>(scene.render));
-    commands.push_back(std::make_unique<SetCamera>(scene.camera));
-    for (const Volume& volume : scene.volumes) {
-        commands.push_back(std::make_unique<SetVolumeTransferFunction>(volume.id, volume.transfer));
-        commands.push_back(std::make_unique<SetVolumeOpacityScale>(volume.id, volume.opacityScale));
-        commands.push_back(std::make_unique<SetVolumeVisibility>(volume.id, volume.visible));
-    }
-    for (const Mesh& mesh : scene.meshes) {
-        commands.push_back(std::make_unique<SetMeshPose>(mesh.id, mesh.transform));
-        commands.push_back(std::make_unique<SetMeshAppearance>(mesh.id, MeshAppearance{mesh.color, mesh.lit}));
-        commands.push_back(std::make_unique<SetMeshVisibility>(mesh.id, mesh.visible));
-    }
     std::vector<nlohmann::json> changes;
-    for (const auto& command : commands) changes.push_back(command->toJson(scene));
+    for (const auto& command : currentStateCommands(scene)) changes.push_back(command->toJson(scene));
     return changes;
 }
 
