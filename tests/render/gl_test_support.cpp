@@ -1,6 +1,7 @@
 #include "tests/render/gl_test_support.h"
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "render/gl_context.h"
@@ -29,6 +30,11 @@ FrameStats renderStats(const Scene& scene) {
 }
 
 double extinction(double alpha) { return -std::log1p(-alpha); }
+
+bool sameBytes(const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
+}
 
 Volume gelBox(const glm::dvec3& rgb, double alpha) {
     Volume volume;

@@ -30,4 +30,7 @@ Scene headOnScene(int size, int slices, bool orthographic);
 // Extinction per mm of a layer `alpha` opaque per 1 mm.
 double extinction(double alpha);
 
+// The same size and the same bytes in every pixel.
+bool sameBytes(const Image& a, const Image& b);
+
 }  // namespace dovetail::testing

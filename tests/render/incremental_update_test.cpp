@@ -19,11 +19,6 @@ using namespace dovetail::testing;
 
 namespace {
 
-bool sameBytes(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
-}
-
 Scene startingScene() {
     Scene scene = headOnScene(24, 32, false);
     scene.background = glm::dvec3(0.1);

@@ -17,11 +17,6 @@ using namespace dovetail::testing;
 
 namespace {
 
-bool sameBytes(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
-}
-
 Scene gelWithSquares() {
     Scene scene = headOnScene(24, 16, false);
     scene.volumes.push_back(gelBox(glm::dvec3(0.3, 0.5, 0.9), 0.02));

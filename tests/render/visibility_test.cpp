@@ -21,11 +21,6 @@ const glm::vec4 kTranslucent(1.0f, 0.6f, 0.1f, 0.5f), kOpaque(0.2f, 0.9f, 0.4f, 
 const double kAlpha = 0.02;
 
 // Byte for byte: the images' floats are compared as stored.
-bool sameBytes(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
-}
-
 // Two gels (the second smaller, off to one side and in front), two
 // translucent squares in one slab and an opaque one behind part of them.
 Scene busyScene(IntraSlabOrder order) {
