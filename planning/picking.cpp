@@ -23,7 +23,8 @@ struct ScenePicker::Impl {
         : scene(s), options(o), integration(s.volumes, o.stepFraction, 0.0) {
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
             const Mesh& mesh = scene.meshes[m];
-            if (!drawn(mesh)) continue;
+            if (!drawn(mesh) || !options.meshes) continue;
+            if (options.onlyMesh != kNoObjectId && mesh.id != options.onlyMesh) continue;
             for (size_t t = 0; t < mesh.triangleCount(); ++t) {
                 for (int c = 0; c < 3; ++c)
                     worldVertices.push_back(glm::dvec3(mesh.transform * glm::dvec4(mesh.positions[3 * t + c], 1.0)));
@@ -70,7 +71,7 @@ Pick ScenePicker::pick(const Ray& ray) const {
         for (size_t i = 0; i < impl.scene.volumes.size(); ++i)
             if (volumes[i].tEnter <= volumes[i].tExit) end = std::max(end, volumes[i].tExit);
     }
-    if (!impl.scene.volumes.empty() && end > 0.0)
+    if (impl.options.volumes && !impl.scene.volumes.empty() && end > 0.0)
         impl.integration.integrate(volumes, 0.0, end, color, transmittance, &stop);
     if (stop.t) {
         pick.kind = PickedKind::Volume;

@@ -20,6 +20,11 @@ namespace dovetail {
 struct PickOptions {
     double opacityThreshold = 0.5;  // in (0, 1): the volume's surface for picking
     double stepFraction = 0.125;    // the integration's step (ReferenceOptions::stepFraction)
+    // What may be picked (the rest is looked through): a landmark's fixed side
+    // lies on the patient (volumes only), its moving side on one mesh.
+    bool meshes = true;
+    bool volumes = true;
+    ObjectId onlyMesh = kNoObjectId;  // with meshes: this one alone (kNoObjectId: any drawn mesh)
 };
 
 enum class PickedKind { Nothing, Mesh, Volume };

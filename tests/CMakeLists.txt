@@ -94,6 +94,11 @@ if(TARGET dovetail_ui_support)
     ui/replay_timeline_test.cpp)
   target_link_libraries(ui_logic_tests PRIVATE dovetail_ui_math dovetail_ui_support dovetail_edit dovetail_io)
 endif()
+# Picking in the view and the landmark panel's logic (issue 13, items 1, 2, 6).
+if(TARGET dovetail_ui_planning)
+  dovetail_test(ui_planning_tests ui/pick_mode_test.cpp)
+  target_link_libraries(ui_planning_tests PRIVATE dovetail_ui_planning)
+endif()
 
 # The workstation's window driven by real X input: Xvfb and xdotool (XTEST).
 find_program(XVFB Xvfb)

@@ -15,8 +15,14 @@ target_link_libraries(dovetail_ui_math PUBLIC dovetail_scene)
 add_library(dovetail_ui_support scene_loading.cpp plan_saving.cpp replay_timeline.cpp session_recording.cpp)
 target_link_libraries(dovetail_ui_support PUBLIC dovetail_edit dovetail_io Threads::Threads)
 
+# Placing plan points by picking, the landmark registration's figures and
+# Register, and their part of the viewer's state (no window, GL or ImGui).
+add_library(dovetail_ui_planning pick_mode.cpp landmark_registration.cpp planning_state.cpp)
+target_link_libraries(dovetail_ui_planning PUBLIC dovetail_scene dovetail_planning dovetail_edit dovetail_io)
+
 add_library(dovetail_ui viewer.cpp viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
   mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp
   session_panel.cpp slice_views.cpp)
-target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math dovetail_ui_support
+target_sources(dovetail_ui PRIVATE planning_tools.cpp landmark_panel.cpp measurement_panel.cpp planning_overlay.cpp)
+target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math dovetail_ui_support dovetail_ui_planning
   PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_planning PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})

@@ -34,6 +34,7 @@
 #include "ui/interactive_quality.h"
 #include "ui/mesh_panel.h"
 #include "ui/plan_saving.h"
+#include "ui/planning_tools.h"
 #include "ui/scene_loading.h"
 #include "ui/scene_panel.h"
 #include "ui/session_panel.h"
@@ -114,6 +115,7 @@ private:
     HandlesOverlay handles_;
     InteractiveQuality quality_;
     SliceViews slices_;
+    PlanningTools planning_;  // picking, landmarks and measurements
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -221,6 +223,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width + sliceColumn(windowHeight),
                       windowHeight);
     slices_.reset();
+    planning_ = PlanningTools();
     haveFrame_ = false;
     framesOfScene_ = 0;
 }
@@ -352,6 +355,7 @@ void ViewerWindow::keys(const FrameInput& input) {
         return;
     }
     camera_.keys(context, viewWidth_, viewHeight_, input);
+    planning_.keys(context, input);
     workspace_->sessions.keys(input);
     const std::pair<int, NudgeKey> nudges[] = {{GLFW_KEY_LEFT, NudgeKey::Left},
                                                {GLFW_KEY_RIGHT, NudgeKey::Right},
@@ -389,9 +393,14 @@ void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
         }
         if (showSlices_ && event.pressed && !popupOpen && event.button == GLFW_MOUSE_BUTTON_LEFT && slices_.press(at))
             continue;
+        if (!event.pressed && event.button == GLFW_MOUSE_BUTTON_LEFT && planning_.pressHeld()) {
+            planning_.release(context, view, area);
+            continue;
+        }
         if (!event.pressed || popupOpen || !area.contains(at)) continue;
         if (event.button == GLFW_MOUSE_BUTTON_LEFT) {
-            if (!handles_.press(context, view, pixel))
+            if (planning_.picking() && !shift) planning_.press(at);  // a click picks; moved away, it orbits
+            else if (!handles_.press(context, view, pixel))
                 camera_.startDrag(shift ? CameraControls::Drag::Pan : CameraControls::Drag::Orbit, at);
         } else if (event.button == GLFW_MOUSE_BUTTON_MIDDLE) {
             camera_.startDrag(CameraControls::Drag::Pan, at);
@@ -400,6 +409,10 @@ void ViewerWindow::imageInput(const ImageArea& area, const FrameInput& input) {
     // A drag still held follows the cursor.
     const glm::dvec2 pixel = area.toPixel(io.MousePos);
     hovered_ = HandlePart{};
+    if (planning_.pressHeld()) {
+        const ImVec2 from = planning_.pressedAt();
+        if (planning_.becameDrag(io.MousePos)) camera_.startDrag(CameraControls::Drag::Orbit, from);
+    }
     if (handles_.dragging()) {
         handles_.move(context, pixel, io.KeyShift);
         return;
@@ -457,6 +470,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
+        planning_.drawPanels(context);
         volumePanel_.draw(context, input);
         renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
         if (lastInteractiveMs_ > 0.0)
@@ -475,6 +489,7 @@ void ViewerWindow::overlays(const ImageArea& area) {
     const ScreenView view = screenView();
     HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
     handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
+    planning_.drawOverlay(draw, context, view, area);
     markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
     cursorBox_ = showSlices_ ? slices_.drawCursor(draw, view, area) : ImVec4(0, 0, 0, 0);
     draw->PopClipRect();
@@ -562,6 +577,7 @@ void ViewerWindow::writeState() {
                                  {"frame_ms", lastInteractiveMs_}};
     state["camera"] = cameraJson(scene.camera);
     state["session"] = workspace_->sessions.state(pixelsPerUnit_);
+    state["planning"] = planning_.state(context, screenView(), panelPixels_, pixelsPerUnit_);
     // Overlays, in window pixels: the parts of the image the panels cover.
     auto box = [&](const ImVec4& b) {
         return nlohmann::json::array({b.x * pixelsPerUnit_, b.y * pixelsPerUnit_, b.z * pixelsPerUnit_, b.w * pixelsPerUnit_});

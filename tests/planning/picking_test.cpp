@@ -170,6 +170,38 @@ TEST(Picking, TheNearerOfMeshAndVolumeWinsAndHiddenObjectsAreNotPicked) {
     EXPECT_EQ(ScenePicker(scene).pick(ray).kind, PickedKind::Mesh);
 }
 
+// A landmark's two sides: the volume looked through for the mesh behind it,
+// the mesh looked through for the volume, and another mesh than the one asked
+// for not picked.
+TEST(Picking, TheOptionsLimitWhatIsPickedAndLookThroughTheRest) {
+    Scene scene;
+    scene.meshes.push_back(sphereMesh());
+    const glm::dvec3 centre(spherePose() * glm::dvec4(0, 0, 0, 1));
+    scene.volumes.push_back(boxVolume({8, 8, 8}, centre + glm::dvec3(-3.5, -3.5, -59.5), one, ramp(0.0, 1.0, 0.2)));
+    const Ray ray{centre - glm::dvec3(0, 0, 150), {0, 0, 1}};  // the nearer sphere below spans 100 to 60 mm before
+    PickOptions meshesOnly;
+    meshesOnly.volumes = false;
+    const Pick onMesh = ScenePicker(scene, meshesOnly).pick(ray);
+    EXPECT_EQ(onMesh.kind, PickedKind::Mesh);
+    EXPECT_EQ(onMesh.object, scene.meshes[0].id);
+    // The volume in front would win otherwise; a sphere nearer than it is looked through when only volumes count.
+    Mesh nearer = sphereMesh();
+    nearer.id = 8;
+    nearer.transform = glm::translate(glm::dmat4(1.0), centre - glm::dvec3(0, 0, 80));
+    scene.meshes.push_back(nearer);
+    EXPECT_EQ(ScenePicker(scene).pick(ray).object, 8u);
+    PickOptions volumesOnly;
+    volumesOnly.meshes = false;
+    const Pick onVolume = ScenePicker(scene, volumesOnly).pick(ray);
+    EXPECT_EQ(onVolume.kind, PickedKind::Volume);
+    EXPECT_EQ(onVolume.object, scene.volumes[0].id);
+    PickOptions firstMesh = meshesOnly;
+    firstMesh.onlyMesh = 7;
+    const Pick behind = ScenePicker(scene, firstMesh).pick(ray);
+    EXPECT_EQ(behind.object, 7u) << "the nearer mesh is not the one asked for";
+    EXPECT_NEAR(behind.distance, onMesh.distance, 1e-12);
+}
+
 TEST(Picking, APixelPicksAlongTheCameraRay) {
     Scene scene;
     scene.meshes.push_back(sphereMesh());

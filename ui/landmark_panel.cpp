@@ -1,0 +1,115 @@
+#include "ui/landmark_panel.h"
+
+#include <string>
+
+#include "edit/plan_commands.h"
+#include "scene/scene_objects.h"
+#include "ui/landmark_registration.h"
+
+namespace dovetail {
+namespace {
+
+ImVec4 lastItemBox() {
+    const ImVec2 low = ImGui::GetItemRectMin(), high = ImGui::GetItemRectMax();
+    return ImVec4(low.x, low.y, high.x, high.y);
+}
+
+const ImVec4 kRefusalColour(1.0f, 0.55f, 0.35f, 1.0f);
+
+// One pair: its points as numbers (applied on Enter, each a move of the pair), its residuals, delete.
+void pairRow(ViewerContext& context, const LandmarkRow& row, size_t number) {
+    const LandmarkPair& pair = row.pair;
+    ImGui::PushID(pair.name.c_str());
+    ImGui::Text("%zu  %s", number, pair.name.c_str());
+    ImGui::SameLine();
+    if (row.fitResidual) ImGui::TextDisabled("residual %.2f mm, now %.2f", *row.fitResidual, row.distanceNow);
+    else ImGui::TextDisabled("now %.2f mm apart", row.distanceNow);
+    ImGui::SameLine();
+    const bool remove = ImGui::SmallButton("delete");
+    const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsScientific;
+    LandmarkPair typed = pair;
+    if (ImGui::InputScalarN("patient (mm)", ImGuiDataType_Double, &typed.fixed.x, 3, nullptr, nullptr, "%.2f", flags) &&
+        typed.fixed != pair.fixed)
+        context.execute(std::make_unique<EditLandmark>(PlanEdit::Move, typed));
+    typed = pair;
+    if (ImGui::InputScalarN("mesh (own mm)", ImGuiDataType_Double, &typed.moving.x, 3, nullptr, nullptr, "%.2f", flags) &&
+        typed.moving != pair.moving)
+        context.execute(std::make_unique<EditLandmark>(PlanEdit::Move, typed));
+    if (remove) context.execute(std::make_unique<EditLandmark>(PlanEdit::Remove, pair));
+    ImGui::PopID();
+}
+
+}  // namespace
+
+void LandmarkPanel::draw(ViewerContext& context, PickMode& pick) {
+    shown_ = false;
+    const Scene& scene = context.document.scene();
+    if (scene.meshes.empty()) return;
+    if (!ImGui::CollapsingHeader("Landmarks", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const Mesh* mesh = findMesh(scene, context.selectedMesh);
+    if (!mesh) {
+        ImGui::TextDisabled("select a mesh under Meshes to register it");
+        return;
+    }
+    shown_ = true;
+    ImGui::PushID("landmarks");
+    const bool picking = pick.tool() == PickTool::Landmark;
+    if (ImGui::Button(picking ? "Stop picking (Esc)" : "Pick landmarks (L)")) {
+        if (picking) pick.stop();
+        else pick.start(PickTool::Landmark, mesh->id);
+    }
+    pickButton_ = lastItemBox();
+    if (picking) ImGui::TextWrapped("%s", pick.prompt(scene).c_str());
+    int kind = int(kind_);
+    ImGui::RadioButton("rigid", &kind, int(RegistrationKind::Rigid));
+    ImGui::SameLine();
+    ImGui::RadioButton("similarity (with scale)", &kind, int(RegistrationKind::Similarity));
+    kind_ = RegistrationKind(kind);
+
+    const LandmarkRegistrationView view = landmarkRegistrationView(scene, mesh->id, kind_);
+    for (size_t i = 0; i < view.rows.size(); ++i) pairRow(context, view.rows[i], i + 1);
+    if (view.fit) {
+        ImGui::Text("FRE %.3f mm, expected TRE at the centre %.3f mm", view.fit->result.fre, view.fit->treAtMeshCentre);
+        if (kind_ == RegistrationKind::Similarity) ImGui::TextDisabled("scale %.5f", view.fit->result.scale);
+    }
+    ImGui::BeginDisabled(!view.fit || view.registered);
+    if (ImGui::Button("Register")) {
+        std::string refusal;
+        if (auto command = registrationCommand(context.document.scene(), mesh->id, kind_, refusal))
+            context.execute(std::move(command));
+    }
+    ImGui::EndDisabled();
+    registerButton_ = lastItemBox();
+    if (!view.refusal.empty()) {
+        ImGui::SameLine();
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(kRefusalColour, "%s", view.refusal.c_str());
+        ImGui::PopTextWrapPos();
+    } else if (view.registered) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("the mesh is at the fit");
+    }
+    ImGui::PopID();
+}
+
+nlohmann::json LandmarkPanel::state(const ViewerContext& context, double pixelsPerUnit) const {
+    nlohmann::json state;
+    state["shown"] = shown_;
+    state["kind"] = kind_ == RegistrationKind::Rigid ? "rigid" : "similarity";
+    auto box = [&](const ImVec4& b) {
+        return nlohmann::json::array({b.x * pixelsPerUnit, b.y * pixelsPerUnit, b.z * pixelsPerUnit, b.w * pixelsPerUnit});
+    };
+    state["pick_button"] = box(pickButton_);
+    state["register_button"] = box(registerButton_);
+    const LandmarkRegistrationView view = landmarkRegistrationView(context.document.scene(), context.selectedMesh, kind_);
+    state["refusal"] = view.refusal;
+    state["registered"] = view.registered;
+    if (view.fit) {
+        state["fre"] = view.fit->result.fre;
+        state["tre_at_centre"] = view.fit->treAtMeshCentre;
+        state["residuals"] = view.fit->result.residuals;
+    }
+    return state;
+}
+
+}  // namespace dovetail

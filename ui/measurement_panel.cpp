@@ -1,0 +1,41 @@
+#include "ui/measurement_panel.h"
+
+#include <imgui.h>
+
+#include "edit/plan_commands.h"
+#include "planning/measurements.h"
+
+namespace dovetail {
+namespace {
+
+void toolButton(PickMode& pick, PickTool tool, const char* label, const char* stopLabel) {
+    const bool on = pick.tool() == tool;
+    if (ImGui::Button(on ? stopLabel : label)) {
+        if (on) pick.stop();
+        else pick.start(tool);
+    }
+}
+
+}  // namespace
+
+void drawMeasurementPanel(ViewerContext& context, PickMode& pick) {
+    if (!ImGui::CollapsingHeader("Measurements", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::PushID("measurements");
+    toolButton(pick, PickTool::Distance, "Distance (D)", "Stop (Esc)##distance");
+    ImGui::SameLine();
+    toolButton(pick, PickTool::Angle, "Angle (A)", "Stop (Esc)##angle");
+    if (pick.tool() == PickTool::Distance || pick.tool() == PickTool::Angle)
+        ImGui::TextWrapped("%s", pick.prompt(context.document.scene()).c_str());
+    const std::vector<Measurement> measurements = context.document.scene().plan.measurements;  // a delete edits the list
+    for (const Measurement& measurement : measurements) {
+        ImGui::PushID(measurement.name.c_str());
+        if (ImGui::SmallButton("delete")) context.execute(std::make_unique<EditMeasurement>(PlanEdit::Remove, measurement));
+        ImGui::SameLine();
+        ImGui::TextUnformatted(measurementText(measurement).c_str());
+        ImGui::PopID();
+    }
+    if (measurements.empty()) ImGui::TextDisabled("none: D or A, then click the points in the view");
+    ImGui::PopID();
+}
+
+}  // namespace dovetail
