@@ -118,6 +118,10 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   dovetail_test(slice_view_window_tests ui/slice_view_window_test.cpp ui/window_driver.cpp)
   target_link_libraries(slice_view_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(slice_view_window_tests dovetail)
+  # Landmarks picked, registered, undone and saved; a measurement (issue 13, items 1, 2, 6).
+  dovetail_test(landmark_window_tests ui/landmark_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(landmark_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(landmark_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.
