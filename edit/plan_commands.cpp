@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 #include "io/input_error.h"
 #include "io/plan_objects_json.h"
@@ -193,6 +194,56 @@ nlohmann::json EditPlanItem<Item>::toJson(const Scene& scene) const {
 template class EditPlanItem<LandmarkPair>;
 template class EditPlanItem<Measurement>;
 
+template <typename Item>
+RenamePlanItem<Item>::RenamePlanItem(std::string from, std::string to)
+    : Command(true), from_(std::move(from)), to_(std::move(to)) {}
+
+template <typename Item>
+const char* RenamePlanItem<Item>::kind() const {
+    return std::is_same_v<Item, LandmarkPair> ? "landmark rename" : "measurement rename";
+}
+
+template <typename Item>
+std::string RenamePlanItem<Item>::name(const Scene&) const {
+    return "Rename " + std::string(PlanList<Item>::kKey) + " '" + from_ + "' to '" + to_ + "'";
+}
+
+template <typename Item>
+void RenamePlanItem<Item>::check(const Scene& scene) const {
+    using List = PlanList<Item>;
+    const std::string label = std::string(kind()) + " '" + from_ + "'";
+    if (!indexNamed(List::list(scene), from_))
+        throw std::invalid_argument(label + ": no " + std::string(List::kKey) + " has that name");
+    if (to_.empty()) throw std::invalid_argument(label + ": the new name is empty");
+    if (to_ != from_ && indexNamed(List::list(scene), to_))
+        throw std::invalid_argument(label + ": a " + std::string(List::kKey) + " named '" + to_ + "' exists already");
+}
+
+template <typename Item>
+void RenamePlanItem<Item>::apply(Scene& scene) {
+    auto& list = PlanList<Item>::list(scene);
+    list.at(*indexNamed(list, from_)).name = to_;
+}
+
+template <typename Item>
+void RenamePlanItem<Item>::revert(Scene& scene) {
+    auto& list = PlanList<Item>::list(scene);
+    list.at(*indexNamed(list, to_)).name = from_;
+}
+
+template <typename Item>
+std::unique_ptr<Command> RenamePlanItem<Item>::inverse() const {
+    return std::make_unique<RenamePlanItem>(to_, from_);
+}
+
+template <typename Item>
+nlohmann::json RenamePlanItem<Item>::toJson(const Scene&) const {
+    return {{PlanList<Item>::kKey, from_}, {"rename", to_}};
+}
+
+template class RenamePlanItem<LandmarkPair>;
+template class RenamePlanItem<Measurement>;
+
 namespace {
 
 template <typename Item>
@@ -224,6 +275,13 @@ void addPlanItemCommands(CommandRegistry& registry) {
                   [nameOf, existing](const JsonFields& event, const Scene& scene) -> std::unique_ptr<Command> {
                       if (!event.child("remove").boolean()) event.child("remove").fail("expected true");
                       return std::make_unique<Edit>(PlanEdit::Remove, existing(event, scene, nameOf(event)));
+                  }});
+    registry.add({List::kKey, {"rename"},
+                  [nameOf, existing](const JsonFields& event, const Scene& scene) -> std::unique_ptr<Command> {
+                      const std::string from = existing(event, scene, nameOf(event)).name;
+                      const std::string to = event.child("rename").string();
+                      if (to.empty()) event.child("rename").fail("expected a name that is not empty");
+                      return std::make_unique<RenamePlanItem<Item>>(from, to);
                   }});
 }
 

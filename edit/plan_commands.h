@@ -11,6 +11,8 @@
 //   MoveMeasurement        {"measurement": "NAME", "points": [[x, y, z], ...]}
 //   RemoveMeasurement      {"measurement": "NAME", "remove": true}
 //   SetMeshRegistration    {"mesh": "MESH", "registration": [16 numbers, row-major]}
+//   RenameLandmark         {"landmark": "NAME", "rename": "NEW NAME"}
+//   RenameMeasurement      {"measurement": "NAME", "rename": "NEW NAME"}
 //
 // A registration is one undo step that sets the mesh's pose to the fit
 // (planning/registration.h computes it); unlike a drag's poses it never
@@ -77,6 +79,34 @@ using EditLandmark = EditPlanItem<LandmarkPair>;
 using EditMeasurement = EditPlanItem<Measurement>;
 extern template class EditPlanItem<LandmarkPair>;
 extern template class EditPlanItem<Measurement>;
+
+// Renames one item of a plan list (LandmarkPair or Measurement), in place:
+// one undo step, the item keeping its points and list position. The new name
+// must be free and not empty.
+template <typename Item>
+class RenamePlanItem final : public Command {
+public:
+    RenamePlanItem(std::string from, std::string to);
+
+    const char* kind() const override;
+    std::string name(const Scene& scene) const override;
+    void check(const Scene& scene) const override;
+    bool isNoOp(const Scene&) const override { return from_ == to_; }
+    void apply(Scene& scene) override;
+    void revert(Scene& scene) override;
+    std::unique_ptr<Command> inverse() const override;
+    bool mergeWith(const Command&) override { return false; }
+    void reportChanges(ChangeReport&) const override {}  // nothing the renderer draws
+    nlohmann::json toJson(const Scene& scene) const override;
+
+private:
+    std::string from_, to_;
+};
+
+using RenameLandmark = RenamePlanItem<LandmarkPair>;
+using RenameMeasurement = RenamePlanItem<Measurement>;
+extern template class RenamePlanItem<LandmarkPair>;
+extern template class RenamePlanItem<Measurement>;
 
 // Registers every command above with `registry` (CommandRegistry::standard holds them).
 void addPlanCommands(CommandRegistry& registry);

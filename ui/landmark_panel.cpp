@@ -14,13 +14,31 @@ ImVec4 lastItemBox() {
     return ImVec4(low.x, low.y, high.x, high.y);
 }
 
+}  // namespace
+
+// Applies on Enter: true when a new name was typed.
+bool nameField(std::string& name) {
+    char text[128] = {};
+    name.copy(text, sizeof text - 1);
+    ImGui::SetNextItemWidth(70.0f);
+    if (!ImGui::InputText("##name", text, sizeof text, ImGuiInputTextFlags_EnterReturnsTrue)) return false;
+    if (name == text) return false;
+    name = text;
+    return true;
+}
+
+namespace {
+
 const ImVec4 kRefusalColour(1.0f, 0.55f, 0.35f, 1.0f);
 
 // One pair: its points as numbers (applied on Enter, each a move of the pair), its residuals, delete.
 void pairRow(ViewerContext& context, const LandmarkRow& row, size_t number) {
     const LandmarkPair& pair = row.pair;
     ImGui::PushID(pair.name.c_str());
-    ImGui::Text("%zu  %s", number, pair.name.c_str());
+    ImGui::Text("%zu", number);
+    ImGui::SameLine();
+    if (std::string name = pair.name; nameField(name))
+        context.execute(std::make_unique<RenameLandmark>(pair.name, name));
     ImGui::SameLine();
     if (row.fitResidual) ImGui::TextDisabled("residual %.2f mm, now %.2f", *row.fitResidual, row.distanceNow);
     else ImGui::TextDisabled("now %.2f mm apart", row.distanceNow);

@@ -1,9 +1,13 @@
 #include "ui/measurement_panel.h"
 
+#include <cstdio>
+#include <string>
+
 #include <imgui.h>
 
 #include "edit/plan_commands.h"
 #include "planning/measurements.h"
+#include "ui/landmark_panel.h"
 
 namespace dovetail {
 namespace {
@@ -31,7 +35,12 @@ void drawMeasurementPanel(ViewerContext& context, PickMode& pick) {
         ImGui::PushID(measurement.name.c_str());
         if (ImGui::SmallButton("delete")) context.execute(std::make_unique<EditMeasurement>(PlanEdit::Remove, measurement));
         ImGui::SameLine();
-        ImGui::TextUnformatted(measurementText(measurement).c_str());
+        if (std::string name = measurement.name; nameField(name))
+            context.execute(std::make_unique<RenameMeasurement>(measurement.name, name));
+        ImGui::SameLine();
+        char value[64];
+        std::snprintf(value, sizeof value, "%.2f %s", measurementValue(measurement), measurementUnit(measurement));
+        ImGui::TextUnformatted(value);
         ImGui::PopID();
     }
     if (measurements.empty()) ImGui::TextDisabled("none: D or A, then click the points in the view");

@@ -153,3 +153,39 @@ TEST(PlanCommands, BadEventsNameTheKey) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PlanCommands, RenameIsOneStepKeepingThePointsAndPlaceAndReplays) {
+    Document document(editTestScene());
+    std::vector<nlohmann::json> events;
+    document.addListener([&](const Command& command, CommandOrigin) { events.push_back(command.toJson(document.scene())); });
+    document.execute(addLandmark(pair("a", {1, 2, 3}, {0.5, 0, 0})));
+    document.execute(addLandmark(pair("b", {4, 5, 6}, {0, 0.5, 0})));
+    const LandmarkPair before = document.scene().plan.landmarks[0];
+    ASSERT_TRUE(document.execute(std::make_unique<RenameLandmark>("a", "nasion")));
+    EXPECT_EQ(document.undoCount(), 3u);
+    const LandmarkPair& renamed = document.scene().plan.landmarks[0];
+    EXPECT_EQ(renamed.name, "nasion");
+    EXPECT_EQ(renamed.fixed, before.fixed);
+    EXPECT_EQ(renamed.moving, before.moving);
+    // A name taken, or empty, is refused; the same name changes nothing.
+    EXPECT_THROW(document.execute(std::make_unique<RenameLandmark>("nasion", "b")), std::invalid_argument);
+    EXPECT_THROW(document.execute(std::make_unique<RenameLandmark>("nasion", "")), std::invalid_argument);
+    EXPECT_THROW(document.execute(std::make_unique<RenameLandmark>("gone", "c")), std::invalid_argument);
+    EXPECT_FALSE(document.execute(std::make_unique<RenameLandmark>("nasion", "nasion")));
+    document.undo();
+    EXPECT_EQ(document.scene().plan.landmarks[0], before);
+    document.redo();
+    document.execute(std::make_unique<EditMeasurement>(PlanEdit::Add, Measurement{"gap", {{0, 0, 0}, {1, 0, 0}}}));
+    document.execute(std::make_unique<RenameMeasurement>("gap", "plate gap"));
+    EXPECT_EQ(document.scene().plan.measurements[0].name, "plate gap");
+    document.undo();  // heard as the inverse rename
+    Document replayed(editTestScene());
+    for (const nlohmann::json& event : events)
+        replayed.execute(CommandRegistry::standard().fromJson(event, replayed.scene(), "session"));
+    EXPECT_EQ(replayed.scene(), document.scene());
+    EXPECT_EQ(replayed.scene().plan.measurements[0].name, "gap");
+}
+
+}  // namespace
