@@ -23,6 +23,7 @@ target_link_libraries(dovetail_ui_planning PUBLIC dovetail_scene dovetail_planni
 add_library(dovetail_ui viewer.cpp viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
   mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp
   session_panel.cpp slice_views.cpp)
-target_sources(dovetail_ui PRIVATE planning_tools.cpp landmark_panel.cpp measurement_panel.cpp planning_overlay.cpp)
+target_sources(dovetail_ui PRIVATE planning_tools.cpp landmark_panel.cpp measurement_panel.cpp planning_overlay.cpp
+  name_field.cpp)
 target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math dovetail_ui_support dovetail_ui_planning
   PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_planning PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})

@@ -5,6 +5,7 @@
 #include "edit/plan_commands.h"
 #include "scene/scene_objects.h"
 #include "ui/landmark_registration.h"
+#include "ui/name_field.h"
 
 namespace dovetail {
 namespace {
@@ -13,21 +14,6 @@ ImVec4 lastItemBox() {
     const ImVec2 low = ImGui::GetItemRectMin(), high = ImGui::GetItemRectMax();
     return ImVec4(low.x, low.y, high.x, high.y);
 }
-
-}  // namespace
-
-// Applies on Enter: true when a new name was typed.
-bool nameField(std::string& name) {
-    char text[128] = {};
-    name.copy(text, sizeof text - 1);
-    ImGui::SetNextItemWidth(70.0f);
-    if (!ImGui::InputText("##name", text, sizeof text, ImGuiInputTextFlags_EnterReturnsTrue)) return false;
-    if (name == text) return false;
-    name = text;
-    return true;
-}
-
-namespace {
 
 const ImVec4 kRefusalColour(1.0f, 0.55f, 0.35f, 1.0f);
 

@@ -4,8 +4,6 @@
 // expected TRE at the mesh's centre, rigid or similarity; Register, one
 // undoable command; the fit's refusal in words. The logic is
 // ui/landmark_registration.h's.
-#include <string>
-
 #include <nlohmann/json.hpp>
 #include <imgui.h>
 
@@ -14,9 +12,6 @@
 #include "ui/viewer_context.h"
 
 namespace dovetail {
-
-// A name typed in a small field, applied on Enter: true when it changed.
-bool nameField(std::string& name);
 
 class LandmarkPanel {
 public:

@@ -7,7 +7,7 @@
 
 #include "edit/plan_commands.h"
 #include "planning/measurements.h"
-#include "ui/landmark_panel.h"
+#include "ui/name_field.h"
 
 namespace dovetail {
 namespace {
