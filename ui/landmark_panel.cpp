@@ -26,10 +26,9 @@ void pairRow(ViewerContext& context, const LandmarkRow& row, size_t number) {
     if (std::string name = pair.name; nameField(name))
         context.execute(std::make_unique<RenameLandmark>(pair.name, name));
     ImGui::SameLine();
-    if (row.fitResidual) ImGui::TextDisabled("residual %.2f mm, now %.2f", *row.fitResidual, row.distanceNow);
-    else ImGui::TextDisabled("now %.2f mm apart", row.distanceNow);
-    ImGui::SameLine();
     const bool remove = ImGui::SmallButton("delete");
+    if (row.fitResidual) ImGui::TextDisabled("residual %.3f mm after the fit, %.2f now", *row.fitResidual, row.distanceNow);
+    else ImGui::TextDisabled("%.2f mm apart now", row.distanceNow);
     const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsScientific;
     LandmarkPair typed = pair;
     if (ImGui::InputScalarN("patient (mm)", ImGuiDataType_Double, &typed.fixed.x, 3, nullptr, nullptr, "%.2f", flags) &&
@@ -73,7 +72,8 @@ void LandmarkPanel::draw(ViewerContext& context, PickMode& pick) {
     const LandmarkRegistrationView view = landmarkRegistrationView(scene, mesh->id, kind_);
     for (size_t i = 0; i < view.rows.size(); ++i) pairRow(context, view.rows[i], i + 1);
     if (view.fit) {
-        ImGui::Text("FRE %.3f mm, expected TRE at the centre %.3f mm", view.fit->result.fre, view.fit->treAtMeshCentre);
+        ImGui::Text("FRE %.3f mm", view.fit->result.fre);
+        ImGui::Text("expected TRE at the mesh centre %.3f mm", view.fit->treAtMeshCentre);
         if (kind_ == RegistrationKind::Similarity) ImGui::TextDisabled("scale %.5f", view.fit->result.scale);
     }
     ImGui::BeginDisabled(!view.fit || view.registered);
