@@ -40,3 +40,9 @@ if(TARGET dovetail_ui_support)
   target_link_libraries(replay_overhead_benchmark PRIVATE dovetail_ui_support dovetail_render dovetail_edit dovetail_io)
   target_include_directories(replay_overhead_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
+
+# One click of the viewer's pick mode on the head CT and the plate (issue 13, item 1).
+add_executable(pick_click_benchmark pick_click_benchmark.cpp)
+target_link_libraries(pick_click_benchmark PRIVATE dovetail_planning dovetail_io benchmark::benchmark)
+target_include_directories(pick_click_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(pick_click_benchmark PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
