@@ -124,9 +124,14 @@ TEST_F(LandmarkWindowTest, PairsClickedRegisteredUndoneRedoneAndSavedWithTheMeas
 
     // Four pairs: the patient's point, then the implant's.
     const glm::dvec2 pairs[] = {{10, 10}, {50, 12}, {30, 55}, {12, 40}};
-    for (const glm::dvec2& pair : pairs) {
-        click(viewer, windowPixel(test::patientPoint(pair.x, pair.y), left));
-        click(viewer, windowPixel(test::implantPoint(pair.x, pair.y), left));
+    for (size_t i = 0; i < 4; ++i) {
+        click(viewer, windowPixel(test::patientPoint(pairs[i].x, pairs[i].y), left));
+        click(viewer, windowPixel(test::implantPoint(pairs[i].x, pairs[i].y), left));
+        if (i == 1) {  // two pairs: the panel refuses to fit, and says why
+            nlohmann::json two = viewer.state();
+            const std::string refusal = two["planning"]["landmark_panel"]["refusal"];
+            EXPECT_NE(refusal.find("at least 3"), std::string::npos) << refusal;
+        }
     }
     nlohmann::json placed = viewer.state();
     ASSERT_FALSE(placed.empty()) << viewer.log();
