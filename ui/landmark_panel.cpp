@@ -62,6 +62,8 @@ void LandmarkPanel::draw(ViewerContext& context, PickMode& pick) {
         else pick.start(PickTool::Landmark, mesh->id);
     }
     pickButton_ = lastItemBox();
+    ImGui::SameLine();
+    if (ImGui::Button("Add a pair to type")) context.execute(typedLandmarkCommand(scene, mesh->id));
     if (picking) ImGui::TextWrapped("%s", pick.prompt(scene).c_str());
     int kind = int(kind_);
     ImGui::RadioButton("rigid", &kind, int(RegistrationKind::Rigid));

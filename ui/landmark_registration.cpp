@@ -4,6 +4,7 @@
 
 #include "edit/plan_commands.h"
 #include "scene/scene_objects.h"
+#include "ui/pick_mode.h"
 
 namespace dovetail {
 namespace {
@@ -51,6 +52,25 @@ std::unique_ptr<Command> registrationCommand(const Scene& scene, ObjectId meshId
     }
     refusal.clear();
     return std::make_unique<SetMeshRegistration>(meshId, view.fit->result.movingToFixed);
+}
+
+std::unique_ptr<Command> typedLandmarkCommand(const Scene& scene, ObjectId meshId) {
+    const Mesh* mesh = findMesh(scene, meshId);
+    if (!mesh) return nullptr;
+    glm::dvec3 low(0.0), high(0.0);
+    if (!mesh->positions.empty()) low = high = mesh->positions.front();
+    for (const glm::dvec3& p : mesh->positions) {
+        low = glm::min(low, p);
+        high = glm::max(high, p);
+    }
+    std::vector<std::string> taken;
+    for (const LandmarkPair& pair : scene.plan.landmarks) taken.push_back(pair.name);
+    LandmarkPair pair;
+    pair.name = firstFreeName("L", taken);
+    pair.mesh = meshId;
+    pair.moving = 0.5 * (low + high);
+    pair.fixed = glm::dvec3(mesh->transform * glm::dvec4(pair.moving, 1.0));
+    return std::make_unique<EditLandmark>(PlanEdit::Add, pair);
 }
 
 }  // namespace dovetail

@@ -33,4 +33,9 @@ LandmarkRegistrationView landmarkRegistrationView(const Scene& scene, ObjectId m
 std::unique_ptr<Command> registrationCommand(const Scene& scene, ObjectId mesh, RegistrationKind kind,
                                              std::string& refusal);
 
+// A pair to type: at the centre of the mesh's bounding box (its own mm) and
+// where the mesh now puts it (world mm), named "L<n>"; the panel's fields
+// then take the real points. nullptr when there is no such mesh.
+std::unique_ptr<Command> typedLandmarkCommand(const Scene& scene, ObjectId mesh);
+
 }  // namespace dovetail

@@ -198,6 +198,41 @@ TEST_F(PickModeTest, RegisterMovesTheMeshToTheFitAsOneUndoStep) {
     EXPECT_EQ(document.scene().plan.landmarks.size(), 4u) << "undoing Register keeps the pairs";
 }
 
+// Typed pairs: one at the mesh's centre to start from, then its points typed
+// (moves). Pairs of the implant scaled by 2 about its centre: the similarity
+// fit recovers the scale, the rigid one cannot (FRE > 0).
+TEST_F(PickModeTest, TypedPairsAndASimilarityFitRecoverAScale) {
+    const size_t before = document.undoCount();
+    ASSERT_TRUE(document.execute(typedLandmarkCommand(document.scene(), implant())));
+    EXPECT_EQ(document.undoCount(), before + 1);
+    const LandmarkPair first = document.scene().plan.landmarks.at(0);
+    EXPECT_EQ(first.name, "L1");
+    EXPECT_EQ(first.moving, glm::dvec3(0.0)) << "the box's centre in its own frame";
+    EXPECT_NEAR(glm::length(first.fixed - glm::dvec3(132, 32, 32)), 0.0, 1e-12) << "where the pose puts it";
+    const glm::dvec3 corners[] = {{10, 0, 0}, {0, 20, 0}, {0, 0, 30}, {-10, -5, 7}};
+    for (size_t i = 0; i < 4; ++i) {
+        ASSERT_TRUE(document.execute(typedLandmarkCommand(document.scene(), implant())));
+        LandmarkPair typed = document.scene().plan.landmarks.back();
+        typed.moving = corners[i];
+        typed.fixed = glm::dvec3(5, 6, 7) + 2.0 * corners[i];
+        ASSERT_TRUE(document.execute(std::make_unique<EditLandmark>(PlanEdit::Move, typed)));
+    }
+    document.execute(std::make_unique<EditLandmark>(PlanEdit::Remove, first));
+    LandmarkRegistrationView rigid = landmarkRegistrationView(document.scene(), implant(), RegistrationKind::Rigid);
+    ASSERT_TRUE(rigid.fit) << rigid.refusal;
+    EXPECT_GT(rigid.fit->result.fre, 1.0);
+    LandmarkRegistrationView similar = landmarkRegistrationView(document.scene(), implant(), RegistrationKind::Similarity);
+    ASSERT_TRUE(similar.fit) << similar.refusal;
+    EXPECT_NEAR(similar.fit->result.scale, 2.0, 1e-12);
+    EXPECT_LT(similar.fit->result.fre, 1e-9);
+    std::string refusal;
+    ASSERT_TRUE(document.execute(registrationCommand(document.scene(), implant(), RegistrationKind::Similarity, refusal)));
+    const glm::dmat4& pose = findMesh(document.scene(), implant())->transform;
+    for (size_t i = 0; i < 4; ++i)
+        EXPECT_NEAR(glm::length(glm::dvec3(pose * glm::dvec4(corners[i], 1.0)) - (glm::dvec3(5, 6, 7) + 2.0 * corners[i])),
+                    0.0, 1e-9);
+}
+
 TEST_F(PickModeTest, TheStateGivesEachPointWhereItIsDrawn) {
     pick.start(PickTool::Landmark, implant());
     placePair(20, 40);
