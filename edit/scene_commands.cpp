@@ -1,6 +1,7 @@
 #include "edit/scene_commands.h"
 
 #include "edit/scalpel_depth_command.h"
+#include "edit/scalpel_path_command.h"
 #include "io/scene_values.h"
 
 namespace dovetail {
@@ -95,6 +96,7 @@ void addSceneCommands(CommandRegistry& registry) {
     addPropertyCommand<RenderSettingsProperty>(registry);
     addPropertyCommand<CameraProperty>(registry);
     addScalpelDepthCommand(registry);
+    addScalpelPathCommand(registry);
 }
 
 std::vector<std::unique_ptr<Command>> currentStateCommands(const Scene& scene) {

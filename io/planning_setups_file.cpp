@@ -80,6 +80,34 @@ double readScalpelDepth(const JsonFields& node, const ScalpelPath& path) {
     return depth;
 }
 
+ScalpelPath readScalpelPath(const JsonFields& node, const Scene& scene, ObjectId mesh) {
+    node.expectObject({"mesh", "entry", "target", "depth", "margin", "volume", "threshold", "to_mesh", "profile_samples"});
+    ScalpelPath path;
+    for (const char* key : {"entry", "target"})
+        if (!node.has(key)) node.fail(std::string("expected '") + key + "'");
+    path.mesh = mesh;
+    path.entry = node.child("entry").vec3();
+    path.target = node.child("target").vec3();
+    if (!(glm::length(path.target - path.entry) > 0)) node.child("target").fail("equals the entry");
+    if (node.has("depth")) path.depth = readScalpelDepth(node.child("depth"), path);
+    if (node.has("margin")) path.margin = nonNegative(node.child("margin"));
+    path.structure = structure(node, scene, true);
+    if (path.structure.object == path.mesh) node.child("to_mesh").fail("is the path's 'mesh' itself");
+    if (node.has("profile_samples")) path.profileSamples = node.child("profile_samples").integer(2, 4096);
+    return path;
+}
+
+nlohmann::ordered_json scalpelPathJson(const Scene& scene, const ScalpelPath& path) {
+    nlohmann::ordered_json node;
+    node["entry"] = {path.entry.x, path.entry.y, path.entry.z};
+    node["target"] = {path.target.x, path.target.y, path.target.z};
+    node["depth"] = path.depth;
+    node["margin"] = path.margin;
+    writeStructure(scene, path.structure, node);
+    node["profile_samples"] = path.profileSamples;
+    return node;
+}
+
 void readPlanningSetups(const JsonFields& root, Scene& scene) {
     if (root.has("clearances")) {
         JsonFields list = root.child("clearances");
@@ -99,21 +127,8 @@ void readPlanningSetups(const JsonFields& root, Scene& scene) {
         JsonFields list = root.child("scalpel_paths");
         for (size_t i = 0; i < list.arraySize(); ++i) {
             JsonFields node = list.element(i);
-            node.expectObject({"mesh", "entry", "target", "depth", "margin", "volume", "threshold", "to_mesh",
-                               "profile_samples"});
-            ScalpelPath path;
-            for (const char* key : {"mesh", "entry", "target"})
-                if (!node.has(key)) node.fail(std::string("expected '") + key + "'");
-            path.mesh = meshNamed(node.child("mesh"), scene);
-            path.entry = node.child("entry").vec3();
-            path.target = node.child("target").vec3();
-            if (!(glm::length(path.target - path.entry) > 0)) node.child("target").fail("equals the entry");
-            if (node.has("depth")) path.depth = readScalpelDepth(node.child("depth"), path);
-            if (node.has("margin")) path.margin = nonNegative(node.child("margin"));
-            path.structure = structure(node, scene, true);
-            if (path.structure.object == path.mesh) node.child("to_mesh").fail("is the path's 'mesh' itself");
-            if (node.has("profile_samples")) path.profileSamples = node.child("profile_samples").integer(2, 4096);
-            scene.scalpelPaths.push_back(path);
+            if (!node.has("mesh")) node.fail("expected 'mesh'");
+            scene.scalpelPaths.push_back(readScalpelPath(node, scene, meshNamed(node.child("mesh"), scene)));
         }
     }
 }
@@ -135,12 +150,7 @@ void writePlanningSetups(const Scene& scene, nlohmann::ordered_json& root) {
         for (const ScalpelPath& path : scene.scalpelPaths) {
             nlohmann::ordered_json node;
             node["mesh"] = nameOf(scene, path.mesh);
-            node["entry"] = {path.entry.x, path.entry.y, path.entry.z};
-            node["target"] = {path.target.x, path.target.y, path.target.z};
-            node["depth"] = path.depth;
-            node["margin"] = path.margin;
-            writeStructure(scene, path.structure, node);
-            node["profile_samples"] = path.profileSamples;
+            node.update(scalpelPathJson(scene, path));
             list.push_back(node);
         }
         root["scalpel_paths"] = list;

@@ -19,4 +19,9 @@ void writePlanningSetups(const Scene& scene, nlohmann::ordered_json& root);
 // to the path's length); edit/ reads and writes it through these.
 double readScalpelDepth(const JsonFields& node, const ScalpelPath& path);
 
+// One path's keys less "mesh" (read into a path of `mesh`), as scalpel_paths[i]
+// holds them; the path edit (edit/scalpel_path_command.h) reads and writes them.
+ScalpelPath readScalpelPath(const JsonFields& node, const Scene& scene, ObjectId mesh);
+nlohmann::ordered_json scalpelPathJson(const Scene& scene, const ScalpelPath& path);
+
 }  // namespace dovetail

@@ -22,7 +22,7 @@ target_include_directories(io_tests PRIVATE ${GDCM_INCLUDE_DIRS})
 dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/session_file_test.cpp
   edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
-target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp)  # issue 13, item 5
+target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp edit/scalpel_path_command_test.cpp)  # issue 13, item 5
 target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
@@ -93,6 +93,7 @@ if(TARGET dovetail_ui_support)
   dovetail_test(ui_logic_tests ui/transfer_editing_test.cpp ui/interactive_quality_test.cpp ui/viewer_logic_test.cpp
     ui/replay_timeline_test.cpp)
   target_link_libraries(ui_logic_tests PRIVATE dovetail_ui_math dovetail_ui_support dovetail_edit dovetail_io)
+  target_sources(ui_logic_tests PRIVATE ui/scalpel_path_editing_test.cpp)  # issue 13, item 5: the path panel
 endif()
 
 # The workstation's window driven by real X input: Xvfb and xdotool (XTEST).
@@ -113,6 +114,10 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   dovetail_test(slice_view_window_tests ui/slice_view_window_test.cpp ui/window_driver.cpp)
   target_link_libraries(slice_view_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(slice_view_window_tests dovetail)
+  # The scalpel-path panel: the depth slider, the profile, the view along the path (issue 13, items 4-5).
+  dovetail_test(scalpel_path_window_tests ui/scalpel_path_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(scalpel_path_window_tests PRIVATE nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(scalpel_path_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.
@@ -124,7 +129,8 @@ target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
 # Planning tools (issue 13) against closed forms: registration, picking, measurements, clearance, the scalpel path.
 dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
-  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp)
+  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp
+  planning/path_view_test.cpp)
 target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
 add_dependencies(planning_tests dovetail)
 target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/path_view.h"
 #include "render/image_texture.h"
+#include "scene/scene_objects.h"
 
 namespace dovetail {
 namespace {
@@ -11,6 +13,9 @@ namespace {
 constexpr float kGap = 2.0f;  // ImGui units between the views
 const ImU32 kCursorColour = IM_COL32(255, 220, 60, 220);
 const ImU32 kLabelColour = IM_COL32(230, 230, 230, 255);
+const ImU32 kTipColour = IM_COL32(80, 255, 120, 255);
+const glm::vec3 kStructureTint(1.0f, 0.15f, 0.1f);
+constexpr double kPathField = 60.0;  // mm across the view along the path: the blade's surroundings
 
 // The volume the slices show: the first visible one, else the first.
 const Volume* shownVolume(const Scene& scene) {
@@ -41,6 +46,13 @@ SliceViews::SliceViews() {
     views_[0].orientation = SliceOrientation::Axial;
     views_[1].orientation = SliceOrientation::Coronal;
     views_[2].orientation = SliceOrientation::Sagittal;
+    views_[3].alongPath = true;
+}
+
+void SliceViews::setPath(const ScalpelPath* path) {
+    if (path) path_ = *path;
+    else path_.reset();
+    shown_ = path ? 4 : 3;
 }
 
 SliceViews::~SliceViews() = default;
@@ -64,14 +76,18 @@ void SliceViews::layout(const Scene& scene, const ImVec2& origin, const ImVec2& 
         cursor_ = centre;
         haveCursor_ = true;
     }
-    const float side = std::max(1.0f, std::min(size.x, (size.y - 2 * kGap) / 3.0f));
-    for (size_t i = 0; i < views_.size(); ++i) {
+    const float side = std::max(1.0f, std::min(size.x, (size.y - float(shown_ - 1) * kGap) / float(shown_)));
+    for (size_t i = 0; i < shown_; ++i) {
         View& view = views_[i];
         view.origin = ImVec2(origin.x, origin.y + float(i) * (side + kGap));
         view.size = ImVec2(side, side);
         const int pixels = std::max(1, int(std::lround(side * pixelsPerUnit)));
-        const SliceAxes axes = patientSliceAxes(view.orientation, patientToWorld);
-        view.frame = sliceFrame(axes, cursor_, centre, volume ? volumeField(*volume, axes) : 200.0, pixels, pixels);
+        if (view.alongPath) {
+            view.frame = pathSliceFrame(*path_, patientToWorld, kPathField, pixels, pixels);
+        } else {
+            const SliceAxes axes = patientSliceAxes(view.orientation, patientToWorld);
+            view.frame = sliceFrame(axes, cursor_, centre, volume ? volumeField(*volume, axes) : 200.0, pixels, pixels);
+        }
         // Remade only when what they show changed: the cursor, the volume,
         // the meshes' poses and visibility, the view's size.
         std::vector<double> key = {cursor_.x, cursor_.y, cursor_.z, double(pixels)};
@@ -83,11 +99,21 @@ void SliceViews::layout(const Scene& scene, const ImVec2& origin, const ImVec2& 
             key.insert(key.end(), {double(mesh.id), double(mesh.visible), double(mesh.positions.size())});
             appendMatrix(key, mesh.transform);
         }
+        const Volume* structure = nullptr;
+        if (view.alongPath) {
+            key.insert(key.end(), {path_->entry.x, path_->entry.y, path_->entry.z, path_->target.x, path_->target.y,
+                                   path_->target.z, path_->depth, double(path_->structure.object),
+                                   path_->structure.threshold.value_or(-1.0)});
+            if (path_->structure.isVolume()) structure = findVolume(scene, path_->structure.object);
+            if (structure) appendMatrix(key, structure->transform);
+        }
         if (key == view.drawnFor) continue;
         view.drawnFor = key;
         if (!view.texture) view.texture = std::make_unique<ImageTexture>();
-        view.texture->upload(volume ? sliceImage(*volume, view.frame, defaultWindow(*volume))
-                                    : Image(view.frame.width, view.frame.height));
+        Image image = volume ? sliceImage(*volume, view.frame, defaultWindow(*volume))
+                             : Image(view.frame.width, view.frame.height);
+        if (structure) tintStructure(image, *structure, view.frame, *path_->structure.threshold, kStructureTint, 0.7f);
+        view.texture->upload(image);
         view.outlines.clear();
         for (const Mesh& mesh : scene.meshes) {
             if (!mesh.visible) continue;
@@ -102,7 +128,8 @@ void SliceViews::layout(const Scene& scene, const ImVec2& origin, const ImVec2& 
 }
 
 bool SliceViews::press(const ImVec2& at) {
-    for (const View& view : views_) {
+    for (size_t i = 0; i < shown_; ++i) {
+        const View& view = views_[i];
         if (at.x < view.origin.x || at.y < view.origin.y || at.x >= view.origin.x + view.size.x ||
             at.y >= view.origin.y + view.size.y)
             continue;
@@ -114,7 +141,8 @@ bool SliceViews::press(const ImVec2& at) {
 }
 
 void SliceViews::draw(ImDrawList* draw) const {
-    for (const View& view : views_) {
+    for (size_t i = 0; i < shown_; ++i) {
+        const View& view = views_[i];
         const ImVec2 end(view.origin.x + view.size.x, view.origin.y + view.size.y);
         draw->PushClipRect(view.origin, end, true);
         draw->AddRectFilled(view.origin, end, IM_COL32(0, 0, 0, 255));
@@ -129,6 +157,14 @@ void SliceViews::draw(ImDrawList* draw) const {
         const ImVec2 at = view.toScreen(cursor_, pixelsPerUnit_);
         draw->AddLine(ImVec2(view.origin.x, at.y), ImVec2(end.x, at.y), kCursorColour);
         draw->AddLine(ImVec2(at.x, view.origin.y), ImVec2(at.x, end.y), kCursorColour);
+        if (view.alongPath) {
+            // The tip at the view's centre; the plane is the tip's, so the blade shows as a point.
+            const ImVec2 tip = view.toScreen(pathPoint(*path_, path_->depth), pixelsPerUnit_);
+            draw->AddCircle(tip, 5.0f, kTipColour, 12, 1.5f);
+            draw->AddText(ImVec2(view.origin.x + 3, end.y - 16), kLabelColour, "along the path");
+            draw->PopClipRect();
+            continue;
+        }
         const std::array<const char*, 4> letters = edgeLetters(view.orientation);
         const float middleX = 0.5f * (view.origin.x + end.x), middleY = 0.5f * (view.origin.y + end.y);
         draw->AddText(ImVec2(view.origin.x + 3, middleY - 7), kLabelColour, letters[0]);
@@ -154,11 +190,12 @@ ImVec4 SliceViews::drawCursor(ImDrawList* draw, const ScreenView& view, const Im
 nlohmann::json SliceViews::stateJson(double pixelsPerUnit) const {
     nlohmann::json state;
     state["cursor"] = {cursor_.x, cursor_.y, cursor_.z};
-    for (const View& view : views_) {
+    for (size_t i = 0; i < shown_; ++i) {
+        const View& view = views_[i];
         const ImVec2 at = view.toScreen(cursor_, pixelsPerUnit_);
         nlohmann::json outlines = nlohmann::json::array();
         for (const auto& [colour, loop] : view.outlines) outlines.push_back({{"points", loop.points.size()}, {"closed", loop.closed}});
-        state["views"][sliceOrientationName(view.orientation)] = {
+        state["views"][view.alongPath ? "along_path" : sliceOrientationName(view.orientation)] = {
             {"rect", {view.origin.x * pixelsPerUnit, view.origin.y * pixelsPerUnit, view.size.x * pixelsPerUnit,
                       view.size.y * pixelsPerUnit}},
             {"cursor", {at.x * pixelsPerUnit, at.y * pixelsPerUnit}},

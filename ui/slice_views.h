@@ -6,6 +6,7 @@
 // the slice images reach the window through render/image_texture.h.
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <imgui.h>
@@ -13,6 +14,7 @@
 
 #include "geometry/mesh_cross_section.h"
 #include "planning/slice_image.h"
+#include "scene/planning_setups.h"
 #include "scene/scene.h"
 #include "ui/handles_overlay.h"
 #include "ui/screen_view.h"
@@ -31,6 +33,10 @@ public:
 
     // A new scene: the cursor goes back to the centre of its first volume.
     void reset();
+    // With a path, a fourth view below the three: the slice through the
+    // blade's tip perpendicular to the path (planning/path_view.h), its
+    // structure tinted, the tip marked; nullptr: three views.
+    void setPath(const ScalpelPath* path);
     // Places the views in the column at `origin` (ImGui units) and brings their
     // images and outlines up to date with the scene and the cursor.
     void layout(const Scene& scene, const ImVec2& origin, const ImVec2& size, double pixelsPerUnit);
@@ -48,6 +54,7 @@ public:
 private:
     struct View {
         SliceOrientation orientation = SliceOrientation::Axial;
+        bool alongPath = false;           // the view perpendicular to the path
         ImVec2 origin{0, 0}, size{0, 0};  // ImGui units
         SliceFrame frame;                 // in framebuffer pixels
         std::unique_ptr<ImageTexture> texture;
@@ -55,7 +62,9 @@ private:
         std::vector<double> drawnFor;     // what the image and outlines were made from
         ImVec2 toScreen(const glm::dvec3& world, double pixelsPerUnit) const;
     };
-    std::array<View, 3> views_;
+    std::array<View, 4> views_;  // axial, coronal, sagittal, along the path
+    size_t shown_ = 3;           // 4 with a path
+    std::optional<ScalpelPath> path_;
     glm::dvec3 cursor_{0.0};
     bool haveCursor_ = false;
     double pixelsPerUnit_ = 1.0;

@@ -34,6 +34,7 @@
 #include "ui/interactive_quality.h"
 #include "ui/mesh_panel.h"
 #include "ui/plan_saving.h"
+#include "ui/scalpel_path_panel.h"
 #include "ui/scene_loading.h"
 #include "ui/scene_panel.h"
 #include "ui/session_panel.h"
@@ -114,6 +115,7 @@ private:
     HandlesOverlay handles_;
     InteractiveQuality quality_;
     SliceViews slices_;
+    ScalpelPathPanel pathPanel_;
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -221,6 +223,7 @@ void ViewerWindow::finishLoading(LoadedScene loaded) {
     glfwSetWindowSize(window_.window(), ScenePanel::kPanelWidth + scene.render.width + sliceColumn(windowHeight),
                       windowHeight);
     slices_.reset();
+    pathPanel_.reset();
     haveFrame_ = false;
     framesOfScene_ = 0;
 }
@@ -242,7 +245,7 @@ int ViewerWindow::run() {
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
         const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0 ||
-                          (workspace_ && workspace_->sessions.playing());
+                          (workspace_ && (workspace_->sessions.playing() || pathPanel_.computing()));
         if (busy) {
             glfwPollEvents();
         } else {
@@ -457,6 +460,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
+        pathPanel_.draw(context, showSlices_ ? &slices_.cursor() : nullptr);
         volumePanel_.draw(context, input);
         renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
         if (lastInteractiveMs_ > 0.0)
@@ -479,6 +483,7 @@ void ViewerWindow::overlays(const ImageArea& area) {
     cursorBox_ = showSlices_ ? slices_.drawCursor(draw, view, area) : ImVec4(0, 0, 0, 0);
     draw->PopClipRect();
     if (!showSlices_) return;
+    slices_.setPath(pathPanel_.shownPath(context.document.scene()));
     const ImVec2 column(area.origin.x + area.size.x, 0.0f);
     slices_.layout(context.document.scene(), column, ImVec2(float(slicePixels_ / pixelsPerUnit_), area.size.y), pixelsPerUnit_);
     slices_.draw(draw);
@@ -609,6 +614,7 @@ void ViewerWindow::writeState() {
         state["slices"] = slices_.stateJson(pixelsPerUnit_);
     }
     state["covered"] = covered;
+    state["scalpel_path"] = pathPanel_.stateJson(scene, pixelsPerUnit_);
     // Each volume's transfer function and, where its editor is on screen, the
     // canvas and its points in window pixels.
     for (const Volume& volume : scene.volumes) {
