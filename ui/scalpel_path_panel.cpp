@@ -178,10 +178,14 @@ void ScalpelPathPanel::depthSlider(ViewerContext& context, const ScalpelPath& pa
     const double low = 0.0;
     ImGui::SetNextItemWidth(-1.0f);
     // Unrounded: the blade goes where the pointer is, not to the shown digits.
-    if (ImGui::SliderScalar("##depth", ImGuiDataType_Double, &depth, &low, &length, "%.2f mm",
-                            ImGuiSliderFlags_NoRoundToFormat))
-        context.execute(std::make_unique<SetScalpelDepth>(path.mesh, std::clamp(depth, 0.0, length)));
-    followItemGesture(context.document);
+    const bool moved = ImGui::SliderScalar("##depth", ImGuiDataType_Double, &depth, &low, &length, "%.2f mm",
+                                           ImGuiSliderFlags_NoRoundToFormat);
+    // A press moves the blade at once: the gesture opens before that first
+    // edit, so the press and the drag after it are one undo step.
+    Document& document = context.document;
+    if (ImGui::IsItemActivated() && !document.gestureOpen()) document.beginGesture();
+    if (moved) context.execute(std::make_unique<SetScalpelDepth>(path.mesh, std::clamp(depth, 0.0, length)));
+    if (ImGui::IsItemDeactivated() && document.gestureOpen()) document.endGesture();
     sliderMin_ = ImGui::GetItemRectMin();
     sliderMax_ = ImGui::GetItemRectMax();
     grabSize_ = std::min(ImGui::GetStyle().GrabMinSize, sliderMax_.x - sliderMin_.x - 2 * kSliderGrabPadding);

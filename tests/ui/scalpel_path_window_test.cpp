@@ -6,8 +6,10 @@
 // `dovetail plan-check` gives; F6 shows the view perpendicular to the path.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <glm/glm.hpp>
 
@@ -22,7 +24,7 @@ using test::ViewerProcess;
 using test::VirtualDisplay;
 
 const fs::path kScenes = fs::path(DOVETAIL_SOURCE) / "sample_data/scenes";
-const glm::dvec3 kEntry(30, -30, 50), kTarget(0, 10, 10);  // 50 mm, into the vessels at the head's middle
+const glm::dvec3 kEntry(30, -30, 50), kTarget(48, 2, -3);  // from the blade, 65 mm into a vessel near the middle
 
 glm::dvec3 vec3(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 // The translation of a row-major 4x4 (the state's "transform"): the blade's tip.
@@ -68,10 +70,12 @@ TEST_F(ScalpelPathWindowTest, DepthSliderAdvancesTheBladeAndTheProfileMatchesPla
     ASSERT_FALSE(viewer.window().empty()) << viewer.log();
     // The profile comes in off the UI thread; the state is asked again until it has.
     nlohmann::json state;
-    for (int tries = 0; tries < 60; ++tries) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+    while (std::chrono::steady_clock::now() < deadline) {
         state = viewer.state();
         ASSERT_FALSE(state.empty()) << viewer.log();
         if (state["scalpel_path"].contains("first_depth_under_margin")) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
     const nlohmann::json& path = state["scalpel_path"];
     ASSERT_TRUE(path.contains("first_depth_under_margin")) << state.dump(2);
