@@ -61,42 +61,56 @@ PathProfileWorker::~PathProfileWorker() {
     if (running_.valid()) running_.wait();
 }
 
-void PathProfileWorker::request(const Scene& scene, const ScalpelPath& path) {
-    // What the profile depends on: the path less its depth, the blade's
-    // triangles and the structure's voxels and placement (not the blade's pose).
-    auto job = std::make_unique<Job>();
-    job->path = path;
-    job->path.depth = 0.0;
-    std::string& key = job->key;
+namespace {
+
+// What the profile depends on: the path less its depth, the blade's
+// triangles and the structure's voxels and placement (not the blade's pose).
+std::string setupKey(const Scene& scene, const ScalpelPath& path) {
+    std::string key;
     appendNumbers(key, {double(path.mesh), path.entry.x, path.entry.y, path.entry.z, path.target.x, path.target.y,
                         path.target.z, path.margin, double(path.profileSamples), double(path.structure.object),
                         path.structure.threshold.value_or(-1e300)});
-    const Mesh* blade = findMesh(scene, path.mesh);
-    if (blade) {
-        job->scene.meshes.push_back(*blade);
-        appendNumbers(key, {double(blade->positions.size())});
-    }
+    if (const Mesh* blade = findMesh(scene, path.mesh)) appendNumbers(key, {double(blade->positions.size())});
+    auto appendPlacement = [&](const glm::dmat4& transform) {
+        for (int c = 0; c < 4; ++c) appendNumbers(key, {transform[c].x, transform[c].y, transform[c].z, transform[c].w});
+    };
     if (path.structure.isVolume()) {
         if (const Volume* volume = findVolume(scene, path.structure.object)) {
-            job->scene.volumes.push_back(*volume);
-            for (int c = 0; c < 4; ++c)
-                appendNumbers(key, {volume->transform[c].x, volume->transform[c].y, volume->transform[c].z,
-                                    volume->transform[c].w});
+            appendPlacement(volume->transform);
             appendNumbers(key, {double(volume->voxels.count())});
         }
     } else if (const Mesh* structure = findMesh(scene, path.structure.object)) {
-        job->scene.meshes.push_back(*structure);
-        for (int c = 0; c < 4; ++c)
-            appendNumbers(key, {structure->transform[c].x, structure->transform[c].y, structure->transform[c].z});
+        appendPlacement(structure->transform);
+        appendNumbers(key, {double(structure->positions.size())});
     }
+    return key;
+}
+
+}  // namespace
+
+void PathProfileWorker::request(const Scene& scene, const ScalpelPath& path) {
+    // Asked every frame: the key first, the copies only for a new set-up.
+    std::string key = setupKey(scene, path);
     if (key == wanted_) return;
     wanted_ = key;
-    if (doneKey_ == key) return;
-    if (running_.valid()) {
-        waiting_ = runningKey_ == key ? nullptr : std::move(job);
+    // (A finished profile is kept only while nothing runs: the running one replaces it.)
+    if (doneKey_ == key && !running_.valid()) return;
+    if (running_.valid() && runningKey_ == key) {
+        waiting_.reset();
         return;
     }
-    start(std::move(job));
+    auto job = std::make_unique<Job>();
+    job->key = std::move(key);
+    job->path = path;
+    job->path.depth = 0.0;
+    if (const Mesh* blade = findMesh(scene, path.mesh)) job->scene.meshes.push_back(*blade);
+    if (path.structure.isVolume()) {
+        if (const Volume* volume = findVolume(scene, path.structure.object)) job->scene.volumes.push_back(*volume);
+    } else if (const Mesh* structure = findMesh(scene, path.structure.object)) {
+        job->scene.meshes.push_back(*structure);
+    }
+    if (running_.valid()) waiting_ = std::move(job);
+    else start(std::move(job));
 }
 
 void PathProfileWorker::start(std::unique_ptr<Job> job) {

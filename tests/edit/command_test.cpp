@@ -308,7 +308,7 @@ TEST(CommandJson, ErrorsNameTheSourceAndTheKey) {
               "'registration')");
     EXPECT_EQ(errorOf(R"({"transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})"),
               "events.jsonl: line 7: transform: unknown key (expected one of: 'render', 'camera', or an object: "
-              "'landmark', 'measurement', 'mesh', 'scalpel', 'volume')");
+              "'landmark', 'measurement', 'mesh', 'scalpel', 'scalpel_path', 'volume')");
     EXPECT_EQ(errorOf(R"({"mesh": "plate"})"),
               "events.jsonl: line 7: (top level): expected a change: one of 'transform', 'color', 'lit', 'visible', "
               "'registration'");

@@ -38,7 +38,8 @@ const PathProfile& waitFor(PathProfileWorker& worker) {
         if (!worker.profile()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     EXPECT_NE(worker.profile(), nullptr) << worker.error();
-    return *worker.profile();
+    static const PathProfile none;  // a failure above, not a crash
+    return worker.profile() ? *worker.profile() : none;
 }
 
 }  // namespace
@@ -126,4 +127,27 @@ TEST(ScalpelPathEditing, ProfileOffTheUiThreadEqualsTheOneInPlace) {
     const PathProfile& widened = waitFor(worker);
     ASSERT_TRUE(widened.firstDepthUnderMargin.has_value());
     EXPECT_LT(*widened.firstDepthUnderMargin, *expected.firstDepthUnderMargin);
+}
+
+// Back to a set-up whose profile is held while another computes: once that
+// one is in (and has replaced it), the set-up asked for is computed again.
+TEST(ScalpelPathEditing, ReturningToAnEarlierSetUpGetsItsProfileBack) {
+    Scene scene = bladeScene();
+    ScalpelPath path = pathFromBlade(scene.meshes[0], 60.0);
+    path.structure = {scene.volumes[0].id, 0.5};
+    path.profileSamples = 16;
+    PathProfileWorker worker;
+    worker.request(scene, path);
+    const std::optional<double> first = waitFor(worker).firstDepthUnderMargin;
+    ScalpelPath wider = path;
+    wider.margin = 6.0;
+    worker.request(scene, wider);
+    worker.request(scene, path);  // asked back before the wider one is in
+    for (int i = 0; i < 6000 && worker.computing(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        worker.poll();
+    }
+    EXPECT_FALSE(worker.computing());
+    ASSERT_NE(worker.profile(), nullptr) << "the wider profile came in and replaced the one asked for";
+    EXPECT_EQ(worker.profile()->firstDepthUnderMargin, first);
 }
