@@ -167,6 +167,8 @@ void ScalpelPathPanel::editPath(ViewerContext& context, const ScalpelPath& path,
         context.execute(std::make_unique<SetCamera>(
             cameraAlongPath(path, scene.camera, patient ? patient->transform : glm::dmat4(1.0))));
     }
+    lookButton_ = ImVec2(0.5f * (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x),
+                         0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y));
     ImGui::SameLine();
     if (ImGui::Button("remove path")) context.execute(EditScalpelPath::remove(path.mesh));
 }
@@ -286,6 +288,7 @@ nlohmann::json ScalpelPathPanel::stateJson(const Scene& scene, double pixelsPerU
         const float middle = 0.5f * (sliderMin_.y + sliderMax_.y);
         state["slider"] = {{"zero", {zero * pixelsPerUnit, middle * pixelsPerUnit}},
                            {"full", {full * pixelsPerUnit, middle * pixelsPerUnit}}};
+        state["look_along_button"] = {lookButton_.x * pixelsPerUnit, lookButton_.y * pixelsPerUnit};
     }
     return state;
 }

@@ -41,6 +41,7 @@ private:
     PathProfileWorker worker_;
     ImVec2 sliderMin_{0, 0}, sliderMax_{0, 0};  // the slider's frame, ImGui units
     float grabSize_ = 0.0f;
+    ImVec2 lookButton_{0, 0};  // the "look along path" button's centre
     bool drawn_ = false;
 };
 

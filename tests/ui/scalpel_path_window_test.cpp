@@ -138,6 +138,18 @@ TEST_F(ScalpelPathWindowTest, DepthSliderAdvancesTheBladeAndTheProfileMatchesPla
     ASSERT_TRUE(sliced["slices"]["views"].contains("along_path")) << sliced.dump(2);
     const nlohmann::json& alongView = sliced["slices"]["views"]["along_path"];
     EXPECT_GT(alongView["rect"][1].get<double>(), sliced["slices"]["views"]["sagittal"]["rect"][1].get<double>());
+
+    // "look along path": the 3D camera on the line, looking at the target.
+    const nlohmann::json& button = sliced["scalpel_path"]["look_along_button"];
+    viewer.moveTo(std::round(button[0].get<double>()), std::round(button[1].get<double>()));
+    // ImGui sees the pointer over the button a frame before the press: a pause between.
+    viewer.xdotool("sleep 0.2 mousedown 1 sleep 0.1 mouseup 1");
+    nlohmann::json looking = viewer.state();
+    ASSERT_FALSE(looking.empty()) << viewer.log();
+    const glm::dvec3 eye = vec3(looking["camera"]["eye"]), centre = vec3(looking["camera"]["center"]);
+    EXPECT_NEAR(glm::length(centre - kTarget), 0.0, 1e-9);
+    EXPECT_NEAR(glm::length(glm::normalize(centre - eye) - along), 0.0, 1e-9);
+    EXPECT_NEAR(glm::dot(vec3(looking["camera"]["up"]), along), 0.0, 1e-9);
 }
 
 }  // namespace
