@@ -9,14 +9,18 @@ namespace dovetail {
 
 SessionPlayer::SessionPlayer(Document& document, SessionFile session, std::set<std::string> pinnedRenderKeys)
     : document_(document), session_(std::move(session)), pinnedRenderKeys_(std::move(pinnedRenderKeys)) {
+    // Played on a copy: what an event may name (a scalpel's path) can depend
+    // on the events before it.
+    Scene ahead = document_.scene();
     for (const SessionEvent& event : session_.events) {
-        std::unique_ptr<Command> checked = command(event, document_.scene());
+        std::unique_ptr<Command> checked = command(event, ahead);
         if (!checked) continue;
         try {
-            checked->check(document_.scene());
+            checked->check(ahead);
         } catch (const std::invalid_argument& error) {
             throw InputError(session_.label, "line " + std::to_string(event.line), error.what());
         }
+        checked->apply(ahead);
     }
 }
 

@@ -17,9 +17,10 @@ namespace dovetail {
 
 class SessionPlayer {
 public:
-    // Checks every event against the document's scene before anything is
-    // applied (objects named, keys, values: names never change, so what reads
-    // now reads when it is due). Keys of "render" events in
+    // Checks every event before anything is applied, each against the scene
+    // as the events before it leave it (objects named, keys, values; a
+    // scalpel depth needs the path an earlier event added), on a copy of the
+    // document's scene. Keys of "render" events in
     // `pinnedRenderKeys` ("width", "slices") are dropped, so values given on
     // the command line hold for the whole replay. Throws InputError naming
     // the session file and the line.

@@ -7,9 +7,13 @@
 #include "edit/document.h"
 #include "edit/scalpel_depth_command.h"
 #include "edit/scalpel_path_command.h"
+#include "edit/session_player.h"
+#include "edit/session_recorder.h"
 #include "io/input_error.h"
 #include "io/scene_file.h"
+#include "io/session_file.h"
 #include "planning/scalpel_path.h"
+#include "tests/edit/session_test_files.h"
 
 using namespace dovetail;
 
@@ -32,6 +36,11 @@ ScalpelPath straightDown(ObjectId mesh) {
     path.entry = {0, 0, 30};
     path.target = {0, 0, -10};
     path.depth = 5.0;
+    return path;
+}
+
+ScalpelPath withDepth(ScalpelPath path, double depth) {
+    path.depth = depth;
     return path;
 }
 
@@ -180,4 +189,47 @@ TEST(ScalpelPathEdit, BadPathsAreRefusedNamingTheProblem) {
     EXPECT_NE(readError(R"({"scalpel_path": "scalpel", "set": {"entry": [0, 0, 0], "target": [1, 0, 0],
                            "volume": "vessels"}})").find("expected 'threshold' with 'volume'"),
               std::string::npos);
+}
+
+// Recorded to a session file and played back on the scene file, as
+// `dovetail view --record` and `dovetail replay` do: a path added, changed,
+// the blade advanced by a drag, an undo, the path removed and put back.
+TEST(ScalpelPathEdit, ARecordedSessionReplaysThePathEdits) {
+    namespace fs = std::filesystem;
+    const fs::path folder = dovetail::testing::sessionScratch("scalpel_path");
+    const std::string scenePath = dovetail::testing::writeText(folder / "scenes" / "scene.json",
+                                                            dovetail::testing::kSessionSceneText);
+    const std::string sessionPath = (folder / "s.jsonl").string();
+    Document document(loadSceneFile(scenePath));
+    const ObjectId plate = document.scene().meshes[0].id;
+    double now = 0.0;
+    {
+        SessionRecorder recorder(document, sessionPath, scenePath, [&] { return now; });
+        ScalpelPath path = straightDown(plate);
+        path.structure = {document.scene().volumes[0].id, 0.5};
+        document.execute(EditScalpelPath::set(path));
+        now = 0.5;
+        path.target = {5, 0, -10};
+        document.execute(EditScalpelPath::set(withDepth(path, 7.0)));
+        document.beginGesture();
+        for (double depth : {8.0, 9.5, 11.0}) {
+            now += 0.125;
+            document.execute(std::make_unique<SetScalpelDepth>(plate, depth));
+        }
+        document.endGesture();
+        now = 1.5;
+        document.undo();
+        document.execute(EditScalpelPath::remove(plate));
+        now = 2.0;
+        document.undo();
+        EXPECT_EQ(recorder.eventsWritten(), 8u);
+    }
+    SessionFile session = readSessionFile(sessionPath);
+    Document replayed(loadSceneFile((fs::path(session.directory) / session.header.scene).string()));
+    SessionPlayer player(replayed, session);
+    player.advanceTo(player.duration());
+    EXPECT_EQ(player.applied(), 8u);
+    EXPECT_TRUE(replayed.scene() == document.scene());
+    ASSERT_EQ(replayed.scene().scalpelPaths.size(), 1u);
+    EXPECT_EQ(replayed.scene().scalpelPaths[0].depth, 7.0);
 }
