@@ -72,7 +72,8 @@ std::string setupKey(const Scene& scene, const ScalpelPath& path) {
                         path.structure.threshold.value_or(-1e300)});
     if (const Mesh* blade = findMesh(scene, path.mesh)) appendNumbers(key, {double(blade->positions.size())});
     auto appendPlacement = [&](const glm::dmat4& transform) {
-        for (int c = 0; c < 4; ++c) appendNumbers(key, {transform[c].x, transform[c].y, transform[c].z, transform[c].w});
+        for (int c = 0; c < 4; ++c)
+            appendNumbers(key, {transform[c].x, transform[c].y, transform[c].z, transform[c].w});
     };
     if (path.structure.isVolume()) {
         if (const Volume* volume = findVolume(scene, path.structure.object)) {

@@ -87,7 +87,8 @@ void ScalpelPathPanel::choosePath(ViewerContext& context) {
     if (ImGui::BeginCombo("path of", shown.c_str())) {
         for (const ScalpelPath& path : scene.scalpelPaths) {
             ImGui::PushID(int(path.mesh));
-            if (ImGui::Selectable(("'" + meshName(scene, path.mesh) + "'").c_str(), path.mesh == mesh_)) mesh_ = path.mesh;
+            const std::string name = "'" + meshName(scene, path.mesh) + "'";
+            if (ImGui::Selectable(name.c_str(), path.mesh == mesh_)) mesh_ = path.mesh;
             ImGui::PopID();
         }
         ImGui::EndCombo();

@@ -181,9 +181,11 @@ TEST(ScalpelPathEdit, BadPathsAreRefusedNamingTheProblem) {
         }
         return std::string("no error");
     };
-    EXPECT_NE(readError(R"({"scalpel_path": "knife", "remove": true})").find("s.jsonl: line 7: scalpel_path: no mesh named 'knife'"),
+    EXPECT_NE(readError(R"({"scalpel_path": "knife", "remove": true})")
+                  .find("s.jsonl: line 7: scalpel_path: no mesh named 'knife'"),
               std::string::npos);
-    EXPECT_NE(readError(R"({"scalpel_path": "scalpel", "remove": true})").find("has no scalpel path"), std::string::npos);
+    EXPECT_NE(readError(R"({"scalpel_path": "scalpel", "remove": true})").find("has no scalpel path"),
+              std::string::npos);
     EXPECT_NE(readError(R"({"scalpel_path": "scalpel", "set": {"entry": [0, 0, 0]}})").find("set: expected 'target'"),
               std::string::npos);
     EXPECT_NE(readError(R"({"scalpel_path": "scalpel", "set": {"entry": [0, 0, 0], "target": [1, 0, 0],

@@ -109,7 +109,8 @@ TEST(ScalpelPathEditing, ProfileOffTheUiThreadEqualsTheOneInPlace) {
     EXPECT_EQ(worker.profile(), nullptr);
     const PathProfile& computed = waitFor(worker);
     ASSERT_EQ(computed.samples.size(), expected.samples.size());
-    for (size_t i = 0; i < computed.samples.size(); ++i) EXPECT_EQ(computed.samples[i].distance, expected.samples[i].distance);
+    for (size_t i = 0; i < computed.samples.size(); ++i)
+        EXPECT_EQ(computed.samples[i].distance, expected.samples[i].distance);
     EXPECT_EQ(computed.firstDepthUnderMargin, expected.firstDepthUnderMargin);
     // The depth alone, or the blade's pose, changes no profile: nothing recomputed.
     ScalpelPath deeper = path;

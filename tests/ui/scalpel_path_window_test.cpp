@@ -101,7 +101,8 @@ TEST_F(ScalpelPathWindowTest, DepthSliderAdvancesTheBladeAndTheProfileMatchesPla
     const glm::dvec2 zero(path["slider"]["zero"][0].get<double>(), path["slider"]["zero"][1].get<double>());
     const glm::dvec2 full(path["slider"]["full"][0].get<double>(), path["slider"]["full"][1].get<double>());
     ASSERT_GT(full.x - zero.x, 100.0);
-    const double fromX = std::round(zero.x + 0.2 * (full.x - zero.x)), toX = std::round(zero.x + 0.7 * (full.x - zero.x));
+    const double fromX = std::round(zero.x + 0.2 * (full.x - zero.x));
+    const double toX = std::round(zero.x + 0.7 * (full.x - zero.x));
     const glm::dvec3 tipBefore = tipOf(state["transform"]);
     EXPECT_NEAR(glm::length(tipBefore - kEntry), 0.0, 1e-9) << "the blade starts at the entry (depth 0)";
     const int undoBefore = state["undo_count"].get<int>();
