@@ -6,6 +6,7 @@ std::string preintegratedMediumCode(int volumeCount, bool forSlices) {
     std::string text = R"glsl(
 uniform sampler2D preintegrationTable[VOLUME_COUNT];
 uniform vec2 tableFromValue[VOLUME_COUNT];  // table coordinate = texture value * x + y
+uniform int preintegrationSubsteps;         // ramps per piece of ray (render.preintegration_substeps)
 // The point on p's ray `offset` deeper (eye depth is -z).
 vec3 shareEnd(vec3 p, float offset, bool orthographicView) {
     return orthographicView ? vec3(p.xy, p.z - offset) : p * ((-p.z + offset) / -p.z);
@@ -21,38 +22,73 @@ vec4 tableLookup(sampler2D table, vec2 coordinate) {
     vec4 back = mix(texelFetch(table, base + ivec2(0, 1), 0), texelFetch(table, base + ivec2(1, 1), 0), f.x);
     return mix(front, back, f.y);
 }
+float insideVolume(vec3 coordinate) {
+    return float(all(greaterThanEqual(coordinate, vec3(0.0))) && all(lessThanEqual(coordinate, vec3(1.0))));
+}
+// 1 - exp(-x) as slice.frag takes it, keeping the digits of faint media.
+float opacityOfDepth(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x * (1.0 - x / 3.0)) : 1.0 - exp(-x); }
 )glsl";
-    // Polygons declare it already; slices take the share's ends from it.
-    if (forSlices) text += "uniform mat4 textureFromEye[VOLUME_COUNT];\n";
-    std::string calls;
+    if (forSlices) text += "uniform mat4 textureFromEye[VOLUME_COUNT];\n";  // polygons declare it already
+    // Per volume: the piece's ends in its texture, whether it is present (at
+    // the centre, as the one sample of the unintegrated code), and the scalar
+    // at the near end as a table coordinate.
+    std::string setUp, step;
     for (int i = 0; i < volumeCount; ++i) {
-        std::string v = std::to_string(i);
-        text += "void accumulateShare" + v + "(vec3 centre, vec3 front, vec3 back, inout float extinction, inout vec3 emission) {\n"
-                "    float inside = float(all(greaterThanEqual(centre, vec3(0.0))) && all(lessThanEqual(centre, vec3(1.0))));\n"
-                "    vec2 ends = vec2(textureLod(voxels[" + v + "], front, 0.0).r, textureLod(voxels[" + v + "], back, 0.0).r)\n"
-                "                * tableFromValue[" + v + "].x + tableFromValue[" + v + "].y;\n"
-                "    float middle = textureLod(voxels[" + v + "], 0.5 * (front + back), 0.0).r * tableFromValue[" + v + "].x\n"
-                "                   + tableFromValue[" + v + "].y;\n"
-                "    vec4 mean = 0.5 * (tableLookup(preintegrationTable[" + v + "], vec2(ends.x, middle)) +\n"
-                "                       tableLookup(preintegrationTable[" + v + "], vec2(middle, ends.y)));\n"
-                "    float scale = inside * extinctionScale[" + v + "];\n"
-                "    extinction += scale * mean.a;\n"
-                "    emission += scale * mean.rgb;\n}\n";
-        std::string m = "textureFromEye[" + v + "]";
-        if (forSlices)
-            calls += " accumulateShare" + v + "(textureCoordinate[" + v + "], (" + m + " * vec4(shareFront_, 1.0)).xyz, (" +
-                     m + " * vec4(shareBack_, 1.0)).xyz, extinction, emission);";
-        else
-            calls += " accumulateShare" + v + "((" + m + " * vec4(centre, 1.0)).xyz, (" + m + " * vec4(near, 1.0)).xyz, (" +
-                     m + " * vec4(far, 1.0)).xyz, extinction, emission);";
+        std::string v = std::to_string(i), m = "textureFromEye[" + v + "]";
+        auto scalarAt = [&](const std::string& coordinate) {
+            return "(textureLod(voxels[" + v + "], " + coordinate + ", 0.0).r * tableFromValue[" + v + "].x + tableFromValue[" +
+                   v + "].y)";
+        };
+        setUp += "    vec3 near" + v + " = (" + m + " * vec4(near, 1.0)).xyz, far" + v + " = (" + m + " * vec4(far, 1.0)).xyz;\n"
+                 "    float present" + v + " = insideVolume((" + m + " * vec4(centre, 1.0)).xyz) * extinctionScale[" + v + "];\n"
+                 "    float previous" + v + " = " + scalarAt("near" + v) + ";\n";
+        step += "        float next" + v + " = " + scalarAt("mix(near" + v + ", far" + v + ", f)") + ";\n"
+                "        vec4 mean" + v + " = tableLookup(preintegrationTable[" + v + "], vec2(previous" + v + ", next" + v + "));\n"
+                "        extinction += present" + v + " * mean" + v + ".a;\n"
+                "        emission += present" + v + " * mean" + v + ".rgb;\n"
+                "        previous" + v + " = next" + v + ";\n";
     }
+    // The piece from eye point `near` to `far`, of length `pieceLength`, cut
+    // into preintegrationSubsteps equal ramps; each ramp's medium is the sum
+    // of the volumes' table means, and the ramps are composited front to back.
+    // Returned as the homogeneous medium of that length that composites the
+    // same (the total optical depth, and the emission giving the same
+    // premultiplied colour), so the callers' Beer-Lambert step is unchanged.
+    text += "void compositePiece(vec3 centre, vec3 near, vec3 far, float pieceLength, inout float mediumExtinction,\n"
+            "                    inout vec3 mediumEmission) {\n" +
+            setUp +
+            "    float stepLength = pieceLength / float(preintegrationSubsteps);\n"
+            "    float depth = 0.0, transmittance = 1.0;\n"
+            "    vec3 color = vec3(0.0);\n"
+            "    for (int j = 1; j <= preintegrationSubsteps; ++j) {\n"
+            "        float f = float(j) / float(preintegrationSubsteps);\n"
+            "        float extinction = 0.0;\n"
+            "        vec3 emission = vec3(0.0);\n" +
+            step +
+            "        if (extinction > 0.0) {\n"
+            "            float alpha = opacityOfDepth(extinction * stepLength);\n"
+            "            color += transmittance * alpha / extinction * emission;\n"
+            "            transmittance *= 1.0 - alpha;\n"
+            "            depth += extinction * stepLength;\n"
+            "        }\n"
+            "    }\n"
+            "    if (!(depth > 0.0) || !(pieceLength > 0.0)) return;\n"
+            "    float extinction = depth / pieceLength;\n"
+            "    mediumExtinction += extinction;\n"
+            "    mediumEmission += color * (extinction / opacityOfDepth(depth));\n"
+            "}\n";
     if (forSlices) {
-        text += "#define ACCUMULATE_VOLUMES vec3 shareFront_ = shareEnd(eyePosition, -0.5 * sliceSpacing, orthographic),"
-                " shareBack_ = shareEnd(eyePosition, 0.5 * sliceSpacing, orthographic);" + calls + "\n";
+        // The slice's share: half a slab either side of its plane, along the
+        // ray of the length slice.frag composites.
+        text += "#define ACCUMULATE_VOLUMES compositePiece(eyePosition, shareEnd(eyePosition, -0.5 * sliceSpacing, orthographic),"
+                " shareEnd(eyePosition, 0.5 * sliceSpacing, orthographic), orthographic ? sliceSpacing"
+                " : sliceSpacing / dot(normalize(eyePosition), vec3(0.0, 0.0, -1.0)), extinction, emission);\n";
     } else {
         text += "#define PREINTEGRATED 1\n#define HAS_VOLUMES " + std::to_string(volumeCount > 0 ? 1 : 0) + "\n"
                 "void mediumBetween(vec3 centre, vec3 near, vec3 far, out float extinction, out vec3 emission) {\n"
-                "    extinction = 0.0;\n    emission = vec3(0.0);\n   " + calls + "\n}\n";
+                "    extinction = 0.0;\n    emission = vec3(0.0);\n" +
+                std::string(volumeCount > 0 ? "    compositePiece(centre, near, far, distance(near, far), extinction, emission);\n" : "") +
+                "}\n";
     }
     return text;
 }

@@ -226,6 +226,7 @@ void SlabRenderer::draw(const Scene& scene) {
 
     MediumPrograms& programs = *programs_;
     programs.sampling.setFrame(scene, view_, volumes_);
+    programs.sampling.setPreintegrationSubsteps(settings.preintegrationSubsteps);
     if (layout.sliceCount > 0) {
         volumes_.bind(programCache_.volumes());  // the others are not sampled
         programs.slice.use();

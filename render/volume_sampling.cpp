@@ -11,6 +11,7 @@ namespace dovetail {
 void MediumUniforms::locate(const ShaderProgram& program, const std::vector<size_t>& volumes, int tableUnit) {
     transferSegment = program.location("transferSegment");
     transferDelta = program.location("transferDelta");
+    preintegrationSubsteps = program.location("preintegrationSubsteps");
     textureFromEye.clear();
     valueToScalar.clear();
     unitDistance.clear();
@@ -103,6 +104,14 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
             setUniform(attached.uniforms.extinctionScale[i], static_cast<float>(extinctionScale(scene.volumes[volumes_[i]])));
             setUniform(attached.uniforms.textureFromEye[i], textureFromEye_[i]);
         }
+    }
+}
+
+void VolumeSampling::setPreintegrationSubsteps(int substeps) {
+    if (!preintegrated_) return;
+    for (const Attached& attached : programs_) {
+        attached.program->use();
+        setUniform(attached.uniforms.preintegrationSubsteps, substeps);
     }
 }
 

@@ -23,6 +23,7 @@ struct MediumUniforms {
     GLint transferSegment = -1, transferDelta = -1;
     std::vector<GLint> textureFromEye, valueToScalar, unitDistance, extinctionScale;
     std::vector<GLint> tableFromValue;  // pre-integration (absent otherwise: -1)
+    GLint preintegrationSubsteps = -1;  // pre-integration
     // `tableUnit`: the texture unit of slot 0's pre-integration table.
     void locate(const ShaderProgram& program, const std::vector<size_t>& volumes, int tableUnit);
 };
@@ -49,6 +50,9 @@ public:
     void setTransferFunctions(const Scene& scene, const VolumeTextures& textures);
     // Each frame: where the volumes are, and their opacity scales.
     void setFrame(const Scene& scene, const FrameView& view, const VolumeTextures& textures);
+    // Each frame, when preintegrated: render.preintegration_substeps of the
+    // settings rendered (a uniform: changing it builds nothing).
+    void setPreintegrationSubsteps(int substeps);
 
 private:
     struct Attached {

@@ -29,6 +29,7 @@ bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order);
 // What every source of settings (scene file, command line) is held to.
 constexpr int kMaxImageSide = 16384;  // pixels per side
 constexpr int kMaxSlices = 16384;
+constexpr int kMaxPreintegrationSubsteps = 64;  // ramps per share
 // width * height * msaa: the float target takes 20 bytes a sample (RGBA32F
 // colour and 32-bit depth), 5 GiB at this many.
 constexpr double kMaxSamplesInAll = 16384.0 * 16384.0;
@@ -50,6 +51,10 @@ struct RenderSettings {
     // slice's share of the ray, and a fragment's part of it, takes its medium
     // from the scalars at its two ends (render/preintegration_table.h).
     bool preintegration = false;
+    // Pre-integration: the ramps a share (or a fragment's part of one) is cut
+    // into, each between scalars read along the ray and composited front to
+    // back: k + 1 scalars per share instead of one sample.
+    int preintegrationSubsteps = 2;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab

@@ -218,8 +218,15 @@ private:
                 if (!last && t > t1 + 1e-9 * std::max(1.0, std::abs(t1))) break;
                 double sigma;
                 glm::dvec3 emission;
-                if (tables_.empty()) medium(volumes, count, t, sigma, emission);
-                else shareMedium(volumes, count, t, t - 0.5 * rayLength, t + 0.5 * rayLength, sigma, emission);
+                if (!tables_.empty()) {
+                    glm::dvec3 premultiplied;
+                    double alpha = piece(volumes, count, t, t - 0.5 * rayLength, t + 0.5 * rayLength, premultiplied);
+                    color += transmittance * premultiplied;
+                    transmittance *= 1.0 - alpha;
+                    sigma = 0.0;
+                } else {
+                    medium(volumes, count, t, sigma, emission);
+                }
                 if (sigma > 0) {
                     double alpha = -std::expm1(-sigma * rayLength);
                     color += transmittance * emission / sigma * alpha;
@@ -266,35 +273,56 @@ private:
         }
     }
 
-    // Pre-integrated (render.preintegration): the medium of the piece of ray
-    // [tFront, tBack] from each volume's table, as two ramps between the
-    // scalars at its ends and its middle,
-    // clamped to the volume, as GL's clamped texture reads them; whether the
-    // piece is inside a volume is decided at tCentre (the slice's plane), as
-    // for the one sample without pre-integration.
-    void shareMedium(const VolumeOnRay* volumes, size_t count, double tCentre, double tFront, double tBack,
-                     double& sigma, glm::dvec3& emission) const {
-        sigma = 0.0;
-        emission = glm::dvec3(0.0);
+    // Pre-integrated (render.preintegration): the piece of ray [tFront,
+    // tBack] as GL composites it (preintegration_shader.h): cut into
+    // render.preintegration_substeps equal ramps between the scalars at their
+    // ends, clamped to the volume as GL's clamped texture reads them, each
+    // ramp's medium the sum of the volumes' table means, composited front to
+    // back. Whether the piece is inside a volume is decided at tCentre (the
+    // slice's plane), as for the one sample without pre-integration. Returns
+    // the opacity; `premultiplied` the colour.
+    double piece(const VolumeOnRay* volumes, size_t count, double tCentre, double tFront, double tBack,
+                 glm::dvec3& premultiplied) const {
+        double present[kMaxVolumes], previous[kMaxVolumes];
+        auto scalarAt = [&](size_t i, double t) {
+            glm::dvec3 index = glm::clamp(volumes[i].origin + volumes[i].direction * t, glm::dvec3(-0.5),
+                                          glm::dvec3(scene_.volumes[i].dims) - 0.5);
+            bool within = false;
+            return scene_.volumes[i].sampleIndex(index, within);
+        };
         for (size_t i = 0; i < count; ++i) {
+            present[i] = 0.0;
             if (tCentre < volumes[i].tEnter || tCentre > volumes[i].tExit) continue;
             const Volume& volume = scene_.volumes[i];
             if (!contributes(volume)) continue;
             bool inside = false;
             volume.sampleIndex(volumes[i].origin + volumes[i].direction * tCentre, inside);
             if (!inside) continue;
-            auto scalarAt = [&](double t) {
-                glm::dvec3 index = glm::clamp(volumes[i].origin + volumes[i].direction * t, glm::dvec3(-0.5),
-                                              glm::dvec3(volume.dims) - 0.5);
-                bool within = false;
-                return volume.sampleIndex(index, within);
-            };
-            // Two ramps, front to middle and middle to back, as GL reads them.
-            const double middle = scalarAt(0.5 * (tFront + tBack));
-            glm::dvec4 mean = 0.5 * (tables_[i].lookup(scalarAt(tFront), middle) + tables_[i].lookup(middle, scalarAt(tBack)));
-            sigma += extinctionScale(volume) * mean.a;
-            emission += extinctionScale(volume) * glm::dvec3(mean);
+            present[i] = extinctionScale(volume);
+            previous[i] = scalarAt(i, tFront);
         }
+        const int substeps = scene_.render.preintegrationSubsteps;
+        const double stepLength = (tBack - tFront) / substeps;
+        premultiplied = glm::dvec3(0.0);
+        double transmittance = 1.0;
+        for (int j = 1; j <= substeps; ++j) {
+            const double t = tFront + (tBack - tFront) * j / substeps;
+            double sigma = 0.0;
+            glm::dvec3 emission(0.0);
+            for (size_t i = 0; i < count; ++i) {
+                if (!(present[i] > 0)) continue;
+                const double next = scalarAt(i, t);
+                glm::dvec4 mean = tables_[i].lookup(previous[i], next);
+                sigma += present[i] * mean.a;
+                emission += present[i] * glm::dvec3(mean);
+                previous[i] = next;
+            }
+            if (!(sigma > 0)) continue;
+            const double alpha = -std::expm1(-sigma * stepLength);
+            premultiplied += transmittance * emission / sigma * alpha;
+            transmittance *= 1.0 - alpha;
+        }
+        return 1.0 - transmittance;
     }
 
     // Slab mode, corrected and pre-integrated: exactly what the GL path
@@ -316,16 +344,7 @@ private:
         auto depthOf = [&](const RayHit& hit) { return depthAtOrigin + hit.t * depthPerT; };
         // The premultiplied medium of [tFront, tBack] and its opacity.
         auto piece = [&](double tCentre, double tFront, double tBack, glm::dvec3& premultiplied) {
-            double sigma;
-            glm::dvec3 emission;
-            shareMedium(volumes, count, tCentre, tFront, tBack, sigma, emission);
-            if (!(sigma > 0)) {
-                premultiplied = glm::dvec3(0.0);
-                return 0.0;
-            }
-            double alpha = -std::expm1(-sigma * (tBack - tFront));
-            premultiplied = emission / sigma * alpha;
-            return alpha;
+            return this->piece(volumes, count, tCentre, tFront, tBack, premultiplied);
         };
         // A hit, its colour rewritten for the medium m of opacity aM.
         auto compositeHit = [&](const RayHit& hit, const glm::dvec3& m, double aM, bool behindSlice) {
