@@ -2,6 +2,7 @@
 // against closed forms (preintegration_table_test.cpp derives them): a linear
 // ramp of scalar through one slab, and a homogeneous gel, which
 // pre-integration must leave as it was.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -39,15 +40,35 @@ Scene rampScene(bool orthographic) {
     return scene;
 }
 
-// The pre-integrated slab over the ramp 0..63 along 64 mm: the means of sigma
-// and of sigma times blue over [0, 40] (a = s / 80, blue = 2a) by the
-// antiderivatives H and K, plus 23 of sigma = ln 2, all blue; opacity
-// 1 - exp(-64 mean sigma), colour the mean emission over the mean sigma.
-glm::dvec3 rampSlabOverBackground() {
-    double sigma = (80.0 * (H(0.5) - H(0.0)) + 23.0 * std::log(2.0)) / 63.0;
-    double blue = (160.0 * (K(0.5) - K(1.0)) + 23.0 * std::log(2.0)) / 63.0;
-    double alpha = -std::expm1(-64.0 * sigma);
-    return glm::dvec3((sigma - blue) / sigma, 0.0, blue / sigma) * alpha + (1.0 - alpha) * kBackground;
+// The antiderivatives over the scalar s of sigma(s) and of sigma(s) blue(s)
+// from 0: over [0, 40] a = s / 80 and blue = 2a, by H and K; above, sigma =
+// ln 2, all blue.
+double sigmaIntegral(double s) {
+    return s <= 40.0 ? 80.0 * H(s / 80.0) : 80.0 * H(0.5) + (s - 40.0) * std::log(2.0);
+}
+double blueIntegral(double s) {
+    return s <= 40.0 ? 160.0 * (K(1.0 - s / 80.0) - K(1.0)) : 160.0 * (K(0.5) - K(1.0)) + (s - 40.0) * std::log(2.0);
+}
+
+// The pre-integrated slab over the ramp along 64 mm cut into `substeps`
+// equal ramps: ramp j runs between the scalars at depths 136 + 64 j / k,
+// clamp(63.5 - 64 j / k, 0, 63) (the texture clamped at the outer voxel
+// centres); each has the means of sigma and of sigma times blue over its
+// scalars, opacity 1 - exp(-mean sigma 64 / k) and colour mean emission over
+// mean sigma (red the rest), composited front to back over the background.
+glm::dvec3 rampSlabOverBackground(int substeps) {
+    auto scalarAt = [&](int j) { return std::clamp(63.5 - 64.0 * j / substeps, 0.0, 63.0); };
+    glm::dvec3 color(0.0);
+    double transmittance = 1.0;
+    for (int j = 1; j <= substeps; ++j) {
+        double front = scalarAt(j - 1), back = scalarAt(j);
+        double sigma = (sigmaIntegral(front) - sigmaIntegral(back)) / (front - back);
+        double blue = (blueIntegral(front) - blueIntegral(back)) / (front - back);
+        double alpha = -std::expm1(-64.0 / substeps * sigma);
+        color += transmittance * alpha * glm::dvec3((sigma - blue) / sigma, 0.0, blue / sigma);
+        transmittance *= 1.0 - alpha;
+    }
+    return color + transmittance * kBackground;
 }
 
 // float32 in GL: the file's slices x 2^-22 + 1e-4 (hard_case_test.cpp).
@@ -57,27 +78,35 @@ double floatBound(const Scene& scene) { return scene.render.slices * std::ldexp(
 
 // Without pre-integration the one slice samples the scalar 31.5 at its plane
 // and takes it as homogeneous: 0.076 off in red and in blue (the same sums).
+// Cut into 1, 2, 3 and 4 ramps (3: the plane is no ramp's end); the ramps'
+// scalars are the ramp's own values (voxel midpoints, exact in the filter).
 TEST(Preintegration, ARampThroughOneSlabIsTheIntegralOverTheRamp) {
-    const glm::dvec3 expected = rampSlabOverBackground();
-    Scene scene = rampScene(true);
-    Image gl = render(scene);
-    ReferenceOptions slab;
-    slab.mode = ReferenceMode::Slab;
-    Image reference = renderReference(scene, slab);
-    // The middle 4 x 4 pixels see the box head-on (80 mm over 16 pixels).
-    for (int y = 6; y < 10; ++y)
-        for (int x = 6; x < 10; ++x)
-            for (int c = 0; c < 3; ++c) {
-                EXPECT_NEAR(gl.at(x, y)[c], expected[c], floatBound(scene)) << x << " " << y << " channel " << c;
-                // Double, stored as float.
-                EXPECT_NEAR(reference.at(x, y)[c], expected[c], 1e-6) << x << " " << y << " channel " << c;
-            }
+    for (int substeps : {1, 2, 3, 4}) {
+        const glm::dvec3 expected = rampSlabOverBackground(substeps);
+        Scene scene = rampScene(true);
+        scene.render.preintegrationSubsteps = substeps;
+        Image gl = render(scene);
+        ReferenceOptions slab;
+        slab.mode = ReferenceMode::Slab;
+        Image reference = renderReference(scene, slab);
+        // The middle 4 x 4 pixels see the box head-on (80 mm over 16 pixels).
+        for (int y = 6; y < 10; ++y)
+            for (int x = 6; x < 10; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    EXPECT_NEAR(gl.at(x, y)[c], expected[c], floatBound(scene))
+                        << substeps << " ramps, " << x << " " << y << " channel " << c;
+                    // Double, stored as float.
+                    EXPECT_NEAR(reference.at(x, y)[c], expected[c], 1e-6)
+                        << substeps << " ramps, " << x << " " << y << " channel " << c;
+                }
+    }
 }
 
 // A homogeneous gel with a translucent quad inside, corrected, in perspective:
-// every share's ends read one scalar, so the table gives the transfer
-// function's own values (in float) and the image is the one without
-// pre-integration, in GL within float and in the slab reference within the
+// every share's ramps (1, 2 or 5 of them) read one scalar at their ends, so
+// the table gives the transfer function's own values (in float), the ramps
+// composite as one homogeneous piece (Beer-Lambert), and the image is the one
+// without pre-integration, in GL within float and in the slab reference within the
 // table's float entries (2^-24 relative in sigma, times an optical depth of at
 // most 64 mm of 0.02 per mm: 1e-7, to 1e-6 with the colour).
 TEST(Preintegration, AHomogeneousGelIsUnchanged) {
@@ -92,7 +121,10 @@ TEST(Preintegration, AHomogeneousGelIsUnchanged) {
         slab.mode = ReferenceMode::Slab;
         Image plainReference = renderReference(scene, slab);
         scene.render.preintegration = true;
-        EXPECT_LE(compareImages(plain, render(scene)).maxAbs, floatBound(scene)) << z;
-        EXPECT_LE(compareImages(plainReference, renderReference(scene, slab)).maxAbs, 1e-6) << z;
+        for (int substeps : {1, 2, 5}) {
+            scene.render.preintegrationSubsteps = substeps;
+            EXPECT_LE(compareImages(plain, render(scene)).maxAbs, floatBound(scene)) << z << ", " << substeps;
+            EXPECT_LE(compareImages(plainReference, renderReference(scene, slab)).maxAbs, 1e-6) << z << ", " << substeps;
+        }
     }
 }
