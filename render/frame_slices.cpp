@@ -26,7 +26,7 @@ void FrameSlices::classifyBricks(const Scene& scene, int volume) {
     bricks_.classify(scene.volumes[volume].transfer);
 }
 
-void FrameSlices::build(const Scene& scene, const FrameView& view, int sliceCount) {
+void FrameSlices::build(const Scene& scene, const FrameView& view, int sliceCount, bool preintegrated) {
     // Only the volumes that contribute set the slices (shown_objects.h).
     contributing_.clear();
     for (size_t v = 0; v < scene.volumes.size(); ++v)
@@ -66,7 +66,14 @@ void FrameSlices::build(const Scene& scene, const FrameView& view, int sliceCoun
                 boxHigh = glm::max(boxHigh, index);
             }
     }
-    glm::dmat4 eyeFromIndex = view.eyeFromWorld * first.indexToWorld();
+    glm::dmat4 indexToWorld = first.indexToWorld();
+    if (preintegrated && visible)
+        for (int axis = 0; axis < 3; ++axis) {
+            double margin = 0.5 * layout_.spacing / glm::length(glm::dvec3(indexToWorld[axis]));  // index units
+            boxLow[axis] -= margin;
+            boxHigh[axis] += margin;
+        }
+    glm::dmat4 eyeFromIndex = view.eyeFromWorld * indexToWorld;
     BoxCorners eyeCorners;
     for (int i = 0; i < 8; ++i) {
         glm::dvec3 index((i & 1) ? boxHigh.x : boxLow.x, (i & 2) ? boxHigh.y : boxLow.y,

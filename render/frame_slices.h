@@ -20,7 +20,12 @@ public:
     void setScene(const Scene& scene);
     // The transfer functions changed: the bricks are classified again.
     void transferFunctionsChanged(const Scene& scene);
-    void build(const Scene& scene, const FrameView& view, int sliceCount);
+    // `preintegrated`: each slice stands for the ramps of its share, half a
+    // slab either side of its plane, each present where its middle is inside
+    // a volume (preintegration_shader.h); the box is grown by half a slab so
+    // a share whose plane passes beside the box but whose half reaches into
+    // it is drawn too.
+    void build(const Scene& scene, const FrameView& view, int sliceCount, bool preintegrated = false);
 
     const SlabLayout& layout() const { return layout_; }
     const SlicePolygons& polygons() const { return polygons_; }

@@ -29,9 +29,10 @@ float insideVolume(vec3 coordinate) {
 float opacityOfDepth(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x * (1.0 - x / 3.0)) : 1.0 - exp(-x); }
 )glsl";
     if (forSlices) text += "uniform mat4 textureFromEye[VOLUME_COUNT];\n";  // polygons declare it already
-    // Per volume: the piece's ends in its texture, whether it is present (at
-    // the centre, as the one sample of the unintegrated code), and the scalar
-    // at the near end as a table coordinate.
+    // Per volume: the piece's ends in its texture and the scalar at the near
+    // end as a table coordinate; per ramp, whether its middle is inside the
+    // volume (so a piece across the box's face takes the part inside, to
+    // within half a ramp).
     std::string setUp, step;
     for (int i = 0; i < volumeCount; ++i) {
         std::string v = std::to_string(i), m = "textureFromEye[" + v + "]";
@@ -40,9 +41,10 @@ float opacityOfDepth(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x * (1.0 - x 
                    v + "].y)";
         };
         setUp += "    vec3 near" + v + " = (" + m + " * vec4(near, 1.0)).xyz, far" + v + " = (" + m + " * vec4(far, 1.0)).xyz;\n"
-                 "    float present" + v + " = insideVolume((" + m + " * vec4(centre, 1.0)).xyz) * extinctionScale[" + v + "];\n"
                  "    float previous" + v + " = " + scalarAt("near" + v) + ";\n";
         step += "        float next" + v + " = " + scalarAt("mix(near" + v + ", far" + v + ", f)") + ";\n"
+                "        float present" + v + " = insideVolume(mix(near" + v + ", far" + v + ", middle)) * extinctionScale[" + v +
+                "];\n"
                 "        vec4 mean" + v + " = tableLookup(preintegrationTable[" + v + "], vec2(previous" + v + ", next" + v + "));\n"
                 "        extinction += present" + v + " * mean" + v + ".a;\n"
                 "        emission += present" + v + " * mean" + v + ".rgb;\n"
@@ -54,14 +56,14 @@ float opacityOfDepth(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x * (1.0 - x 
     // Returned as the homogeneous medium of that length that composites the
     // same (the total optical depth, and the emission giving the same
     // premultiplied colour), so the callers' Beer-Lambert step is unchanged.
-    text += "void compositePiece(vec3 centre, vec3 near, vec3 far, float pieceLength, inout float mediumExtinction,\n"
+    text += "void compositePiece(vec3 near, vec3 far, float pieceLength, inout float mediumExtinction,\n"
             "                    inout vec3 mediumEmission) {\n" +
             setUp +
             "    float stepLength = pieceLength / float(preintegrationSubsteps);\n"
             "    float depth = 0.0, transmittance = 1.0;\n"
             "    vec3 color = vec3(0.0);\n"
             "    for (int j = 1; j <= preintegrationSubsteps; ++j) {\n"
-            "        float f = float(j) / float(preintegrationSubsteps);\n"
+            "        float f = float(j) / float(preintegrationSubsteps), middle = (float(j) - 0.5) / float(preintegrationSubsteps);\n"
             "        float extinction = 0.0;\n"
             "        vec3 emission = vec3(0.0);\n" +
             step +
@@ -80,14 +82,14 @@ float opacityOfDepth(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x * (1.0 - x 
     if (forSlices) {
         // The slice's share: half a slab either side of its plane, along the
         // ray of the length slice.frag composites.
-        text += "#define ACCUMULATE_VOLUMES compositePiece(eyePosition, shareEnd(eyePosition, -0.5 * sliceSpacing, orthographic),"
+        text += "#define ACCUMULATE_VOLUMES compositePiece(shareEnd(eyePosition, -0.5 * sliceSpacing, orthographic),"
                 " shareEnd(eyePosition, 0.5 * sliceSpacing, orthographic), orthographic ? sliceSpacing"
                 " : sliceSpacing / dot(normalize(eyePosition), vec3(0.0, 0.0, -1.0)), extinction, emission);\n";
     } else {
         text += "#define PREINTEGRATED 1\n#define HAS_VOLUMES " + std::to_string(volumeCount > 0 ? 1 : 0) + "\n"
-                "void mediumBetween(vec3 centre, vec3 near, vec3 far, out float extinction, out vec3 emission) {\n"
+                "void mediumBetween(vec3 near, vec3 far, out float extinction, out vec3 emission) {\n"
                 "    extinction = 0.0;\n    emission = vec3(0.0);\n" +
-                std::string(volumeCount > 0 ? "    compositePiece(centre, near, far, distance(near, far), extinction, emission);\n" : "") +
+                std::string(volumeCount > 0 ? "    compositePiece(near, far, distance(near, far), extinction, emission);\n" : "") +
                 "}\n";
     }
     return text;

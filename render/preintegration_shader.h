@@ -7,18 +7,17 @@
 
 namespace dovetail {
 
-// Defines compositePiece(centre, near, far, length, extinction, emission)
-// over eye points: the piece of ray from `near` to `far` cut into
+// Defines compositePiece(near, far, length, extinction, emission) over eye
+// points: the piece of ray from `near` to `far` cut into
 // preintegrationSubsteps (a uniform, render.preintegration_substeps) equal
 // ramps between scalars read along it, each ramp's medium the sum over the
-// volumes of their tables' means (a volume present where `centre` is inside
-// it, as the one sample of the unintegrated code), the ramps composited front
-// to back; added to extinction and emission as the homogeneous medium of that
-// length that composites the same. And:
+// volumes whose box holds the ramp's middle of their tables' means, the ramps
+// composited front to back; added to extinction and emission as the
+// homogeneous medium of that length that composites the same. And:
 //   slices:   ACCUMULATE_VOLUMES, over the slice's share of the ray (half a
 //             slab either side of its plane, from eyePosition, sliceSpacing
 //             and orthographic of slice.frag);
-//   polygons: mediumBetween(centre, near, far, extinction, emission), and
+//   polygons: mediumBetween(near, far, extinction, emission), and
 //             PREINTEGRATED (polygon.frag's correction).
 std::string preintegratedMediumCode(int volumeCount, bool forSlices);
 

@@ -168,7 +168,7 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     view_ = makeFrameView(scene, settings.width, settings.height);
     programs_ = &programCache_.forScene(scene, volumes_, settings.preintegration);
     stats_.mediumProgramsBuilt = programCache_.built();
-    slices_.build(scene, view_, settings.slices);
+    slices_.build(scene, view_, settings.slices, settings.preintegration);
     SlabOrdering& ordering = this->ordering(settings);
     frameOrdering_ = &ordering;
     const SlabLayout& layout = slices_.layout();

@@ -220,7 +220,7 @@ private:
                 glm::dvec3 emission;
                 if (!tables_.empty()) {
                     glm::dvec3 premultiplied;
-                    double alpha = piece(volumes, count, t, t - 0.5 * rayLength, t + 0.5 * rayLength, premultiplied);
+                    double alpha = piece(volumes, count, t - 0.5 * rayLength, t + 0.5 * rayLength, premultiplied);
                     color += transmittance * premultiplied;
                     transmittance *= 1.0 - alpha;
                     sigma = 0.0;
@@ -277,44 +277,41 @@ private:
     // tBack] as GL composites it (preintegration_shader.h): cut into
     // render.preintegration_substeps equal ramps between the scalars at their
     // ends, clamped to the volume as GL's clamped texture reads them, each
-    // ramp's medium the sum of the volumes' table means, composited front to
-    // back. Whether the piece is inside a volume is decided at tCentre (the
-    // slice's plane), as for the one sample without pre-integration. Returns
-    // the opacity; `premultiplied` the colour.
-    double piece(const VolumeOnRay* volumes, size_t count, double tCentre, double tFront, double tBack,
+    // ramp's medium the sum of the table means of the volumes whose box holds
+    // the ramp's middle, composited front to back. Returns the opacity;
+    // `premultiplied` the colour.
+    double piece(const VolumeOnRay* volumes, size_t count, double tFront, double tBack,
                  glm::dvec3& premultiplied) const {
-        double present[kMaxVolumes], previous[kMaxVolumes];
+        auto indexAt = [&](size_t i, double t) { return volumes[i].origin + volumes[i].direction * t; };
         auto scalarAt = [&](size_t i, double t) {
-            glm::dvec3 index = glm::clamp(volumes[i].origin + volumes[i].direction * t, glm::dvec3(-0.5),
-                                          glm::dvec3(scene_.volumes[i].dims) - 0.5);
+            glm::dvec3 index = glm::clamp(indexAt(i, t), glm::dvec3(-0.5), glm::dvec3(scene_.volumes[i].dims) - 0.5);
             bool within = false;
             return scene_.volumes[i].sampleIndex(index, within);
         };
+        double scale[kMaxVolumes], previous[kMaxVolumes];
         for (size_t i = 0; i < count; ++i) {
-            present[i] = 0.0;
-            if (tCentre < volumes[i].tEnter || tCentre > volumes[i].tExit) continue;
-            const Volume& volume = scene_.volumes[i];
-            if (!contributes(volume)) continue;
-            bool inside = false;
-            volume.sampleIndex(volumes[i].origin + volumes[i].direction * tCentre, inside);
-            if (!inside) continue;
-            present[i] = extinctionScale(volume);
-            previous[i] = scalarAt(i, tFront);
+            scale[i] = contributes(scene_.volumes[i]) ? extinctionScale(scene_.volumes[i]) : 0.0;
+            if (scale[i] > 0) previous[i] = scalarAt(i, tFront);
         }
         const int substeps = scene_.render.preintegrationSubsteps;
         const double stepLength = (tBack - tFront) / substeps;
         premultiplied = glm::dvec3(0.0);
         double transmittance = 1.0;
         for (int j = 1; j <= substeps; ++j) {
-            const double t = tFront + (tBack - tFront) * j / substeps;
+            const double t = tFront + (tBack - tFront) * j / substeps,
+                         middle = tFront + (tBack - tFront) * (j - 0.5) / substeps;
             double sigma = 0.0;
             glm::dvec3 emission(0.0);
             for (size_t i = 0; i < count; ++i) {
-                if (!(present[i] > 0)) continue;
+                if (!(scale[i] > 0)) continue;
                 const double next = scalarAt(i, t);
-                glm::dvec4 mean = tables_[i].lookup(previous[i], next);
-                sigma += present[i] * mean.a;
-                emission += present[i] * glm::dvec3(mean);
+                bool inside = false;
+                scene_.volumes[i].sampleIndex(indexAt(i, middle), inside);
+                if (inside) {
+                    glm::dvec4 mean = tables_[i].lookup(previous[i], next);
+                    sigma += scale[i] * mean.a;
+                    emission += scale[i] * glm::dvec3(mean);
+                }
                 previous[i] = next;
             }
             if (!(sigma > 0)) continue;
@@ -343,8 +340,8 @@ private:
         auto tAtDepth = [&](double depth) { return (depth - depthAtOrigin) / depthPerT; };
         auto depthOf = [&](const RayHit& hit) { return depthAtOrigin + hit.t * depthPerT; };
         // The premultiplied medium of [tFront, tBack] and its opacity.
-        auto piece = [&](double tCentre, double tFront, double tBack, glm::dvec3& premultiplied) {
-            return this->piece(volumes, count, tCentre, tFront, tBack, premultiplied);
+        auto piece = [&](double tFront, double tBack, glm::dvec3& premultiplied) {
+            return this->piece(volumes, count, tFront, tBack, premultiplied);
         };
         // A hit, its colour rewritten for the medium m of opacity aM.
         auto compositeHit = [&](const RayHit& hit, const glm::dvec3& m, double aM, bool behindSlice) {
@@ -363,18 +360,17 @@ private:
         }
         for (int share = sliceCount_ - 1; share >= 0; --share) {
             const double sliceDepth = sliceBack_ - (share + 0.5) * sliceSpacing_;
-            const double tFront = tAtDepth(sliceDepth - 0.5 * sliceSpacing_), tCentre = tAtDepth(sliceDepth),
-                         tBack = tAtDepth(sliceDepth + 0.5 * sliceSpacing_);
+            const double tFront = tAtDepth(sliceDepth - 0.5 * sliceSpacing_), tBack = tAtDepth(sliceDepth + 0.5 * sliceSpacing_);
             for (; next < hits.size() && depthOf(hits[next]) < sliceDepth; ++next) {
-                double aM = piece(tCentre, tFront, hits[next].t, m);
+                double aM = piece(tFront, hits[next].t, m);
                 compositeHit(hits[next], m, aM, false);
                 if (transmittance < cutoff) return;
             }
-            double aW = piece(tCentre, tFront, tBack, m);
+            double aW = piece(tFront, tBack, m);
             color += transmittance * m;
             transmittance *= 1.0 - aW;
             for (; next < hits.size() && depthOf(hits[next]) < sliceDepth + 0.5 * sliceSpacing_; ++next) {
-                double aM = piece(tCentre, hits[next].t, tBack, m);
+                double aM = piece(hits[next].t, tBack, m);
                 compositeHit(hits[next], m, aM, true);
             }
             if (transmittance < cutoff) return;

@@ -107,7 +107,7 @@ vec4 correctForSlab(vec4 color, float depth, vec2 slab) {
     // The wrong part from the scalars at its two ends (preintegration_shader.h).
     vec3 nearPoint = orthographic ? vec3(eyePosition.xy, -nearEnd) : ray * nearEnd;
     vec3 farPoint = orthographic ? vec3(eyePosition.xy, -farEnd) : ray * farEnd;
-    mediumBetween(slicePoint, nearPoint, farPoint, extinction, emission);
+    mediumBetween(nearPoint, farPoint, extinction, emission);
 #else
     mediumAt(slicePoint, extinction, emission);
 #endif
