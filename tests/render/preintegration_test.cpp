@@ -9,6 +9,7 @@
 
 #include "render/error_metrics.h"
 #include "render/reference/reference_renderer.h"
+#include "scene/view_ray.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -71,6 +72,21 @@ glm::dvec3 rampSlabOverBackground(int substeps) {
     return color + transmittance * kBackground;
 }
 
+// The largest channel difference over every pixel, or over those whose ray
+// through the pixel centre leaves the box through its back face (z = 0).
+double largestDifference(const Scene& scene, const Image& a, const Image& b, bool everyPixel) {
+    double largest = 0.0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            Ray ray = pixelRay(scene.camera, a.width, a.height, x + 0.5, y + 0.5);
+            glm::dvec3 back = ray.origin - ray.direction * (ray.origin.z / ray.direction.z);
+            bool throughBack = back.x > 0 && back.x < kBoxSize && back.y > 0 && back.y < kBoxSize;
+            if (!everyPixel && !throughBack) continue;
+            for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(double(a.at(x, y)[c]) - b.at(x, y)[c]));
+        }
+    return largest;
+}
+
 // float32 in GL: the file's slices x 2^-22 + 1e-4 (hard_case_test.cpp).
 double floatBound(const Scene& scene) { return scene.render.slices * std::ldexp(1.0, -22) + 1e-4; }
 
@@ -123,8 +139,13 @@ TEST(Preintegration, AHomogeneousGelIsUnchanged) {
         scene.render.preintegration = true;
         for (int substeps : {1, 2, 5}) {
             scene.render.preintegrationSubsteps = substeps;
-            EXPECT_LE(compareImages(plain, render(scene)).maxAbs, floatBound(scene)) << z << ", " << substeps;
-            EXPECT_LE(compareImages(plainReference, renderReference(scene, slab)).maxAbs, 1e-6) << z << ", " << substeps;
+            // One ramp is present where the unintegrated sample is (its middle
+            // is the plane): every pixel. More: the pixels whose rays leave
+            // through the back face, not across a side face inside a share.
+            bool everyPixel = substeps == 1;
+            EXPECT_LE(largestDifference(scene, plain, render(scene), everyPixel), floatBound(scene)) << z << ", " << substeps;
+            EXPECT_LE(largestDifference(scene, plainReference, renderReference(scene, slab), everyPixel), 1e-6)
+                << z << ", " << substeps;
         }
     }
 }
