@@ -4,11 +4,13 @@
 // pre-integration must leave as it was.
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
 #include "render/error_metrics.h"
 #include "render/reference/reference_renderer.h"
+#include "scene/procedural.h"
 #include "scene/view_ray.h"
 #include "tests/render/gl_test_support.h"
 
@@ -147,5 +149,68 @@ TEST(Preintegration, AHomogeneousGelIsUnchanged) {
             EXPECT_LE(largestDifference(scene, plainReference, renderReference(scene, slab), everyPixel), 1e-6)
                 << z << ", " << substeps;
         }
+    }
+}
+
+// The head CT's case in small: a skull-like shell of bone (3 voxels of
+// 1.5 mm, so each surface is a one-voxel ramp of the trilinear field) under
+// the head CT's bone transfer function (sample_data/scenes/prosthesis_fit.json
+// above 0 HU), in slabs of 4 mm as 64 slices make on the head CT, against the
+// exact reference. Two ramps per share (three scalars over more than two
+// voxels) miss the shell's profile; eight (a third of a voxel each) follow it
+// and meet the target of at most 1% of pixels over 4/255.
+TEST(Preintegration, RampsPerShareFollowTheDataOnAShellOfBone) {
+    Scene scene = headOnScene(48, 16, false);
+    ProceduralVolume shell;
+    shell.shape = VolumeShape::Shell;
+    shell.dims = glm::ivec3(42);
+    shell.spacing = glm::dvec3(1.5);
+    shell.radius = 28.0;
+    shell.thickness = 4.5;
+    shell.value = 1600.0;
+    Volume bone;
+    generateVolume(shell, bone);
+    bone.name = "shell";
+    bone.transfer.points = {{0.0, glm::dvec4(0.85, 0.55, 0.45, 0.0)},  {200.0, glm::dvec4(0.9, 0.8, 0.7, 0.0)},
+                            {350.0, glm::dvec4(0.95, 0.85, 0.7, 0.03)}, {800.0, glm::dvec4(1.0, 0.95, 0.85, 0.15)},
+                            {1600.0, glm::dvec4(1.0, 1.0, 1.0, 0.5)}};
+    scene.volumes.push_back(bone);
+    scene.render.preintegration = true;
+    const Image exact = renderReference(scene, ReferenceOptions{});
+    std::map<int, ErrorMetrics> error;
+    for (int substeps : {2, 8}) {
+        scene.render.preintegrationSubsteps = substeps;
+        error[substeps] = compareImages(render(scene), exact);
+        ::testing::Test::RecordProperty("share_over_4_with_" + std::to_string(substeps), std::to_string(error[substeps].shareOver4));
+    }
+    EXPECT_GT(error[2].shareOver4, 0.05) << "the shell no longer tells the ramps apart";
+    EXPECT_LE(error[8].shareOver4, 0.01);
+    EXPECT_LT(error[8].rmse, 0.5 * error[2].rmse);
+}
+
+// A share across the box's side face: a homogeneous gel in perspective, whose
+// rays at the image's edges leave through the side faces, against the exact
+// reference (exact here: the medium is homogeneous). Each ramp is present
+// where its middle is inside, and the proxy reaches half a slab beyond the
+// box, so a ray's length in the medium is right to within half a ramp (only
+// the exit can fall inside a share; the front face is the first share's
+// front): the colour to within sigma (ramp / 2) |colour - background|, the
+// ramp a share's ray length over k (at most the spacing over the cosine of
+// the corner's ray). Presence at the plane alone, or no proxy beyond the box,
+// errs by up to half a share.
+TEST(Preintegration, ASharePartlyOutsideTheBoxTakesThePartInside) {
+    Scene scene = headOnScene(32, 8, false);
+    scene.background = kBackground;
+    const glm::dvec3 gel(0.3, 0.5, 0.9);
+    scene.volumes.push_back(gelBox(gel, 0.05));
+    scene.render.preintegration = true;
+    const Image exact = renderReference(scene, ReferenceOptions{});
+    const double halfHeight = std::tan(glm::radians(0.5 * scene.camera.fovDegrees));
+    const double perDepth = std::sqrt(1.0 + 2.0 * halfHeight * halfHeight);  // the corner ray's length per unit depth
+    const double spacing = kBoxSize / scene.render.slices;
+    for (int substeps : {4, 8}) {
+        scene.render.preintegrationSubsteps = substeps;
+        double bound = extinction(0.05) * 0.5 * spacing * perDepth / substeps * (gel.b - kBackground.b) + floatBound(scene);
+        EXPECT_LE(compareImages(render(scene), exact).maxAbs, bound) << substeps;
     }
 }
