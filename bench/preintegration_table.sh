@@ -8,7 +8,7 @@
 # the others (--reference-image). Prints one markdown row per setting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-DOVETAIL=build/app/dovetail
+DOVETAIL=${DOVETAIL:-build/app/dovetail}
 SCENES=${SCENES:-"sample_data/scenes/prosthesis_fit.json sample_data/scenes/scalpel_rehearsal.json"}
 SLICES=${SLICES:-32,64,128,256,512}
 SIZE=${SIZE:-256}

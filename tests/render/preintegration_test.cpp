@@ -197,12 +197,13 @@ TEST(Preintegration, RampsPerShareFollowTheDataOnAShellOfBone) {
 // front): the colour to within sigma (ramp / 2) |colour - background|, the
 // ramp a share's ray length over k (at most the spacing over the cosine of
 // the corner's ray). Presence at the plane alone, or no proxy beyond the box,
-// errs by up to half a share.
+// errs by up to half a share (faint gel: 48 mm of it in front of the side
+// faces' shares leave 62% of the light, so such an error shows).
 TEST(Preintegration, ASharePartlyOutsideTheBoxTakesThePartInside) {
     Scene scene = headOnScene(32, 8, false);
     scene.background = kBackground;
     const glm::dvec3 gel(0.3, 0.5, 0.9);
-    scene.volumes.push_back(gelBox(gel, 0.05));
+    scene.volumes.push_back(gelBox(gel, 0.01));
     scene.render.preintegration = true;
     const Image exact = renderReference(scene, ReferenceOptions{});
     const double halfHeight = std::tan(glm::radians(0.5 * scene.camera.fovDegrees));
@@ -210,7 +211,7 @@ TEST(Preintegration, ASharePartlyOutsideTheBoxTakesThePartInside) {
     const double spacing = kBoxSize / scene.render.slices;
     for (int substeps : {4, 8}) {
         scene.render.preintegrationSubsteps = substeps;
-        double bound = extinction(0.05) * 0.5 * spacing * perDepth / substeps * (gel.b - kBackground.b) + floatBound(scene);
+        double bound = extinction(0.01) * 0.5 * spacing * perDepth / substeps * (gel.b - kBackground.b) + floatBound(scene);
         EXPECT_LE(compareImages(render(scene), exact).maxAbs, bound) << substeps;
     }
 }
