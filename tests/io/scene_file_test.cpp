@@ -263,3 +263,14 @@ TEST(SceneFile, PreintegrationIsABooleanOffByDefault) {
     EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"preintegration": 1}})"),
               "scene.json: render.preintegration: expected true or false");
 }
+
+TEST(SceneFile, PreintegrationSubstepsAreRampsPerShareTwoByDefault) {
+    EXPECT_EQ(parseSceneText("{" + kCamera + "}", "scene.json", ".").render.preintegrationSubsteps, 2);
+    EXPECT_EQ(parseSceneText("{" + kCamera + R"(, "render": {"preintegration_substeps": 8}})", "scene.json", ".")
+                  .render.preintegrationSubsteps,
+              8);
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"preintegration_substeps": 0}})"),
+              "scene.json: render.preintegration_substeps: expected an integer from 1 to 64");
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"preintegration_substeps": 2.5}})"),
+              "scene.json: render.preintegration_substeps: expected an integer");
+}
