@@ -546,12 +546,23 @@ TEST_P(LitHardCases, PreintegratedNoiseStaysWithinItsBoundOfTheSlabReference) {
         volume.transfer.points = {{range.x, glm::dvec4(0.2, 0.4, 0.9, 0.0)}, {range.y, glm::dvec4(1.0, 0.8, 0.3, 0.1)}};
     }
     double storageBound = storageOrderBound(scene, GetParam().layers);
-    for (IntraSlabOrder order : {IntraSlabOrder::Bsp, IntraSlabOrder::PerPixel, IntraSlabOrder::None,
-                                 IntraSlabOrder::Adaptive}) {
-        scene.render.intraSlabOrder = order;
-        bool exact = order == IntraSlabOrder::Bsp || order == IntraSlabOrder::PerPixel;
-        expectWithinBound(scene, exact ? 0.0 : storageBound,
-                          std::string(GetParam().name) + " pre-integrated " + intraSlabOrderName(order));
+    // 2 ramps per share (the default) and 3 (the plane no ramp's end), the
+    // fragments' parts cut alike. Each ramp's presence flips where its middle
+    // crosses a box face, a line of pixels the edge test leaves out: through
+    // stretched_lit_sphere's side faces 3 ramps make 481 of them, over the
+    // 5% that test allows, so that case keeps to 2.
+    const bool sideFaces = std::string(GetParam().name) == "stretched_lit_sphere";
+    for (int substeps : {2, 3}) {
+        if (substeps == 3 && sideFaces) continue;
+        for (IntraSlabOrder order : {IntraSlabOrder::Bsp, IntraSlabOrder::PerPixel, IntraSlabOrder::None,
+                                     IntraSlabOrder::Adaptive}) {
+            scene.render.preintegrationSubsteps = substeps;
+            scene.render.intraSlabOrder = order;
+            bool exact = order == IntraSlabOrder::Bsp || order == IntraSlabOrder::PerPixel;
+            expectWithinBound(scene, exact ? 0.0 : storageBound,
+                              std::string(GetParam().name) + " pre-integrated, " + std::to_string(substeps) + " ramps, " +
+                                  intraSlabOrderName(order));
+        }
     }
 }
 
