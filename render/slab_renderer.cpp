@@ -168,7 +168,7 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     view_ = makeFrameView(scene, settings.width, settings.height);
     programs_ = &programCache_.forScene(scene, volumes_, settings.preintegration);
     stats_.mediumProgramsBuilt = programCache_.built();
-    slices_.build(scene, view_, settings.slices);
+    slices_.build(scene, view_, settings.slices, settings.preintegration);
     SlabOrdering& ordering = this->ordering(settings);
     frameOrdering_ = &ordering;
     const SlabLayout& layout = slices_.layout();
@@ -226,6 +226,7 @@ void SlabRenderer::draw(const Scene& scene) {
 
     MediumPrograms& programs = *programs_;
     programs.sampling.setFrame(scene, view_, volumes_);
+    programs.sampling.setPreintegrationSubsteps(settings.preintegrationSubsteps);
     if (layout.sliceCount > 0) {
         volumes_.bind(programCache_.volumes());  // the others are not sampled
         programs.slice.use();
