@@ -10,6 +10,7 @@ add_library(dovetail_planning
   clearance.cpp
   scalpel_path.cpp
   clearance_report.cpp
+  clearance_view.cpp
   slice_image.cpp)
 target_include_directories(dovetail_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dovetail_planning PUBLIC dovetail_scene dovetail_geometry dovetail_exact_integration Eigen3::Eigen)

@@ -1,6 +1,8 @@
 #include "render/mesh_buffers.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "render/mesh_origin.h"
 
@@ -50,16 +52,17 @@ GLuint newBuffer(size_t bytes) {
 }  // namespace
 
 MeshBuffers::MeshBuffers() {
-    GLuint buffers[3];
-    gl::GenBuffers(3, buffers);
+    GLuint buffers[4];
+    gl::GenBuffers(4, buffers);
     vertexBuffer_ = buffers[0];
     entryBuffer_ = buffers[1];
     recordBuffer_ = buffers[2];
+    valueBuffer_ = buffers[3];
 }
 
 MeshBuffers::~MeshBuffers() {
-    GLuint buffers[3] = {vertexBuffer_, entryBuffer_, recordBuffer_};
-    gl::DeleteBuffers(3, buffers);
+    GLuint buffers[4] = {vertexBuffer_, entryBuffer_, recordBuffer_, valueBuffer_};
+    gl::DeleteBuffers(4, buffers);
 }
 
 void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
@@ -81,6 +84,8 @@ void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
     vertexCapacity_ = std::max<size_t>(1, baseTriangles_) * kTriangleBytes;
     gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(vertexCapacity_), nullptr, GL_DYNAMIC_DRAW);
     sendVertices(0, baseTriangles_);
+    bands_.assign(meshes.size(), VertexBands{});
+    resendValues();
 }
 
 bool MeshBuffers::uploadChanged(const std::vector<Mesh>& meshes, const ChangeReport& changes) {
@@ -132,6 +137,56 @@ void MeshBuffers::uploadMesh(const std::vector<Mesh>& meshes, size_t index) {
         vertexCapacity_ = capacity;
     }
     sendVertices(first, after);
+    // Its values were for the old triangles; where the others moved, all go again.
+    bands_.resize(meshes.size());
+    bands_[index] = VertexBands{};
+    if (after != before) {
+        resendValues();
+    } else {
+        std::fill(values_.begin() + 3 * first, values_.begin() + 3 * (first + after), 0.0f);
+        gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, valueBuffer_);
+        if (after)
+            gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(3 * first * sizeof(float)),
+                              static_cast<GLsizeiptr>(3 * after * sizeof(float)), values_.data() + 3 * first);
+    }
+}
+
+// Every base vertex's value from bands_, in a buffer of exactly their size
+// (the shader tells a piece past the base by the buffer's length).
+void MeshBuffers::resendValues() {
+    values_.assign(3 * static_cast<size_t>(baseTriangles_), 0.0f);
+    for (size_t m = 0; m < bands_.size() && m < firstTriangle_.size(); ++m)
+        if (bands_[m].values.size() == 3 * size_t(triangleCount_[m]))
+            std::copy(bands_[m].values.begin(), bands_[m].values.end(), values_.begin() + 3 * size_t(firstTriangle_[m]));
+    gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, valueBuffer_);
+    const size_t bytes = std::max<size_t>(1, values_.size()) * sizeof(float);
+    gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_DRAW);
+    if (!values_.empty())
+        gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(values_.size() * sizeof(float)),
+                          values_.data());
+    valuesUploaded_ += values_.size();
+}
+
+void MeshBuffers::setVertexBands(const std::vector<Mesh>& meshes, const MeshVertexBands& bands) {
+    bands_.resize(meshes.size());
+    gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, valueBuffer_);
+    for (size_t m = 0; m < meshes.size() && m < firstTriangle_.size(); ++m) {
+        auto found = bands.find(meshes[m].id);
+        const VertexBands none;
+        const VertexBands& wanted = found == bands.end() ? none : found->second;
+        if (!wanted.values.empty() && wanted.values.size() != meshes[m].positions.size())
+            throw std::invalid_argument("mesh '" + meshes[m].name + "': " + std::to_string(wanted.values.size()) +
+                                        " band values for " + std::to_string(meshes[m].positions.size()) +
+                                        " vertices");
+        const bool valuesChanged = wanted.values != bands_[m].values;
+        bands_[m] = wanted;  // limits and colours go with the records, each frame
+        if (!valuesChanged || wanted.values.empty()) continue;
+        const size_t first = 3 * size_t(firstTriangle_[m]), count = wanted.values.size();
+        std::copy(wanted.values.begin(), wanted.values.end(), values_.begin() + first);
+        gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(first * sizeof(float)),
+                          static_cast<GLsizeiptr>(count * sizeof(float)), values_.data() + first);
+        valuesUploaded_ += count;
+    }
 }
 
 // Grows the vertex buffer to hold `bytes`, keeping its first `keptBytes`.
@@ -184,6 +239,7 @@ void MeshBuffers::bind() const {
     gl::BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, vertexBuffer_);
     gl::BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, entryBuffer_);
     gl::BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, recordBuffer_);
+    gl::BindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, valueBuffer_);
 }
 
 }  // namespace dovetail

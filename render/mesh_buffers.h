@@ -3,7 +3,10 @@
 // origin (mesh_origin.h), as a storage buffer the polygon shader reads by
 // gl_VertexID, plus float copies on the CPU for bucketing. Moving a mesh
 // changes only its record, never these buffers; new triangles for one mesh
-// are sent for that mesh alone (uploadChanged).
+// are sent for that mesh alone (uploadChanged). A mesh coloured by bands
+// (scene/vertex_bands.h) has its per-vertex values in a buffer of their own,
+// sent alone when they change (setVertexBands): a drag that moves the mesh
+// and recolours it sends no triangle.
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +15,7 @@
 #include "edit/change_report.h"
 #include "render/gl_functions.h"
 #include "scene/mesh.h"
+#include "scene/vertex_bands.h"
 
 namespace dovetail {
 
@@ -21,6 +25,8 @@ struct MeshRecord {
     glm::mat4 normalFromMesh;
     glm::vec4 color;
     glm::vec4 options;  // x: lit
+    glm::vec4 bandLimits;  // x: red below, y: amber below, z: 1 when coloured by bands
+    glm::vec4 bandRed, bandAmber, bandGreen;
 };
 
 class MeshBuffers {
@@ -48,6 +54,17 @@ public:
     // A triangle's mesh, and the normal at one of its corners.
     uint32_t meshOf(uint32_t triangle) const { return static_cast<uint32_t>(baseVertices_[6 * triangle].w); }
     glm::vec3 normal(uint32_t triangle, int corner) const { return glm::vec3(baseVertices_[6 * triangle + 2 * corner + 1]); }
+    // The meshes coloured by bands, by id (the others keep their colour):
+    // only the values that differ from those sent are sent. Values for a
+    // mesh's positions, one each (std::invalid_argument otherwise). A mesh
+    // whose triangles are sent again loses its bands until they are set again.
+    void setVertexBands(const std::vector<Mesh>& meshes, const MeshVertexBands& bands);
+    // The bands of a mesh (by index), nullptr when it has none.
+    const VertexBands* bandsOf(size_t mesh) const {
+        return mesh < bands_.size() && !bands_[mesh].values.empty() ? &bands_[mesh] : nullptr;
+    }
+    // Values sent to the GPU since construction.
+    uint64_t valuesUploaded() const { return valuesUploaded_; }
     // Per frame: the meshes' placement and colour, and the bucket entries.
     void uploadRecords(const std::vector<MeshRecord>& records);
     void uploadEntries(const std::vector<uint32_t>& entries);
@@ -65,7 +82,7 @@ public:
     uint64_t trianglesUploaded() const { return trianglesUploaded_; }
 
 private:
-    GLuint vertexBuffer_ = 0, entryBuffer_ = 0, recordBuffer_ = 0;
+    GLuint vertexBuffer_ = 0, entryBuffer_ = 0, recordBuffer_ = 0, valueBuffer_ = 0;
     size_t entryCapacity_ = 0, recordCapacity_ = 0;
     size_t vertexCapacity_ = 0;  // bytes
     std::vector<uint32_t> firstTriangle_, triangleCount_;
@@ -75,6 +92,12 @@ private:
     std::vector<glm::vec4> baseVertices_;
     uint32_t baseTriangles_ = 0;
     uint64_t trianglesUploaded_ = 0;
+    // Band values: per mesh as set, and per base vertex as the GPU has them
+    // (0 where a mesh has none); the pieces past the base have none.
+    std::vector<VertexBands> bands_;
+    std::vector<float> values_;
+    uint64_t valuesUploaded_ = 0;
+    void resendValues();
     void growVertexBuffer(size_t bytes, size_t keptBytes);
     void sendVertices(size_t firstTriangle, size_t triangles);
 };

@@ -52,6 +52,11 @@ public:
     // appearance, visibility, camera and render settings need nothing here:
     // render() reads them each frame. The caller clears the report after.
     void update(const Scene& scene, const ChangeReport& changes);
+    // The meshes coloured by bands of per-vertex values (display state beside
+    // the scene, scene/vertex_bands.h), from the next frame on; sends only
+    // values that changed. A mesh whose triangles are uploaded again loses
+    // its bands until they are set again.
+    void setVertexBands(const Scene& scene, const MeshVertexBands& bands) { meshes_.setVertexBands(scene.meshes, bands); }
     // One frame of the scene given to setScene. Camera, render settings, and the
     // transforms and colours of meshes and volumes are read anew each frame.
     void render(const Scene& scene);

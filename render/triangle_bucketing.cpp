@@ -29,6 +29,14 @@ void TriangleBucketing::build(const Scene& scene, const FrameView& view, const S
         record.normalFromMesh = glm::mat4(glm::inverseTranspose(glm::dmat3(eyeFromMesh)));
         record.color = mesh.color;
         record.options = glm::vec4(mesh.lit ? 1.0f : 0.0f, 0, 0, 0);
+        if (const VertexBands* bands = meshes.bandsOf(m)) {
+            record.bandLimits = glm::vec4(float(bands->bands.redBelow), float(bands->bands.amberBelow), 1.0f, 0.0f);
+            record.bandRed = glm::vec4(bands->colors.red, 1.0f);
+            record.bandAmber = glm::vec4(bands->colors.amber, 1.0f);
+            record.bandGreen = glm::vec4(bands->colors.green, 1.0f);
+        } else {
+            record.bandLimits = glm::vec4(0.0f);
+        }
         uint32_t first = meshes.firstTriangle(m), count = meshes.triangleCount(m);
         if (!drawn(mesh)) continue;
         if (!mesh.translucent()) {

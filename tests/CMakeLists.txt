@@ -47,6 +47,8 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
 # Visibility, opacity scale and incremental updates (issue 10, item 2).
 target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
 target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
+# Meshes coloured by clearance bands (issue 13, item 3).
+target_sources(gl_tests PRIVATE render/vertex_bands_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
@@ -124,7 +126,8 @@ target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 
 # Planning tools (issue 13) against closed forms: registration, picking, measurements, clearance, the scalpel path.
 dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
-  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp)
+  planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp
+  planning/clearance_view_test.cpp)
 target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
 add_dependencies(planning_tests dovetail)
 target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)

@@ -51,6 +51,12 @@ public:
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
             const Mesh& mesh = scene.meshes[m];
             if (!drawn(mesh)) continue;
+            auto banded = options.vertexBands.find(mesh.id);
+            if (banded != options.vertexBands.end() && !banded->second.values.empty() &&
+                banded->second.values.size() != mesh.positions.size())
+                throw std::invalid_argument("mesh '" + mesh.name + "': " +
+                                            std::to_string(banded->second.values.size()) + " band values for " +
+                                            std::to_string(mesh.positions.size()) + " vertices");
             glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(mesh.transform));
             for (size_t t = 0; t < mesh.triangleCount(); ++t) {
                 for (int c = 0; c < 3; ++c) {
@@ -368,6 +374,12 @@ private:
         const SceneTriangle& triangle = triangles_[hit.triangle];
         const Mesh& mesh = scene_.meshes[triangle.mesh];
         glm::dvec3 rgb(mesh.color);
+        // Banded by the value interpolated at the hit, as polygon.frag does per sample.
+        auto banded = options_.vertexBands.find(mesh.id);
+        if (banded != options_.vertexBands.end() && !banded->second.values.empty()) {
+            const float* v = &banded->second.values.at(3 * size_t(triangle.triangle));
+            rgb = glm::dvec3(bandColor(banded->second, (1.0 - hit.u - hit.v) * v[0] + hit.u * v[1] + hit.v * v[2]));
+        }
         if (mesh.lit) {
             const glm::dvec3* n = &worldNormals_[3 * hit.triangle];
             glm::dvec3 normal = glm::normalize((1.0 - hit.u - hit.v) * n[0] + hit.u * n[1] + hit.v * n[2]);

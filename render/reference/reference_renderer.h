@@ -22,6 +22,7 @@
 
 #include "scene/image.h"
 #include "scene/scene.h"
+#include "scene/vertex_bands.h"
 
 namespace dovetail {
 
@@ -44,6 +45,8 @@ struct ReferenceOptions {
     // the GL context's own, to compare with its image). Empty: one sample at
     // the pixel centre, which only a scene without MSAA may ask for.
     std::vector<glm::dvec2> samplePositions;
+    // Meshes coloured by bands (scene/vertex_bands.h), as SlabRenderer::setVertexBands.
+    MeshVertexBands vertexBands;
 };
 
 // Throws std::invalid_argument for a scene with MSAA and no sample positions,

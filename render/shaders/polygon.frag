@@ -10,6 +10,9 @@ flat in vec2 triangleDepthRange;
 sample in vec3 eyeNormal;
 flat in vec4 meshColor;
 flat in float lit;
+sample in float bandValue;
+flat in vec3 bandLimits;  // x: red below, y: amber below, z: 1 when coloured by bands
+flat in vec3 bandRed, bandAmber, bandGreen;
 flat in uint drawIndex;
 
 uniform bool clipToSlab;
@@ -130,6 +133,8 @@ void main() {
         if (!piecesClippedOnCpu && !(depth >= slabRange.x && depth < slabRange.y)) discard;
     }
     vec3 color = meshColor.rgb;
+    if (bandLimits.z > 0.5)
+        color = bandValue < bandLimits.x ? bandRed : (bandValue < bandLimits.y ? bandAmber : bandGreen);
     if (lit > 0.5) {
         // A headlight: two-sided diffuse plus ambient, along the ray (from the
         // eye point in perspective, the view axis in orthographic views).

@@ -10,10 +10,15 @@ struct MeshRecord {
     mat4 normalFromMesh;
     vec4 color;    // not premultiplied
     vec4 options;  // x: lit
+    vec4 bandLimits;  // x: red below, y: amber below, z: 1 when coloured by bands
+    vec4 bandRed, bandAmber, bandGreen;
 };
 layout(std430, binding = 0) readonly buffer Vertices { Vertex vertices[]; };
 layout(std430, binding = 1) readonly buffer Entries { uint entries[]; };
 layout(std430, binding = 2) readonly buffer Meshes { MeshRecord meshes[]; };
+// Per base vertex, the value a mesh coloured by bands is banded by
+// (scene/vertex_bands.h); the BSP pieces past its end have none.
+layout(std430, binding = 4) readonly buffer BandValues { float bandValues[]; };
 
 uniform mat4 projection;
 uniform bool useEntries;     // false: gl_VertexID / 3 is the triangle itself
@@ -33,6 +38,11 @@ flat out vec2 triangleDepthRange;
 sample out vec3 eyeNormal;
 flat out vec4 meshColor;
 flat out float lit;
+// Interpolated per sample and banded in the fragment shader, so a band edge
+// is where the interpolated value crosses the limit (not a colour blend).
+sample out float bandValue;
+flat out vec3 bandLimits;
+flat out vec3 bandRed, bandAmber, bandGreen;
 // The triangle's place in the vertex buffer: meshes in scene order, each
 // mesh's triangles in order. The per-pixel order breaks ties of depth by it.
 flat out uint drawIndex;
@@ -94,6 +104,13 @@ void main() {
     eyeNormal = mat3(mesh.normalFromMesh) * v.normal.xyz;
     meshColor = mesh.color;
     lit = mesh.options.x;
+    uint valueIndex = 3u * triangle + corner;
+    bool banded = mesh.bandLimits.z > 0.5 && valueIndex < uint(bandValues.length());
+    bandValue = banded ? bandValues[valueIndex] : 0.0;
+    bandLimits = vec3(mesh.bandLimits.xy, banded ? 1.0 : 0.0);
+    bandRed = mesh.bandRed.rgb;
+    bandAmber = mesh.bandAmber.rgb;
+    bandGreen = mesh.bandGreen.rgb;
     drawIndex = triangle;
     gl_ClipDistance[0] = clip ? eyeDepth - (slabRange.x - margin) : 1.0;
     gl_ClipDistance[1] = clip ? (slabRange.y + margin) - eyeDepth : 1.0;
