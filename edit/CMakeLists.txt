@@ -9,6 +9,7 @@ add_library(dovetail_edit
   document.cpp
   session_recorder.cpp
   session_player.cpp
-  scalpel_depth_command.cpp)
+  scalpel_depth_command.cpp
+  clearance_setups_command.cpp)
 target_link_libraries(dovetail_edit PUBLIC dovetail_scene dovetail_io nlohmann_json::nlohmann_json
   PRIVATE dovetail_planning)  # the scalpel's pose on its path

@@ -1,5 +1,6 @@
 #include "edit/scene_commands.h"
 
+#include "edit/clearance_setups_command.h"
 #include "edit/scalpel_depth_command.h"
 #include "io/scene_values.h"
 
@@ -95,6 +96,7 @@ void addSceneCommands(CommandRegistry& registry) {
     addPropertyCommand<RenderSettingsProperty>(registry);
     addPropertyCommand<CameraProperty>(registry);
     addScalpelDepthCommand(registry);
+    addClearancesCommand(registry);
 }
 
 std::vector<std::unique_ptr<Command>> currentStateCommands(const Scene& scene) {

@@ -80,20 +80,38 @@ double readScalpelDepth(const JsonFields& node, const ScalpelPath& path) {
     return depth;
 }
 
+std::vector<ClearanceSetup> readClearances(const JsonFields& list, const Scene& scene) {
+    std::vector<ClearanceSetup> setups;
+    for (size_t i = 0; i < list.arraySize(); ++i) {
+        JsonFields node = list.element(i);
+        node.expectObject({"mesh", "volume", "threshold", "to_mesh", "bands"});
+        ClearanceSetup setup;
+        if (!node.has("mesh")) node.fail("expected 'mesh'");
+        setup.mesh = meshNamed(node.child("mesh"), scene);
+        setup.structure = structure(node, scene, false);
+        if (setup.structure.object == setup.mesh) node.child("to_mesh").fail("is the 'mesh' itself");
+        if (node.has("bands")) setup.bands = bands(node.child("bands"));
+        setups.push_back(setup);
+    }
+    return setups;
+}
+
+nlohmann::ordered_json clearancesJson(const Scene& scene, const std::vector<ClearanceSetup>& setups) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const ClearanceSetup& setup : setups) {
+        nlohmann::ordered_json node;
+        node["mesh"] = nameOf(scene, setup.mesh);
+        writeStructure(scene, setup.structure, node);
+        node["bands"] = {{"red_below", setup.bands.redBelow}, {"amber_below", setup.bands.amberBelow}};
+        list.push_back(node);
+    }
+    return list;
+}
+
 void readPlanningSetups(const JsonFields& root, Scene& scene) {
     if (root.has("clearances")) {
-        JsonFields list = root.child("clearances");
-        for (size_t i = 0; i < list.arraySize(); ++i) {
-            JsonFields node = list.element(i);
-            node.expectObject({"mesh", "volume", "threshold", "to_mesh", "bands"});
-            ClearanceSetup setup;
-            if (!node.has("mesh")) node.fail("expected 'mesh'");
-            setup.mesh = meshNamed(node.child("mesh"), scene);
-            setup.structure = structure(node, scene, false);
-            if (setup.structure.object == setup.mesh) node.child("to_mesh").fail("is the 'mesh' itself");
-            if (node.has("bands")) setup.bands = bands(node.child("bands"));
-            scene.clearances.push_back(setup);
-        }
+        std::vector<ClearanceSetup> read = readClearances(root.child("clearances"), scene);
+        scene.clearances.insert(scene.clearances.end(), read.begin(), read.end());
     }
     if (root.has("scalpel_paths")) {
         JsonFields list = root.child("scalpel_paths");
@@ -119,17 +137,7 @@ void readPlanningSetups(const JsonFields& root, Scene& scene) {
 }
 
 void writePlanningSetups(const Scene& scene, nlohmann::ordered_json& root) {
-    if (!scene.clearances.empty()) {
-        nlohmann::ordered_json list = nlohmann::ordered_json::array();
-        for (const ClearanceSetup& setup : scene.clearances) {
-            nlohmann::ordered_json node;
-            node["mesh"] = nameOf(scene, setup.mesh);
-            writeStructure(scene, setup.structure, node);
-            node["bands"] = {{"red_below", setup.bands.redBelow}, {"amber_below", setup.bands.amberBelow}};
-            list.push_back(node);
-        }
-        root["clearances"] = list;
-    }
+    if (!scene.clearances.empty()) root["clearances"] = clearancesJson(scene, scene.clearances);
     if (!scene.scalpelPaths.empty()) {
         nlohmann::ordered_json list = nlohmann::ordered_json::array();
         for (const ScalpelPath& path : scene.scalpelPaths) {

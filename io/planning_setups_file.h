@@ -2,6 +2,8 @@
 // The planning tools' set-ups in a scene file or plan (docs/scene-format.md,
 // "clearances" and "scalpel_paths"), both ways. Objects by name, as every
 // JSON form of Dovetail names them; read after the scene's objects and ids.
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "io/json_fields.h"
@@ -14,6 +16,11 @@ namespace dovetail {
 void readPlanningSetups(const JsonFields& root, Scene& scene);
 // Adds them to a plan's root object (nothing when the scene has none), keys in order.
 void writePlanningSetups(const Scene& scene, nlohmann::ordered_json& root);
+
+// A "clearances" list, both ways (its objects, by name, must be in `scene`;
+// clearancesJson expects every id to name one).
+std::vector<ClearanceSetup> readClearances(const JsonFields& list, const Scene& scene);
+nlohmann::ordered_json clearancesJson(const Scene& scene, const std::vector<ClearanceSetup>& setups);
 
 // The JSON form of a path's depth edit, and its check (a finite depth from 0
 // to the path's length); edit/ reads and writes it through these.
