@@ -56,6 +56,11 @@ bool SetClearances::mergeWith(const Command& later) {
     return true;
 }
 
+void SetClearances::reportChanges(ChangeReport& report) const {
+    for (const auto* setups : {&after_, &before_})
+        for (const ClearanceSetup& setup : *setups) report.addObject(setup.mesh, Change::Appearance);
+}
+
 nlohmann::json SetClearances::toJson(const Scene& scene) const {
     return {{"clearances", nlohmann::json::parse(clearancesJson(scene, after_).dump())}};
 }

@@ -27,7 +27,8 @@ public:
     void revert(Scene& scene) override { scene.clearances = before_; }
     std::unique_ptr<Command> inverse() const override;
     bool mergeWith(const Command& later) override;
-    void reportChanges(ChangeReport&) const override {}  // nothing the renderer draws from the scene
+    // The measured meshes' appearance: the view colours them by their bands.
+    void reportChanges(ChangeReport& report) const override;
     nlohmann::json toJson(const Scene& scene) const override;
 
 private:

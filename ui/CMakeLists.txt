@@ -17,6 +17,6 @@ target_link_libraries(dovetail_ui_support PUBLIC dovetail_edit dovetail_io Threa
 
 add_library(dovetail_ui viewer.cpp viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
   mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp
-  session_panel.cpp slice_views.cpp)
+  session_panel.cpp slice_views.cpp clearance_panel.cpp)
 target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math dovetail_ui_support
   PRIVATE dovetail_io dovetail_edit dovetail_render dovetail_planning PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})

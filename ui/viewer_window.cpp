@@ -28,6 +28,7 @@
 #include "render/window_present.h"
 #include "scene/scene_objects.h"
 #include "ui/camera_controls.h"
+#include "ui/clearance_panel.h"
 #include "ui/file_actions.h"
 #include "ui/handles_overlay.h"
 #include "ui/input_queue.h"
@@ -114,6 +115,7 @@ private:
     HandlesOverlay handles_;
     InteractiveQuality quality_;
     SliceViews slices_;
+    ClearancePanel clearances_;
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -284,6 +286,7 @@ void ViewerWindow::frame() {
     if (workspace_) workspace_->sessions.advance();
     keys(input);
     if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
+    if (workspace_) clearances_.update(workspace_->document);  // live while a drag moves a measured mesh
     panel(input);
     files_.modals(workspace_ ? &workspace_->document : nullptr, messages_, input);
     if (workspace_) {
@@ -457,6 +460,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         if (workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
         camera_.drawPanel(context, viewWidth_, viewHeight_);
         drawMeshPanel(context);
+        clearances_.draw(context);
         volumePanel_.draw(context, input);
         renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
         if (lastInteractiveMs_ > 0.0)
@@ -474,6 +478,7 @@ void ViewerWindow::overlays(const ImageArea& area) {
     draw->PushClipRect(area.origin, ImVec2(area.origin.x + area.size.x, area.origin.y + area.size.y));
     const ScreenView view = screenView();
     HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
+    clearances_.drawOverlay(draw, view, area);
     handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
     markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
     cursorBox_ = showSlices_ ? slices_.drawCursor(draw, view, area) : ImVec4(0, 0, 0, 0);
@@ -489,6 +494,7 @@ void ViewerWindow::overlays(const ImageArea& area) {
 void ViewerWindow::syncRenderer() {
     Document& document = workspace_->document;
     rendererUpdate_.apply(*renderer_, document.scene(), document.changes());
+    renderer_->setVertexBands(document.scene(), clearances_.vertexBands());  // only values that changed are sent
     document.clearChanges();
 }
 
@@ -608,6 +614,7 @@ void ViewerWindow::writeState() {
         covered.push_back(box(cursorBox_));
         state["slices"] = slices_.stateJson(pixelsPerUnit_);
     }
+    state["clearances"] = clearances_.stateJson(screenView(), panelPixels_);
     state["covered"] = covered;
     // Each volume's transfer function and, where its editor is on screen, the
     // canvas and its points in window pixels.
