@@ -49,7 +49,10 @@ double largestStretch(const glm::dmat4& transform) {
 }
 
 // Minimum, per-vertex distances, bands and the sampling bound, given the
-// distance and nearest point of a world point.
+// distance and nearest point of a world point: nearestOf(p, radius, exact)
+// searches within `radius`; `exact`: the radius bounds the distance (a
+// search that finds nothing within it, by rounding, searches everywhere),
+// otherwise nothing found within it is an answer (found false).
 template <typename NearestOf>
 ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const ClearanceBands& bands,
                            NearestOf nearestOf) {
@@ -61,7 +64,7 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
     glm::dvec3 last(0.0);
     double lastDistance = std::numeric_limits<double>::infinity();
     auto nearestWithHint = [&](const glm::dvec3& p) {
-        auto found = nearestOf(p, lastDistance + glm::length(p - last) * (1.0 + 1e-12) + 1e-9);
+        auto found = nearestOf(p, lastDistance + glm::length(p - last) * (1.0 + 1e-12) + 1e-9, true);
         last = p;
         lastDistance = std::get<1>(found);
         return found;
@@ -83,10 +86,13 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
         consider(world[i], distance, point);
         ++result.bandCounts[static_cast<int>(bandOf(distance, bands))];
     }
+    // The surface points only ever lower the minimum: each is searched within
+    // the minimum so far, and one with nothing nearer is passed over (most
+    // are, and a search pruned at that radius ends early).
     for (const glm::dvec3& own : samples.surfacePoints) {
         glm::dvec3 p = apply(mesh.transform, own);
-        auto [found, distance, point] = nearestWithHint(p);
-        consider(p, distance, point);
+        auto [found, distance, point] = nearestOf(p, result.minimum, false);
+        if (found) consider(p, distance, point);
     }
     return result;
 }
@@ -220,7 +226,7 @@ ClearanceResult clearanceToVolume(const Mesh& mesh, const MeshSamples& samples, 
                                   const VolumeDistanceField& field, const ClearanceBands& bands) {
     if (field.empty()) return {};
     glm::dmat4 toWorld = volume.indexToWorld(), toIndex = glm::inverse(toWorld);
-    ClearanceResult result = sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double) {
+    ClearanceResult result = sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double, bool) {
         VolumeDistanceField::Nearest n = field.nearest(volume, toWorld, toIndex, p);
         return std::tuple{n.found, n.distance, n.point};
     });
@@ -253,10 +259,11 @@ ClearanceResult clearanceToMesh(const Mesh& mesh, const MeshSamples& samples, co
     }
     // Searched within the hint, in the structure's frame (scaled by the similarity's factor).
     double scale = glm::length(glm::dmat3(toStructure)[0]);
-    return sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double hint) {
+    return sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double radius, bool exact) {
         glm::dvec3 q = apply(toStructure, p);
-        NearestPoint n = bvh->nearestPoint(q, std::isfinite(hint) ? hint * scale * (1.0 + 1e-9) : 1e300);
-        if (!n.found) n = bvh->nearestPoint(q);  // the hint was rounded too tight
+        NearestPoint n = bvh->nearestPoint(q, std::isfinite(radius) ? radius * scale * (1.0 + 1e-9) : 1e300);
+        if (!n.found && !exact) return std::tuple{false, 0.0, glm::dvec3(0.0)};
+        if (!n.found) n = bvh->nearestPoint(q);  // the radius was rounded too tight
         glm::dvec3 point = apply(fromStructure, n.point);
         return std::tuple{n.found, glm::length(p - point), point};
     });

@@ -115,6 +115,10 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   dovetail_test(slice_view_window_tests ui/slice_view_window_test.cpp ui/window_driver.cpp)
   target_link_libraries(slice_view_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(slice_view_window_tests dovetail)
+  # Clearance bands live while a mesh is dragged (issue 13, item 3).
+  dovetail_test(clearance_window_tests ui/clearance_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(clearance_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(clearance_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.
