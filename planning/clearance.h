@@ -106,6 +106,12 @@ TriangleBvh buildMeshBvh(const Mesh& mesh);
 class ClearanceCache {
 public:
     const VolumeDistanceField& field(const Volume& volume, double threshold);
+    // Whether the field of a volume and threshold is built; one built
+    // elsewhere (off the UI thread) handed over.
+    bool hasField(ObjectId volume, double threshold) const { return fields_.count({volume, threshold}) > 0; }
+    void adoptField(ObjectId volume, double threshold, std::unique_ptr<VolumeDistanceField> field) {
+        fields_[{volume, threshold}] = std::move(field);
+    }
     const MeshSamples& samples(const Mesh& mesh,
                                double maxCoveringRadius = std::numeric_limits<double>::infinity());
     const TriangleBvh& bvh(const Mesh& mesh);

@@ -37,6 +37,7 @@ std::vector<StructureChoice> structureChoices(const Scene& scene, ObjectId mesh)
 bool ClearancePanel::update(const Document& document) {
     if (&document != document_) {
         view_ = ClearanceView{};
+        view_.background(true);  // a volume's distance transform off the UI thread
         document_ = &document;
         addMesh_ = addStructure_ = 0;
     }
@@ -54,7 +55,11 @@ void ClearancePanel::draw(ViewerContext& context) {
         const ShownClearance& shown = view_.shown()[i];
         ImGui::PushID(static_cast<int>(i));
         ImGui::Separator();
-        if (!shown.error.empty()) {
+        if (shown.pending) {
+            ImGui::TextWrapped("%s: computing the distance transform ...", shown.report.mesh.empty()
+                                                                                ? "clearance"
+                                                                                : shown.report.mesh.c_str());
+        } else if (!shown.error.empty()) {
             ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s", shown.error.c_str());
         } else {
             const ClearanceReport& report = shown.report;
@@ -159,7 +164,8 @@ nlohmann::json ClearancePanel::stateJson(const ScreenView& view, int left) const
     nlohmann::json list = nlohmann::json::array();
     for (const ShownClearance& shown : view_.shown()) {
         nlohmann::json entry = {{"mesh", shown.report.mesh}, {"structure", shown.report.structure},
-                                {"error", shown.error}, {"update_ms", shown.updateMs}};
+                                {"error", shown.error}, {"pending", shown.pending}, {"update_ms", shown.updateMs},
+                                {"field_ms", view_.lastFieldMs()}};
         const ClearanceResult& result = shown.report.result;
         if (shown.error.empty() && result.found) {
             entry["minimum"] = result.minimum;

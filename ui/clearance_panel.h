@@ -23,6 +23,8 @@ public:
     // may have changed.
     bool update(const Document& document);
     const MeshVertexBands& vertexBands() const { return view_.vertexBands(); }
+    // A distance transform is being built: the window keeps polling.
+    bool pending() const { return view_.pending(); }
 
     void draw(ViewerContext& context);
     void drawOverlay(ImDrawList* draw, const ScreenView& view, const ImageArea& area) const;

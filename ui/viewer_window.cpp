@@ -116,6 +116,7 @@ private:
     InteractiveQuality quality_;
     SliceViews slices_;
     ClearancePanel clearances_;
+    bool bandsChanged_ = false;  // the clearance colouring changed since the last render
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -243,7 +244,7 @@ int ViewerWindow::run() {
     startLoading(options_.scenePath);
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
-        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0 ||
+        const bool busy = loading_.running() || clearances_.pending() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0 ||
                           (workspace_ && workspace_->sessions.playing());
         if (busy) {
             glfwPollEvents();
@@ -286,7 +287,8 @@ void ViewerWindow::frame() {
     if (workspace_) workspace_->sessions.advance();
     keys(input);
     if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
-    if (workspace_) clearances_.update(workspace_->document);  // live while a drag moves a measured mesh
+    // Live while a drag moves a measured mesh; new colours are a change to draw.
+    if (workspace_ && clearances_.update(workspace_->document)) bandsChanged_ = true;
     panel(input);
     files_.modals(workspace_ ? &workspace_->document : nullptr, messages_, input);
     if (workspace_) {
@@ -495,11 +497,12 @@ void ViewerWindow::syncRenderer() {
     Document& document = workspace_->document;
     rendererUpdate_.apply(*renderer_, document.scene(), document.changes());
     renderer_->setVertexBands(document.scene(), clearances_.vertexBands());  // only values that changed are sent
+    bandsChanged_ = false;
     document.clearChanges();
 }
 
 void ViewerWindow::renderScene() {
-    const bool changed = !workspace_->document.changes().empty() || !haveFrame_ ||
+    const bool changed = !workspace_->document.changes().empty() || !haveFrame_ || bandsChanged_ ||
                          renderedViewWidth_ != viewWidth_ || renderedViewHeight_ != viewHeight_;
     if (changed) lastChange_ = Clock::now();
     const bool lively = interacting() || settling();

@@ -1,6 +1,9 @@
 // The view's clearances (planning/clearance_view.h): per-vertex bands of a
 // sphere above a box volume's face against the closed form, and their update
 // when a command moves the mesh through the Document.
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "edit/document.h"
@@ -124,4 +127,41 @@ TEST(ClearanceView, AMissingObjectIsReportedOnItsRow) {
     ASSERT_EQ(view.shown().size(), 1u);
     EXPECT_NE(view.shown()[0].error.find("99"), std::string::npos) << view.shown()[0].error;
     EXPECT_TRUE(view.vertexBands().empty());
+}
+
+// Built off the calling thread, the distance transform leaves the set-up
+// pending (no colouring) until an update finds it done; then the result is
+// the one a synchronous build gives, exactly.
+TEST(ClearanceView, ADistanceTransformBuiltInTheBackgroundGivesTheSameResult) {
+    Scene scene = boxAndSphere(1.0);
+    ClearanceView synchronous;
+    synchronous.update(scene);
+    ClearanceView background;
+    background.background(true);
+    background.update(scene);
+    ASSERT_EQ(background.shown().size(), 1u);
+    EXPECT_TRUE(background.shown()[0].pending);
+    EXPECT_TRUE(background.vertexBands().empty());
+    for (int i = 0; i < 2000 && background.pending(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_FALSE(background.pending());
+    ASSERT_TRUE(background.update(scene));
+    EXPECT_FALSE(background.shown()[0].pending);
+    EXPECT_GT(background.lastFieldMs(), 0.0);
+    EXPECT_EQ(background.shown()[0].report.result.minimum, synchronous.shown()[0].report.result.minimum);
+    EXPECT_EQ(background.vertexBands(), synchronous.vertexBands());
+}
+
+// A sheared volume cannot be measured: built in the background, the error
+// reaches the set-up's row as it does synchronously.
+TEST(ClearanceView, ABackgroundBuildsErrorReachesTheRow) {
+    Scene scene = boxAndSphere(1.0);
+    scene.volumes[0].transform[1][0] = 0.5;  // y's axis leans into x: not orthogonal
+    ClearanceView background;
+    background.background(true);
+    background.update(scene);
+    for (int i = 0; i < 2000 && background.pending(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    background.update(scene);
+    ASSERT_EQ(background.shown().size(), 1u);
+    EXPECT_FALSE(background.shown()[0].pending);
+    EXPECT_NE(background.shown()[0].error.find("orthogonal"), std::string::npos) << background.shown()[0].error;
 }

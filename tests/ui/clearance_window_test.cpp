@@ -75,6 +75,9 @@ TEST_F(ClearanceWindowTest, DraggingTheSphereTowardTheBoneLowersTheMinimumAndTur
     ASSERT_FALSE(opened.empty()) << viewer.log();
     ASSERT_TRUE(opened["loaded"]) << opened.dump(2);
     ASSERT_EQ(opened["clearances"].size(), 1u) << opened.dump(2);
+    // The distance transform is built off the UI thread: until it is, the set-up says so.
+    for (int i = 0; i < 50 && opened["clearances"][0]["pending"].get<bool>(); ++i) opened = viewer.state();
+    ASSERT_FALSE(opened["clearances"][0]["pending"].get<bool>());
     const nlohmann::json before = opened["clearances"][0];
     ASSERT_TRUE(before["error"].get<std::string>().empty()) << before.dump();
     const double minimumBefore = before["minimum"];
