@@ -40,6 +40,7 @@ public:
     // The object's triangles or voxels changed: what was built from them goes.
     void forget(ObjectId id);
     void background(bool on) { background_ = on; }
+    // A distance transform is being built, or built and not yet picked up by an update.
     bool pending() const { return !pending_.empty(); }
     // How long the last distance transform built took (ms), 0 before any.
     double lastFieldMs() const { return lastFieldMs_; }

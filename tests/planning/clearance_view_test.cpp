@@ -16,18 +16,19 @@ using namespace dovetail;
 namespace {
 
 // A binary box of 1 mm voxels, indices (2, 2, 0) to (37, 37, 9): its top face
-// (the 0.5 surface, half a voxel above the top centres) is the plane z = 9.5
-// from x, y = 1.5 to 37.5. A sphere of radius 6 centred above the face's
-// middle at `gap` mm from it: every vertex lies above the face, so its
-// distance to the structure is its height above the plane, z - 9.5.
-constexpr double kFace = 9.5, kRadius = 6.0;
+// (the 0.5 surface, half a voxel above the top centres) is the plane of
+// index z = 9.5, world z = 10 (voxel centres at (i + 0.5) mm), from x, y = 2
+// to 38. A sphere of radius 6 centred above the face's middle at `gap` mm
+// from it: every vertex lies above the face, so its distance to the
+// structure is its height above the plane, z - 10.
+constexpr double kFace = 10.0, kRadius = 6.0;
 const double kHalfDiagonal = 0.5 * std::sqrt(3.0);  // the volume's bound (planning/clearance.h)
 
 Scene boxAndSphere(double gap) {
     Scene scene;
     scene.volumes.push_back(boxVolume({40, 40, 30}, glm::dvec3(1.0), {2, 2, 0}, {37, 37, 9}));
     scene.meshes.push_back(
-        sphereMesh(kRadius, glm::translate(glm::dmat4(1.0), {19.5, 19.5, kFace + gap + kRadius}), 24, 12));
+        sphereMesh(kRadius, glm::translate(glm::dmat4(1.0), {20.0, 20.0, kFace + gap + kRadius}), 24, 12));
     Mesh other = sphereMesh(2.0, glm::translate(glm::dmat4(1.0), {60.0, 0.0, 0.0}), 8, 4);
     other.id = 3;
     other.name = "elsewhere";
@@ -48,6 +49,7 @@ size_t reds(const ClearanceView& view) { return view.shown().at(0).report.result
 // that height wherever the bound cannot straddle a band limit.
 TEST(ClearanceView, SphereVerticesTakeTheBandOfTheirHeightAboveTheBox) {
     Scene scene = boxAndSphere(1.0);
+    ASSERT_NEAR(apply(scene.volumes[0].indexToWorld(), {19.5, 19.5, 9.5}).z, kFace, 1e-12);
     ClearanceView view;
     ASSERT_TRUE(view.update(scene));
     ASSERT_EQ(view.shown().size(), 1u);
@@ -142,10 +144,15 @@ TEST(ClearanceView, ADistanceTransformBuiltInTheBackgroundGivesTheSameResult) {
     ASSERT_EQ(background.shown().size(), 1u);
     EXPECT_TRUE(background.shown()[0].pending);
     EXPECT_TRUE(background.vertexBands().empty());
-    for (int i = 0; i < 2000 && background.pending(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    ASSERT_FALSE(background.pending());
-    ASSERT_TRUE(background.update(scene));
-    EXPECT_FALSE(background.shown()[0].pending);
+    EXPECT_TRUE(background.pending());
+    bool recoloured = false;
+    for (int i = 0; i < 2000 && background.shown()[0].pending; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        recoloured = background.update(scene);
+    }
+    ASSERT_FALSE(background.shown()[0].pending);
+    EXPECT_FALSE(background.pending());
+    EXPECT_TRUE(recoloured);
     EXPECT_GT(background.lastFieldMs(), 0.0);
     EXPECT_EQ(background.shown()[0].report.result.minimum, synchronous.shown()[0].report.result.minimum);
     EXPECT_EQ(background.vertexBands(), synchronous.vertexBands());
@@ -159,8 +166,10 @@ TEST(ClearanceView, ABackgroundBuildsErrorReachesTheRow) {
     ClearanceView background;
     background.background(true);
     background.update(scene);
-    for (int i = 0; i < 2000 && background.pending(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    background.update(scene);
+    for (int i = 0; i < 2000 && background.shown()[0].pending; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        background.update(scene);
+    }
     ASSERT_EQ(background.shown().size(), 1u);
     EXPECT_FALSE(background.shown()[0].pending);
     EXPECT_NE(background.shown()[0].error.find("orthogonal"), std::string::npos) << background.shown()[0].error;
