@@ -71,7 +71,7 @@ TEST(VertexBands, EveryPixelShowsTheBandOfItsInterpolatedValue) {
                 if (worldX > 12 && worldX < 52 && worldY > 12 && worldY < 52) {
                     double value = valueAtColumn(x);
                     glm::dvec3 band(bandColor(bands[7], value));
-                    expected = alpha * band + (1.0 - alpha) * scene.background;
+                    expected = double(alpha) * band + (1.0 - double(alpha)) * scene.background;
                     (value < 10 ? reds : value < 24 ? ambers : greens) += 1;
                 }
                 for (int c = 0; c < 3; ++c) {
@@ -114,7 +114,6 @@ TEST(VertexBands, RecolouringSendsValuesNotTriangles) {
     EXPECT_EQ(renderer.meshBuffers().valuesUploaded(), valuesBefore + scene.meshes[0].positions.size());
     ASSERT_NE(renderer.meshBuffers().bandsOf(0), nullptr);
 
-    renderer.meshBuffers();
     ChangeReport geometry;
     geometry.addObject(7, Change::Geometry);
     renderer.update(scene, geometry);
