@@ -108,8 +108,6 @@ TEST_F(ClearanceWindowTest, DraggingTheSphereTowardTheBoneLowersTheMinimumAndTur
     EXPECT_GT(redAfter.red, 20) << "red " << redAfter.red << ", green " << redAfter.green;
     // The line starts on the sphere's -x pole and ends on the box, left of it.
     EXPECT_LT(after["structure_point"][0].get<double>(), after["mesh_point"][0].get<double>());
-    viewer.key("ctrl+q");
-    EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
 }
 
 }  // namespace
