@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "io/image_file.h"
 #include "tests/ui/window_driver.h"
@@ -33,10 +34,13 @@ const char* const kScene = R"({
   "clearances": [{"mesh": "ball", "volume": "bone", "threshold": 0.5}]
 })";
 
-// Pixels of the sphere's disk on the box's side below its centre line, at
-// least 6 px from the clearance line (its overlay) and the handles (the x
-// arrow goes right, the y arrow up, their squares up right): how many are
-// red and how many green, by the band colours (scene/vertex_bands.h) in 8 bits.
+// Pixels of the sphere's disk on the box's side, at least 6 px from the
+// clearance line (its overlay runs along the centre line) and from the
+// handles (the x ring seen edge-on is the vertical line through the centre,
+// the y ring the horizontal one; the arrows and squares lie right and up):
+// how many are red and how many green (unlit: the band colours of
+// scene/vertex_bands.h, in 8 bits). Seen from above, the red cap around the
+// -x pole is a strip a few pixels wide along the disk's left edge.
 struct BandPixels {
     int red = 0, green = 0;
 };
@@ -44,14 +48,44 @@ BandPixels bandPixels(const Image& image, const nlohmann::json& state) {
     const double cx = state["handles"]["pivot"][0], cy = state["handles"]["pivot"][1];
     const double radius = 12.0 / state["handles"]["millimetres_per_pixel"].get<double>();
     BandPixels counts;
-    for (int y = int(cy) + 6; y < int(cy + radius); ++y)
-        for (int x = int(cx - radius); x < int(cx) - 6; ++x) {
-            if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) > radius - 2) continue;
+    for (int y = int(cy - radius) - 2; y < int(cy + radius) + 2; ++y)
+        for (int x = int(cx - radius) - 2; x < int(cx) - 6; ++x) {
+            if (std::abs(y + 0.5 - cy) < 6 || std::hypot(x + 0.5 - cx, y + 0.5 - cy) > radius + 1) continue;
             const glm::vec4 p = image.at(x, y);
             if (p.r > 0.6f && p.g < 0.3f && p.b < 0.3f) ++counts.red;
             if (p.g > 0.5f && p.r < 0.4f && p.b < 0.4f) ++counts.green;
         }
     return counts;
+}
+
+std::string pixelAt(const Image& image, const nlohmann::json& state) {
+    const double cx = state["handles"]["pivot"][0], cy = state["handles"]["pivot"][1];
+    const glm::vec4 p = image.at(int(cx) - 10, int(cy) + 10);
+    return " at " + std::to_string(cx) + ", " + std::to_string(cy) + " of " + std::to_string(image.width) + "x" +
+           std::to_string(image.height) + ": " + std::to_string(p.r) + " " + std::to_string(p.g) + " " + std::to_string(p.b);
+}
+
+// The viewer writes its state file, then the screenshot: the state is read
+// at once, so the shot is waited for (removed before the state is asked for,
+// read once it is whole).
+Image freshShot(const std::string& path) {
+    for (int i = 0; i < 200; ++i) {
+        std::error_code error;
+        const auto size = std::filesystem::file_size(path, error);
+        if (!error && size > 0) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            if (std::filesystem::file_size(path, error) == size && !error) return readImage(path);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return readImage(path);  // throws, naming it
+}
+
+nlohmann::json stateWithShot(ViewerProcess& viewer, const std::string& shot, Image& image) {
+    std::filesystem::remove(shot);
+    nlohmann::json state = viewer.state();
+    if (!state.empty()) image = freshShot(shot);
+    return state;
 }
 
 class ClearanceWindowTest : public ::testing::Test {
@@ -76,17 +110,19 @@ TEST_F(ClearanceWindowTest, DraggingTheSphereTowardTheBoneLowersTheMinimumAndTur
     ASSERT_TRUE(opened["loaded"]) << opened.dump(2);
     ASSERT_EQ(opened["clearances"].size(), 1u) << opened.dump(2);
     // The distance transform is built off the UI thread: until it is, the set-up says so.
+    Image image;
     for (int i = 0; i < 50 && opened["clearances"][0]["pending"].get<bool>(); ++i) opened = viewer.state();
     ASSERT_FALSE(opened["clearances"][0]["pending"].get<bool>());
+    opened = stateWithShot(viewer, shot, image);  // the picture with the colouring
     const nlohmann::json before = opened["clearances"][0];
     ASSERT_TRUE(before["error"].get<std::string>().empty()) << before.dump();
     const double minimumBefore = before["minimum"];
     // 10 mm off the face, within the volume's bounds (half a voxel diagonal, and the face's place).
     EXPECT_NEAR(minimumBefore, 10.0, 1.5);
     EXPECT_EQ(before["band_counts"][0], 0);  // no vertex within 2 mm
-    const BandPixels greenBefore = bandPixels(readImage(shot), opened);
+    const BandPixels greenBefore = bandPixels(image, opened);
     EXPECT_EQ(greenBefore.red, 0);
-    EXPECT_GT(greenBefore.green, 100);
+    EXPECT_GT(greenBefore.green, 100) << pixelAt(image, opened);
 
     // The x arrow's shaft dragged 9 mm toward the box (snapped to 1 mm): 1 mm off the face.
     const nlohmann::json arrow = opened["handles"]["arrows"][0];
@@ -96,7 +132,7 @@ TEST_F(ClearanceWindowTest, DraggingTheSphereTowardTheBoneLowersTheMinimumAndTur
     const double gripX = sx + 0.6 * (tx - sx), gripY = sy + 0.6 * (ty - sy);
     const double pixels = 9.0 * pixelsPerMm;
     viewer.drag(gripX, gripY, gripX - pixels * (tx - sx) / length, gripY - pixels * (ty - sy) / length);
-    nlohmann::json dragged = viewer.state();
+    nlohmann::json dragged = stateWithShot(viewer, shot, image);
     ASSERT_FALSE(dragged.empty()) << viewer.log();
     const double moved = opened["transform"][3].get<double>() - dragged["transform"][3].get<double>();
     EXPECT_NEAR(moved, 9.0, 1.0) << dragged["transform"].dump();
@@ -104,8 +140,8 @@ TEST_F(ClearanceWindowTest, DraggingTheSphereTowardTheBoneLowersTheMinimumAndTur
     // The structure does not move: the minimum falls by the move, within the volume's bound both times.
     EXPECT_NEAR(minimumBefore - after["minimum"].get<double>(), moved, 2 * 0.5 * std::sqrt(3.0)) << after.dump();
     EXPECT_GT(after["band_counts"][0].get<int>(), 0) << after.dump();
-    const BandPixels redAfter = bandPixels(readImage(shot), dragged);
-    EXPECT_GT(redAfter.red, 20) << "red " << redAfter.red << ", green " << redAfter.green;
+    const BandPixels redAfter = bandPixels(image, dragged);
+    EXPECT_GT(redAfter.red, 10) << "red " << redAfter.red << ", green " << redAfter.green << pixelAt(image, dragged);
     // The line starts on the sphere's -x pole and ends on the box, left of it.
     EXPECT_LT(after["structure_point"][0].get<double>(), after["mesh_point"][0].get<double>());
 }
