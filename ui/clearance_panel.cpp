@@ -48,7 +48,7 @@ bool ClearancePanel::update(const Document& document) {
 
 void ClearancePanel::draw(ViewerContext& context) {
     const Scene& scene = context.document.scene();
-    if (!ImGui::CollapsingHeader("Clearance")) return;
+    if (!ImGui::CollapsingHeader("Clearance", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::PushID("clearance");
     const BandColors colors;
     for (size_t i = 0; i < view_.shown().size() && i < scene.clearances.size(); ++i) {
