@@ -99,6 +99,10 @@ void TriangleBvh::intersectAll(const glm::dvec3& origin, const glm::dvec3& direc
     }
 }
 
+glm::dvec3 TriangleBvh::closestPointOf(const glm::dvec3& p, uint32_t triangle) const {
+    return closestPointOnTriangle(p, vertices_[3 * triangle], vertices_[3 * triangle + 1], vertices_[3 * triangle + 2]);
+}
+
 NearestPoint TriangleBvh::nearestPoint(const glm::dvec3& p, double maxDistance) const {
     NearestPoint nearest;
     if (nodes_.empty()) return nearest;

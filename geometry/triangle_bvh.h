@@ -37,6 +37,9 @@ public:
     // The point of the triangles nearest `p`, searched within `maxDistance`
     // (nodes are visited nearer box first and skipped beyond the best so far).
     NearestPoint nearestPoint(const glm::dvec3& p, double maxDistance = 1e300) const;
+    // The point of one triangle (an index given to build) nearest `p`.
+    glm::dvec3 closestPointOf(const glm::dvec3& p, uint32_t triangle) const;
+    size_t triangleCount() const { return vertices_.size() / 3; }
 
 private:
     struct Node {

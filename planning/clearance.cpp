@@ -49,13 +49,20 @@ double largestStretch(const glm::dmat4& transform) {
 }
 
 // Minimum, per-vertex distances, bands and the sampling bound, given the
-// distance and nearest point of a world point: nearestOf(p, radius, exact)
-// searches within `radius`; `exact`: the radius bounds the distance (a
+// distance and nearest point of a world point: nearestOf(p, radius, exact,
+// vertex) searches within `radius` (`vertex`: the distinct vertex's index, or
+// kNotAVertex); `exact`: the radius bounds the distance (a
 // search that finds nothing within it, by rounding, searches everywhere),
 // otherwise nothing found within it is an answer (found false).
+constexpr size_t kNotAVertex = std::numeric_limits<size_t>::max();
+constexpr uint32_t kNoTriangle = std::numeric_limits<uint32_t>::max();
+
+// `exactVertices`: the vertices' distances are exact, so a surface point's
+// distance is at least d(v) - |p - v| for each corner v of its triangle
+// (1-Lipschitz), and a point whose bound reaches the minimum is not searched.
 template <typename NearestOf>
 ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const ClearanceBands& bands,
-                           NearestOf nearestOf) {
+                           bool exactVertices, NearestOf nearestOf) {
     ClearanceResult result;
     std::vector<glm::dvec3> world(samples.vertices.size());
     for (size_t i = 0; i < world.size(); ++i) world[i] = apply(mesh.transform, samples.vertices[i]);
@@ -63,8 +70,8 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
     // from it bounds this one's, so a search can start with that radius.
     glm::dvec3 last(0.0);
     double lastDistance = std::numeric_limits<double>::infinity();
-    auto nearestWithHint = [&](const glm::dvec3& p) {
-        auto found = nearestOf(p, lastDistance + glm::length(p - last) * (1.0 + 1e-12) + 1e-9, true);
+    auto nearestWithHint = [&](const glm::dvec3& p, size_t vertex) {
+        auto found = nearestOf(p, lastDistance + glm::length(p - last) * (1.0 + 1e-12) + 1e-9, true, vertex);
         last = p;
         lastDistance = std::get<1>(found);
         return found;
@@ -80,7 +87,7 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
     result.vertexDistances.resize(world.size());
     result.samplingBound = samples.coveringRadius * largestStretch(mesh.transform);
     for (size_t i = 0; i < world.size(); ++i) {
-        auto [found, distance, point] = nearestWithHint(world[i]);
+        auto [found, distance, point] = nearestWithHint(world[i], i);
         if (!found) return ClearanceResult{};
         result.vertexDistances[i] = distance;
         consider(world[i], distance, point);
@@ -89,9 +96,18 @@ ClearanceResult sampleMesh(const Mesh& mesh, const MeshSamples& samples, const C
     // The surface points only ever lower the minimum: each is searched within
     // the minimum so far, and one with nothing nearer is passed over (most
     // are, and a search pruned at that radius ends early).
-    for (const glm::dvec3& own : samples.surfacePoints) {
-        glm::dvec3 p = apply(mesh.transform, own);
-        auto [found, distance, point] = nearestOf(p, result.minimum, false);
+    for (size_t k = 0; k < samples.surfacePoints.size(); ++k) {
+        glm::dvec3 p = apply(mesh.transform, samples.surfacePoints[k]);
+        if (exactVertices) {
+            const size_t t = samples.surfaceTriangle[k];
+            double bound = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                const uint32_t v = samples.positionVertex[3 * t + c];
+                bound = std::max(bound, result.vertexDistances[v] - glm::length(p - world[v]));
+            }
+            if (bound >= result.minimum) continue;
+        }
+        auto [found, distance, point] = nearestOf(p, result.minimum, false, kNotAVertex);
         if (found) consider(p, distance, point);
     }
     return result;
@@ -134,6 +150,7 @@ MeshSamples::MeshSamples(const Mesh& mesh, double maxCoveringRadius) {
             double radius = triangleCoveringRadius(piece.a, piece.b, piece.c);
             if (radius <= maxCoveringRadius) {
                 surfacePoints.push_back((piece.a + piece.b + piece.c) / 3.0);
+                surfaceTriangle.push_back(static_cast<uint32_t>(t));
                 coveringRadius = std::max(coveringRadius, radius);
                 continue;
             }
@@ -146,6 +163,7 @@ MeshSamples::MeshSamples(const Mesh& mesh, double maxCoveringRadius) {
             else if (ca >= ab && ca >= bc) piece = {piece.c, piece.a, piece.b};
             glm::dvec3 middle = 0.5 * (piece.a + piece.b);
             surfacePoints.push_back(middle);
+            surfaceTriangle.push_back(static_cast<uint32_t>(t));
             pieces.push_back({piece.a, middle, piece.c});
             pieces.push_back({middle, piece.b, piece.c});
         }
@@ -226,7 +244,8 @@ ClearanceResult clearanceToVolume(const Mesh& mesh, const MeshSamples& samples, 
                                   const VolumeDistanceField& field, const ClearanceBands& bands) {
     if (field.empty()) return {};
     glm::dmat4 toWorld = volume.indexToWorld(), toIndex = glm::inverse(toWorld);
-    ClearanceResult result = sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double, bool) {
+    // The field's distances exceed the true ones by up to h: no bound from them.
+    ClearanceResult result = sampleMesh(mesh, samples, bands, false, [&](const glm::dvec3& p, double, bool, size_t) {
         VolumeDistanceField::Nearest n = field.nearest(volume, toWorld, toIndex, p);
         return std::tuple{n.found, n.distance, n.point};
     });
@@ -241,7 +260,8 @@ TriangleBvh buildMeshBvh(const Mesh& mesh) {
 }
 
 ClearanceResult clearanceToMesh(const Mesh& mesh, const MeshSamples& samples, const Mesh& structure,
-                                const TriangleBvh& structureBvh, const ClearanceBands& bands) {
+                                const TriangleBvh& structureBvh, const ClearanceBands& bands,
+                                std::vector<uint32_t>* nearestTriangles) {
     if (structure.positions.empty()) return {};
     // A similarity keeps nearest points nearest: query in the structure's own
     // frame. Otherwise (a non-uniform scale) a BVH of its world triangles.
@@ -259,11 +279,21 @@ ClearanceResult clearanceToMesh(const Mesh& mesh, const MeshSamples& samples, co
     }
     // Searched within the hint, in the structure's frame (scaled by the similarity's factor).
     double scale = glm::length(glm::dmat3(toStructure)[0]);
-    return sampleMesh(mesh, samples, bands, [&](const glm::dvec3& p, double radius, bool exact) {
+    // Last time's triangles index the BVH they were found in: the structure's own.
+    if (nearestTriangles && (bvh != &structureBvh || nearestTriangles->size() != samples.vertices.size()))
+        nearestTriangles->assign(samples.vertices.size(), kNoTriangle);
+    return sampleMesh(mesh, samples, bands, true, [&](const glm::dvec3& p, double radius, bool exact, size_t vertex) {
         glm::dvec3 q = apply(toStructure, p);
-        NearestPoint n = bvh->nearestPoint(q, std::isfinite(radius) ? radius * scale * (1.0 + 1e-9) : 1e300);
+        double searched = std::isfinite(radius) ? radius * scale * (1.0 + 1e-9) : 1e300;  // in the structure's frame
+        uint32_t* last = nearestTriangles && vertex != kNotAVertex ? &(*nearestTriangles)[vertex] : nullptr;
+        if (last && *last != kNoTriangle && *last < bvh->triangleCount()) {
+            glm::dvec3 onLast = bvh->closestPointOf(q, *last);
+            searched = std::min(searched, glm::length(onLast - q) * (1.0 + 1e-9) + 1e-12);
+        }
+        NearestPoint n = bvh->nearestPoint(q, searched);
         if (!n.found && !exact) return std::tuple{false, 0.0, glm::dvec3(0.0)};
         if (!n.found) n = bvh->nearestPoint(q);  // the radius was rounded too tight
+        if (last && n.found) *last = n.triangle;
         glm::dvec3 point = apply(fromStructure, n.point);
         return std::tuple{n.found, glm::length(p - point), point};
     });
@@ -292,6 +322,8 @@ void ClearanceCache::forget(ObjectId id) {
     for (auto it = fields_.begin(); it != fields_.end();) it = it->first.first == id ? fields_.erase(it) : std::next(it);
     for (auto it = samples_.begin(); it != samples_.end();) it = it->first.first == id ? samples_.erase(it) : std::next(it);
     bvhs_.erase(id);
+    for (auto it = nearestTriangles_.begin(); it != nearestTriangles_.end();)
+        it = std::get<0>(it->first) == id || std::get<1>(it->first) == id ? nearestTriangles_.erase(it) : std::next(it);
 }
 
 ClearanceResult ClearanceCache::toVolume(const Mesh& mesh, const Volume& volume, double threshold,
@@ -301,7 +333,8 @@ ClearanceResult ClearanceCache::toVolume(const Mesh& mesh, const Volume& volume,
 
 ClearanceResult ClearanceCache::toMesh(const Mesh& mesh, const Mesh& structure, const ClearanceBands& bands,
                                        double maxCoveringRadius) {
-    return clearanceToMesh(mesh, samples(mesh, maxCoveringRadius), structure, bvh(structure), bands);
+    return clearanceToMesh(mesh, samples(mesh, maxCoveringRadius), structure, bvh(structure), bands,
+                           &nearestTriangles_[{mesh.id, structure.id, maxCoveringRadius}]);
 }
 
 }  // namespace dovetail

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -38,6 +39,7 @@ struct MeshSamples {
     std::vector<glm::dvec3> vertices;        // distinct positions
     std::vector<uint32_t> positionVertex;    // mesh.positions[i] is vertices[positionVertex[i]]
     std::vector<glm::dvec3> surfacePoints;   // the triangles' other samples
+    std::vector<uint32_t> surfaceTriangle;   // the mesh triangle each surface point lies on
     double coveringRadius = 0.0;             // the largest over the (sub-)triangles, in the mesh's frame
     explicit MeshSamples(const Mesh& mesh,
                          double maxCoveringRadius = std::numeric_limits<double>::infinity());
@@ -95,8 +97,13 @@ ClearanceResult clearanceToVolume(const Mesh& mesh, const MeshSamples& samples, 
                                   const VolumeDistanceField& field, const ClearanceBands& bands);
 // Clearance from the mesh to another mesh's surface (`structureBvh` built over
 // the structure's triangles in its own frame; see buildMeshBvh).
+// `nearestTriangles`, when given: per distinct vertex, the structure triangle
+// found nearest last time (in) and this time (out). The distance to that
+// triangle bounds the search, which then visits only what lies nearer: a
+// drag moves the mesh a little, so last time's triangle is nearly nearest.
 ClearanceResult clearanceToMesh(const Mesh& mesh, const MeshSamples& samples, const Mesh& structure,
-                                const TriangleBvh& structureBvh, const ClearanceBands& bands);
+                                const TriangleBvh& structureBvh, const ClearanceBands& bands,
+                                std::vector<uint32_t>* nearestTriangles = nullptr);
 TriangleBvh buildMeshBvh(const Mesh& mesh);
 
 // The fields and BVHs of a session: a volume's distance transform is built
@@ -126,6 +133,8 @@ private:
     std::map<std::pair<ObjectId, double>, std::unique_ptr<VolumeDistanceField>> fields_;
     std::map<std::pair<ObjectId, double>, std::unique_ptr<MeshSamples>> samples_;
     std::map<ObjectId, std::unique_ptr<TriangleBvh>> bvhs_;
+    // Per (mesh, structure, covering radius): each vertex's nearest triangle last time.
+    std::map<std::tuple<ObjectId, ObjectId, double>, std::vector<uint32_t>> nearestTriangles_;
 };
 
 }  // namespace dovetail
