@@ -98,6 +98,7 @@ void ClearancePanel::draw(ViewerContext& context) {
         }
         ImGui::PopID();
     }
+    if (view_.lastFieldMs() > 0.0) ImGui::TextDisabled("distance transform built in %.0f ms", view_.lastFieldMs());
     ImGui::Separator();
     addForm(context);
     ImGui::PopID();
