@@ -13,8 +13,10 @@ SetClearances::SetClearances(std::vector<ClearanceSetup> setups)
     : Command(true), after_(std::move(setups)), before_(after_) {}
 
 std::string SetClearances::name(const Scene& scene) const {
-    if (after_.size() > scene.clearances.size()) return "Add clearance";
-    if (after_.size() < scene.clearances.size()) return "Remove clearance";
+    // Against what it replaces: the scene's list before it is applied, the one it kept after.
+    const std::vector<ClearanceSetup>& replaced = scene.clearances == after_ ? before_ : scene.clearances;
+    if (after_.size() > replaced.size()) return "Add clearance";
+    if (after_.size() < replaced.size()) return "Remove clearance";
     return "Edit clearance";
 }
 

@@ -23,6 +23,7 @@ dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/sessi
   edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp)  # issue 13, item 5
+target_sources(edit_tests PRIVATE edit/clearance_setups_command_test.cpp)  # issue 13, item 3
 target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
