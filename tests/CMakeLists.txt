@@ -23,6 +23,7 @@ dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/sessi
   edit/session_recording_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp edit/scalpel_path_command_test.cpp)  # issue 13, item 5
+target_sources(edit_tests PRIVATE edit/clearance_setups_command_test.cpp)  # issue 13, item 3
 target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
@@ -47,6 +48,8 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
 # Visibility, opacity scale and incremental updates (issue 10, item 2).
 target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
 target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
+# Meshes coloured by clearance bands (issue 13, item 3).
+target_sources(gl_tests PRIVATE render/vertex_bands_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
@@ -127,6 +130,10 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   dovetail_test(scalpel_path_window_tests ui/scalpel_path_window_test.cpp ui/window_driver.cpp)
   target_link_libraries(scalpel_path_window_tests PRIVATE nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(scalpel_path_window_tests dovetail)
+  # Clearance bands live while a mesh is dragged (issue 13, item 3).
+  dovetail_test(clearance_window_tests ui/clearance_window_test.cpp ui/window_driver.cpp)
+  target_link_libraries(clearance_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
+  add_dependencies(clearance_window_tests dovetail)
 endif()
 
 # Its own program: it replaces the global operator new to count allocations.
@@ -139,7 +146,7 @@ target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 # Planning tools (issue 13) against closed forms: registration, picking, measurements, clearance, the scalpel path.
 dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
   planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp
-  planning/path_view_test.cpp)
+  planning/path_view_test.cpp planning/clearance_view_test.cpp)
 target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
 add_dependencies(planning_tests dovetail)
 target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)

@@ -28,6 +28,7 @@
 #include "render/window_present.h"
 #include "scene/scene_objects.h"
 #include "ui/camera_controls.h"
+#include "ui/clearance_panel.h"
 #include "ui/file_actions.h"
 #include "ui/handles_overlay.h"
 #include "ui/input_queue.h"
@@ -118,6 +119,8 @@ private:
     SliceViews slices_;
     PlanningTools planning_;  // picking, landmarks and measurements
     ScalpelPathPanel pathPanel_;
+    ClearancePanel clearances_;
+    bool bandsChanged_ = false;  // the clearance colouring changed since the last render
 
     int windowWidth_ = 0, windowHeight_ = 0;   // framebuffer pixels
     double pixelsPerUnit_ = 1.0;               // framebuffer pixels per ImGui unit
@@ -247,7 +250,8 @@ int ViewerWindow::run() {
     startLoading(options_.scenePath);
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
-        const bool busy = loading_.running() || interacting() || pendingFull_ || stateRequested_ || options_.frames > 0 ||
+        const bool busy = loading_.running() || clearances_.pending() || interacting() || pendingFull_ ||
+                          stateRequested_ || options_.frames > 0 ||
                           (workspace_ && (workspace_->sessions.playing() || pathPanel_.computing()));
         if (busy) {
             glfwPollEvents();
@@ -290,6 +294,8 @@ void ViewerWindow::frame() {
     if (workspace_) workspace_->sessions.advance();
     keys(input);
     if (workspace_ && viewWidth_ > 0 && viewHeight_ > 0) imageInput(area, input);
+    // Live while a drag moves a measured mesh; new colours are a change to draw.
+    if (workspace_ && clearances_.update(workspace_->document)) bandsChanged_ = true;
     panel(input);
     files_.modals(workspace_ ? &workspace_->document : nullptr, messages_, input);
     if (workspace_) {
@@ -475,6 +481,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         drawMeshPanel(context);
         planning_.drawPanels(context);
         pathPanel_.draw(context, showSlices_ ? &slices_.cursor() : nullptr);
+        clearances_.draw(context);
         volumePanel_.draw(context, input);
         renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
         if (lastInteractiveMs_ > 0.0)
@@ -492,6 +499,7 @@ void ViewerWindow::overlays(const ImageArea& area) {
     draw->PushClipRect(area.origin, ImVec2(area.origin.x + area.size.x, area.origin.y + area.size.y));
     const ScreenView view = screenView();
     HandlePart highlighted = handles_.dragging() ? handles_.active() : hovered_;
+    clearances_.drawOverlay(draw, view, area);
     handles_.draw(draw, view, handles_.layout(context, view), area, highlighted);
     planning_.drawOverlay(draw, context, view, area);
     markerBox_ = context.showMarker ? camera_.drawMarker(draw, context.document.scene(), area) : ImVec4(0, 0, 0, 0);
@@ -509,11 +517,13 @@ void ViewerWindow::overlays(const ImageArea& area) {
 void ViewerWindow::syncRenderer() {
     Document& document = workspace_->document;
     rendererUpdate_.apply(*renderer_, document.scene(), document.changes());
+    renderer_->setVertexBands(document.scene(), clearances_.vertexBands());  // only values that changed are sent
+    bandsChanged_ = false;
     document.clearChanges();
 }
 
 void ViewerWindow::renderScene() {
-    const bool changed = !workspace_->document.changes().empty() || !haveFrame_ ||
+    const bool changed = !workspace_->document.changes().empty() || !haveFrame_ || bandsChanged_ ||
                          renderedViewWidth_ != viewWidth_ || renderedViewHeight_ != viewHeight_;
     if (changed) lastChange_ = Clock::now();
     const bool lively = interacting() || settling();
@@ -629,6 +639,7 @@ void ViewerWindow::writeState() {
         covered.push_back(box(cursorBox_));
         state["slices"] = slices_.stateJson(pixelsPerUnit_);
     }
+    state["clearances"] = clearances_.stateJson(screenView(), panelPixels_);
     state["covered"] = covered;
     state["scalpel_path"] = pathPanel_.stateJson(scene, pixelsPerUnit_);
     // Each volume's transfer function and, where its editor is on screen, the
