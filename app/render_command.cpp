@@ -36,8 +36,10 @@ const char* const kRenderUsage =
     "  --msaa S               samples per pixel: 1, 2, 4, 8 or 16, as many as the GL context gives\n"
     "  --order none|bsp|adaptive|per-pixel  intra-slab order (overrides render.intra_slab_order)\n"
     "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
+    "  --early-termination on|off  stop a pixel once its transmittance is under 1/1024 (overrides\n"
+    "                         render.early_termination; moves no channel by more than 1/1024)\n"
     "  --slab-assignment buckets|naive|active-list|cpu-clip  how triangles reach slabs (the paper's alternatives)\n"
-    "  --stats FILE.json      frame time split, slice and triangle counts\n"
+    "  --stats FILE.json      frame time split, slice and triangle counts, fragments shaded and skipped\n"
     "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"
     "  --backend NAME         auto, osmesa, egl or glfw (default auto: osmesa, then egl)\n"
     "  --verbose              print the GL renderer\n"
@@ -69,6 +71,10 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
         if (*correction != "on" && *correction != "off")
             throw UsageError("--attenuation-correction: expected on or off");
         settings.attenuationCorrection = *correction == "on";
+    }
+    if (auto termination = line.value("--early-termination")) {
+        if (*termination != "on" && *termination != "off") throw UsageError("--early-termination: expected on or off");
+        settings.earlyTermination = *termination == "on";
     }
     if (auto assignment = line.value("--slab-assignment"))
         if (!parseSlabAssignment(*assignment, settings.slabAssignment))
@@ -118,6 +124,8 @@ void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
                 *std::max_element(total.begin(), total.end()), frames);
     std::printf("stages (median ms): bucketing %.3f, upload %.3f, drawing %.2f\n", median(bucketing),
                 median(upload), median(drawing));
+    std::printf("early termination: %s, %d mask passes\n", scene.render.earlyTermination ? "on" : "off",
+                s.terminationPasses);
     if (s.translucentTriangles)
         std::printf("bucketing per 10k triangles: %.3f ms\n",
                     median(bucketing) * 10000.0 / s.translucentTriangles);
@@ -171,8 +179,8 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     QualityBudget budget;
     try {
         line = CommandLine::parse(arguments,
-                                  {"--output", "--width", "--height", "--slices", "--max-error", "--target-ms", "--msaa", "--order", "--attenuation-correction", "--slab-assignment",
-                                   "--stats", "--bench", "--backend", "--reference", "--error-vs",
+                                  {"--output", "--width", "--height", "--slices", "--max-error", "--target-ms", "--msaa", "--order", "--attenuation-correction", "--early-termination",
+                                   "--slab-assignment", "--stats", "--bench", "--backend", "--reference", "--error-vs",
                                    "--step-fraction", "--threads"},
                                   {"--verbose", "--json"});
         if (line.positionals.size() != 1) throw UsageError("expected one scene file");
@@ -243,6 +251,7 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
             std::cerr << "dovetail render: " << chosen->line() << "\n";
         }
         if (auto frames = line.integer("--bench", 1, 100000)) runBench(renderer, scene, *frames);
+        renderer.setCountFragments(line.value("--stats").has_value());  // a second, untimed drawing
         renderer.render(scene);
         Image image;
         renderer.readImage(image);

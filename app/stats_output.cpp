@@ -32,6 +32,15 @@ std::string statsJson(const FrameStats& stats) {
     j["fragment_lists_redrawn"] = stats.fragmentListsRedrawn;
     j["fragment_fallback"] = stats.fragmentFallbackToBsp ? "bsp" : "none";
     j["largest_unsorted_bound"] = stats.largestUnsortedBound;
+    // Early termination, and what the frame shaded and skipped (counted by a second drawing).
+    j["early_termination_passes"] = stats.terminationPasses;
+    if (stats.fragmentsCounted) {
+        j["slice_fragments_shaded"] = stats.sliceFragmentsShaded;
+        j["slice_fragments_skipped"] = stats.sliceFragmentsSkipped;
+        j["polygon_fragments_shaded"] = stats.polygonFragmentsShaded;
+        j["polygon_fragments_skipped"] = stats.polygonFragmentsSkipped;
+        j["fragments_skipped_share"] = stats.skippedShare();
+    }
     j["gl_renderer"] = stats.renderer;
     return j.dump(2) + "\n";
 }

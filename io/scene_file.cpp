@@ -425,7 +425,8 @@ struct SceneReader {
 
     RenderSettings render(const JsonFields& node, RenderSettings settings = {}) const {
         node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction",
-                           "adaptive_tolerance", "slab_assignment", "fragment_budget", "preintegration"});
+                           "adaptive_tolerance", "slab_assignment", "fragment_budget", "preintegration",
+                           "early_termination"});
         if (node.has("slab_assignment")) {
             JsonFields field = node.child("slab_assignment");
             if (!parseSlabAssignment(field.string(), settings.slabAssignment))
@@ -447,6 +448,7 @@ struct SceneReader {
         if (node.has("attenuation_correction"))
             settings.attenuationCorrection = node.child("attenuation_correction").boolean();
         if (node.has("preintegration")) settings.preintegration = node.child("preintegration").boolean();
+        if (node.has("early_termination")) settings.earlyTermination = node.child("early_termination").boolean();
         if (node.has("intra_slab_order")) {
             JsonFields order = node.child("intra_slab_order");
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))

@@ -71,6 +71,7 @@ nlohmann::json renderSettingsJson(const RenderSettings& settings) {
             {"intra_slab_order", intraSlabOrderName(settings.intraSlabOrder)},
             {"attenuation_correction", settings.attenuationCorrection},
             {"preintegration", settings.preintegration},
+            {"early_termination", settings.earlyTermination},
             {"adaptive_tolerance", settings.adaptiveTolerance},
             {"slab_assignment", slabAssignmentName(settings.slabAssignment)},
             {"fragment_budget", settings.fragmentBudget}};

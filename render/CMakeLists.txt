@@ -1,5 +1,6 @@
 # OpenGL, the slab algorithm and the GL contexts. Takes a scene in memory.
-set(shader_sources polygon.vert polygon.frag slice.vert slice.frag fragment_resolve.vert fragment_resolve.frag)
+set(shader_sources polygon.vert polygon.frag slice.vert slice.frag fragment_resolve.vert fragment_resolve.frag
+  saturation_mask.frag background.frag)
 set(shader_headers)
 foreach(shader ${shader_sources})
   set(output ${CMAKE_CURRENT_BINARY_DIR}/shaders/${shader}.h)
@@ -32,6 +33,9 @@ add_library(dovetail_render
   image_texture.cpp
   shader_program.cpp
   render_target.cpp
+  saturation_mask.cpp
+  background_pass.cpp
+  fragment_counts.cpp
   sample_positions.cpp
   volume_textures.cpp
   mesh_buffers.cpp

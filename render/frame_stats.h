@@ -41,6 +41,24 @@ struct FrameStats {
     int fragmentLayersUsed = 0;   // layers the resolve sorts per pixel and slab
     bool fragmentListsRedrawn = false;   // this frame was drawn again with grown lists
     bool fragmentFallbackToBsp = false;  // this frame was drawn in the bsp order instead
+    // Early termination (render.early_termination, saturation_mask.h): the
+    // mask passes of this frame.
+    int terminationPasses = 0;
+    // Fragments (samples, with MSAA) the slices' and the polygons' programs
+    // shaded, and those early termination skipped. Counted only when asked
+    // (SlabRenderer::setCountFragments), by occlusion queries over a second
+    // drawing of the frame after it was timed (fragment_counts.h). Slices:
+    // in front of the opaque depth; polygons: also in their slab (the
+    // per-pixel order's counted as the polygon program keeps them). Shaded +
+    // skipped is what the frame shades without early termination.
+    bool fragmentsCounted = false;
+    uint64_t sliceFragmentsShaded = 0, sliceFragmentsSkipped = 0;
+    uint64_t polygonFragmentsShaded = 0, polygonFragmentsSkipped = 0;
+    double skippedShare() const {
+        uint64_t skipped = sliceFragmentsSkipped + polygonFragmentsSkipped;
+        uint64_t all = skipped + sliceFragmentsShaded + polygonFragmentsShaded;
+        return all ? double(skipped) / double(all) : 0.0;
+    }
     // Sets of medium programs (slices, polygons, per-pixel lists) this renderer
     // has built so far: one per set of contributing volumes, kept.
     int mediumProgramsBuilt = 0;

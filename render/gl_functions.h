@@ -80,6 +80,20 @@
     X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                                \
     X(PFNGLCLEARTEXIMAGEPROC, ClearTexImage)                                \
     X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData)                          \
+    X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                        \
+    X(PFNGLGETBOOLEANVPROC, GetBooleanv)                                    \
+    X(PFNGLSTENCILFUNCPROC, StencilFunc)                                    \
+    X(PFNGLSTENCILOPPROC, StencilOp)                                        \
+    X(PFNGLSTENCILMASKPROC, StencilMask)                                    \
+    X(PFNGLCLEARSTENCILPROC, ClearStencil)                                  \
+    X(PFNGLTEXTUREBARRIERPROC, TextureBarrier)                              \
+    X(PFNGLTEXIMAGE2DMULTISAMPLEPROC, TexImage2DMultisample)                \
+    X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)                  \
+    X(PFNGLGENQUERIESPROC, GenQueries)                                      \
+    X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                \
+    X(PFNGLBEGINQUERYPROC, BeginQuery)                                      \
+    X(PFNGLENDQUERYPROC, EndQuery)                                          \
+    X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)                    \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)
 
 namespace dovetail::gl {

@@ -9,10 +9,11 @@ RenderTarget::~RenderTarget() { release(); }
 void RenderTarget::release() {
     if (drawFramebuffer_) gl::DeleteFramebuffers(1, &drawFramebuffer_);
     if (resolvedFramebuffer_) gl::DeleteFramebuffers(1, &resolvedFramebuffer_);
-    GLuint buffers[] = {colorBuffer_, depthBuffer_, resolvedColor_};
+    GLuint buffers[] = {depthBuffer_, resolvedColor_};
     for (GLuint b : buffers)
         if (b) gl::DeleteRenderbuffers(1, &b);
-    drawFramebuffer_ = resolvedFramebuffer_ = colorBuffer_ = depthBuffer_ = resolvedColor_ = 0;
+    if (colorTexture_) gl::DeleteTextures(1, &colorTexture_);
+    drawFramebuffer_ = resolvedFramebuffer_ = colorTexture_ = depthBuffer_ = resolvedColor_ = 0;
 }
 
 void RenderTarget::resize(int width, int height, int samples) {
@@ -27,12 +28,23 @@ void RenderTarget::resize(int width, int height, int samples) {
         gl::BindRenderbuffer(GL_RENDERBUFFER, buffer);
         gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, count, format, width, height);
     };
-    storage(colorBuffer_, GL_RGBA32F, sampleCount);
-    storage(depthBuffer_, GL_DEPTH_COMPONENT32F, sampleCount);
+    gl::GenTextures(1, &colorTexture_);
+    const GLenum colorTarget = sampleCount ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+    gl::BindTexture(colorTarget, colorTexture_);
+    if (sampleCount) {
+        gl::TexImage2DMultisample(colorTarget, sampleCount, GL_RGBA32F, width, height, GL_TRUE);
+    } else {
+        gl::TexImage2D(colorTarget, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+        // One level: complete without mipmaps, so texelFetch reads it.
+        gl::TexParameteri(colorTarget, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl::TexParameteri(colorTarget, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    gl::BindTexture(colorTarget, 0);
+    storage(depthBuffer_, GL_DEPTH32F_STENCIL8, sampleCount);
     gl::GenFramebuffers(1, &drawFramebuffer_);
     gl::BindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
-    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colorBuffer_);
-    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depthBuffer_);
+    gl::FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, colorTarget, colorTexture_, 0);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depthBuffer_);
     if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw std::runtime_error("the float render target is not supported with " +
                                  std::to_string(samples) + " samples");

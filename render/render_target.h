@@ -1,7 +1,9 @@
 #pragma once
 // The accumulation target: RGBA 32-bit float colour (never 8-bit: a thousand
-// faint slices must not band) with 32-bit float depth, multisampled when asked,
-// so volume samples composite into polygon edges per sample; resolved at the end.
+// faint slices must not band) with 32-bit float depth and 8-bit stencil (early
+// termination's mask, saturation_mask.h), multisampled when asked, so volume
+// samples composite into polygon edges per sample; resolved at the end. The
+// colour is a texture so that a pass can read the accumulated opacity.
 #include "render/gl_functions.h"
 #include "scene/image.h"
 
@@ -23,11 +25,14 @@ public:
     GLuint resolvedFramebuffer() const { return resolvedFramebuffer_; }
     int width() const { return width_; }
     int height() const { return height_; }
+    int samples() const { return samples_ > 1 ? samples_ : 1; }
+    // The colour being accumulated: GL_TEXTURE_2D, or GL_TEXTURE_2D_MULTISAMPLE with MSAA.
+    GLuint colorTexture() const { return colorTexture_; }
 
 private:
     void release();
     int width_ = 0, height_ = 0, samples_ = 0;
-    GLuint drawFramebuffer_ = 0, colorBuffer_ = 0, depthBuffer_ = 0;
+    GLuint drawFramebuffer_ = 0, colorTexture_ = 0, depthBuffer_ = 0;
     GLuint resolvedFramebuffer_ = 0, resolvedColor_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "render/slab_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -192,6 +193,8 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     stats_.bucketingMs = milliseconds(bucketed - start);
     stats_.uploadMs = milliseconds(uploaded - bucketed);
     stats_.drawingMs = milliseconds(drawn - uploaded);
+    stats_.fragmentsCounted = false;
+    if (countFragments_) countFragments();
 }
 
 void SlabRenderer::uploadSlices() {
@@ -212,12 +215,15 @@ void SlabRenderer::draw(const Scene& scene) {
     target_.bindForDrawing();
     gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl::DepthMask(GL_TRUE);
-    gl::ClearColor(static_cast<float>(scene.background.r), static_cast<float>(scene.background.g),
-                   static_cast<float>(scene.background.b), 1.0f);
+    gl::StencilMask(0xFF);
+    // Front to back from transparent black; the background goes under at the end.
+    gl::ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    gl::ClearStencil(SaturationMask::kLive);
     // Reversed float depth (frame_view.h): 1 at the near plane, 0 at the far one.
     gl::ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     gl::ClearDepth(0.0);
-    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    gl::Disable(GL_STENCIL_TEST);
     gl::Enable(GL_DEPTH_TEST);
     gl::DepthFunc(GL_GREATER);
     gl::Enable(GL_CLIP_DISTANCE0);
@@ -258,36 +264,123 @@ void SlabRenderer::draw(const Scene& scene) {
     // The polygon program is in use now.
     perPixel_ = order_ == IntraSlabOrder::PerPixel;
     if (perPixel_) lists_.prepare(settings);
+    setUniform(programs.polygonUniforms.useEntries, 0);
+    setUniform(programs.polygonUniforms.clipToSlab, 0);
+    setUniform(programs.polygonUniforms.opaquePass, 1);
 
     // (a) opaque meshes write depth; everything after only tests against it.
+    // Their colour comes last, under what lies in front of them.
     meshes_.bind();
     gl::BindVertexArray(emptyArray_);
-    const PolygonUniforms& polygon = programs.polygonUniforms;
-    setUniform(polygon.useEntries, 0);
-    setUniform(polygon.clipToSlab, 0);
-    setUniform(polygon.opaquePass, 1);
     gl::Disable(GL_BLEND);
-    for (size_t m = 0; m < scene.meshes.size(); ++m)
-        if (!scene.meshes[m].translucent() && drawn(scene.meshes[m]) && meshes_.triangleCount(m))
-            gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * meshes_.firstTriangle(m)),
-                           static_cast<GLsizei>(3 * meshes_.triangleCount(m)));
+    gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    drawOpaqueMeshes(scene);
+    gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
-    // (b) to (d): premultiplied over, back to front.
+    // (b) to (d): premultiplied under, front to back: dst += (1 - dst.a) src.
+    const PolygonUniforms& polygon = programs.polygonUniforms;
     gl::Enable(GL_BLEND);
-    gl::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl::BlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
     gl::DepthMask(GL_FALSE);
     setUniform(polygon.useEntries, 1);
     setUniform(polygon.clipToSlab, layout.sliceCount > 0 ? 1 : 0);
     setUniform(polygon.opaquePass, 0);
     currentProgram_ = 0;
-    for (int b = 0; b < layout.bucketCount(); ++b) {
+    saturation_.begin(settings.earlyTermination);
+    passesBefore_.assign(static_cast<size_t>(layout.bucketCount()), 0);
+    const int interval = SaturationMask::sliceInterval(layout.sliceCount);
+    int slicesSincePass = 0;
+    for (int b = layout.bucketCount() - 1; b >= 0; --b) {
+        passesBefore_[b] = saturation_.passes();
+        if (b < layout.sliceCount) drawSlice(b), ++slicesSincePass;
         drawBucket(b);
-        if (b < layout.sliceCount) drawSlice(b);
+        // Between a bucket and the next slice: what is left is a whole composite (saturation_mask.h).
+        if (saturation_.enabled() && b > 0 && slicesSincePass >= interval) {
+            saturation_.mark(target_);
+            slicesSincePass = 0;
+            currentProgram_ = 0;
+        }
     }
+    stats_.terminationPasses = saturation_.passes();
+
+    // (e) the opaque colour where the depth is the opaque meshes', then the background.
+    programs.polygon.use();
+    meshes_.bind();
+    gl::BindVertexArray(emptyArray_);
+    setUniform(polygon.useEntries, 0);
+    setUniform(polygon.clipToSlab, 0);
+    setUniform(polygon.opaquePass, 1);
+    gl::DepthFunc(GL_EQUAL);
+    drawOpaqueMeshes(scene);
+    gl::DepthFunc(GL_GREATER);
+    gl::Disable(GL_STENCIL_TEST);
+    background_.composite(glm::vec3(scene.background));
     gl::BindVertexArray(0);
+    currentProgram_ = 0;
     if (perPixel_) lists_.readCounters();
     target_.resolve();
     gl::ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default, for whoever draws next (the viewer's panel)
+}
+
+// With the polygon program in use, the meshes' records and triangles bound.
+void SlabRenderer::drawOpaqueMeshes(const Scene& scene) {
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+        if (!scene.meshes[m].translucent() && drawn(scene.meshes[m]) && meshes_.triangleCount(m))
+            gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * meshes_.firstTriangle(m)),
+                           static_cast<GLsizei>(3 * meshes_.triangleCount(m)));
+}
+
+// The frame drawn again with colour writes off, each draw counted twice: with
+// the stencil test it had (the pixels still live then, saturation_mask.h) and
+// without. The depth and stencil are the frame's own, which slices and
+// polygons never write.
+void SlabRenderer::countFragments() {
+    const SlabLayout& layout = slices_.layout();
+    target_.bindForDrawing();
+    gl::ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl::Disable(GL_BLEND);
+    gl::DepthMask(GL_FALSE);
+    gl::Enable(GL_DEPTH_TEST);
+    gl::DepthFunc(GL_GREATER);
+    gl::StencilMask(0);
+    const bool perPixel = perPixel_;
+    perPixel_ = false;  // the polygon program: the lists' would store fragments
+    const PolygonUniforms& polygon = programs_->polygonUniforms;
+    programs_->polygon.use();
+    setUniform(polygon.useEntries, 1);
+    setUniform(polygon.clipToSlab, layout.sliceCount > 0 ? 1 : 0);
+    setUniform(polygon.opaquePass, 0);
+    currentProgram_ = programs_->polygon.id();
+    gl::BindVertexArray(emptyArray_);
+    meshes_.bind();
+    for (bool live : {true, false}) {
+        live ? gl::Enable(GL_STENCIL_TEST) : gl::Disable(GL_STENCIL_TEST);
+        queries_.begin(live ? FragmentQueries::SlicesShaded : FragmentQueries::SlicesInAll);
+        for (int b = 0; b < layout.sliceCount; ++b) {
+            SaturationMask::testLiveAfter(passesBefore_[b]);
+            drawSlice(b);
+        }
+        queries_.end();
+        queries_.begin(live ? FragmentQueries::PolygonsShaded : FragmentQueries::PolygonsInAll);
+        for (int b = 0; b < layout.bucketCount(); ++b) {
+            SaturationMask::testLiveAfter(passesBefore_[b]);
+            drawBucket(b);
+        }
+        queries_.end();
+    }
+    perPixel_ = perPixel;
+    gl::Disable(GL_STENCIL_TEST);
+    gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl::BindVertexArray(0);
+    currentProgram_ = 0;
+    gl::ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    std::array<uint64_t, FragmentQueries::kKinds> counts = queries_.results();
+    stats_.fragmentsCounted = true;
+    stats_.sliceFragmentsShaded = counts[FragmentQueries::SlicesShaded];
+    stats_.sliceFragmentsSkipped = counts[FragmentQueries::SlicesInAll] - counts[FragmentQueries::SlicesShaded];
+    stats_.polygonFragmentsShaded = counts[FragmentQueries::PolygonsShaded];
+    stats_.polygonFragmentsSkipped = counts[FragmentQueries::PolygonsInAll] - counts[FragmentQueries::PolygonsShaded];
 }
 
 void SlabRenderer::drawBucket(int bucket) {

@@ -1,12 +1,15 @@
 #pragma once
-// The method of Kreeger and Kaufman (1999), in the paper's order:
-//   (a) opaque meshes with the Z-buffer;
-//   (b) translucent triangles behind every slice;
-//   (c) back to front: volume slice k, then the translucent triangles of the thin
-//       slab in front of it, clipped to the slab, depth-tested against the opaque
-//       depth without writing it;
-//   (d) translucent triangles in front of every slice.
-// (b) and (d) are the first and last slab buckets (see slab_layout.h).
+// The method of Kreeger and Kaufman (1999), in the paper's order reversed
+// (front to back, the under operator, so that early termination can stop a
+// pixel, saturation_mask.h; the same composite, as over is associative):
+//   (a) opaque meshes' depth with the Z-buffer;
+//   (b) translucent triangles in front of every slice;
+//   (c) front to back: the translucent triangles of the thin slab behind the
+//       last slice drawn, clipped to the slab, depth-tested against the opaque
+//       depth without writing it, then the volume slice behind them;
+//   (d) translucent triangles behind every slice;
+//   (e) the opaque meshes' colour where their depth is, then the background.
+// (b) and (d) are the last and first slab buckets (see slab_layout.h).
 //
 // The parts of a frame, each a unit of its own: the slices (frame_slices.h),
 // the storage-order buckets (triangle_bucketing.h), the intra-slab order
@@ -17,7 +20,9 @@
 #include <vector>
 
 #include "render/adaptive_order.h"
+#include "render/background_pass.h"
 #include "render/bsp_order.h"
+#include "render/fragment_counts.h"
 #include "render/fragment_lists.h"
 #include "render/frame_slices.h"
 #include "render/frame_stats.h"
@@ -26,6 +31,7 @@
 #include "render/medium_programs.h"
 #include "render/mesh_buffers.h"
 #include "render/render_target.h"
+#include "render/saturation_mask.h"
 #include "render/storage_order.h"
 #include "render/triangle_bucketing.h"
 #include "render/volume_textures.h"
@@ -60,6 +66,9 @@ public:
     // The last frame, resolved, linear RGB (alpha 1).
     void readImage(Image& image) const;
     const FrameStats& stats() const { return stats_; }
+    // Count the fragments each frame shades and skips (FrameStats), by
+    // drawing it a second time after its timing: for --stats, not for speed.
+    void setCountFragments(bool count) { countFragments_ = count; }
     const MeshBuffers& meshBuffers() const { return meshes_; }
     const SlabLayout& layout() const { return slices_.layout(); }
     const SlabBuckets& buckets() const { return bucketing_.buckets(); }  // storage order
@@ -73,6 +82,8 @@ private:
     void draw(const Scene& scene);
     void drawBucket(int bucket);
     void drawSlice(int slice);
+    void drawOpaqueMeshes(const Scene& scene);
+    void countFragments();
 
     MediumProgramCache programCache_;
     MediumPrograms* programs_ = nullptr;  // this frame's: for its contributing volumes
@@ -99,6 +110,11 @@ private:
     SlabDrawList drawList_;
     FrameStats stats_;
     GLuint currentProgram_ = 0;
+    SaturationMask saturation_;
+    BackgroundPass background_;
+    FragmentQueries queries_;
+    bool countFragments_ = false;
+    std::vector<int> passesBefore_;  // per bucket: the mask passes made before it and the slice before it were drawn
 };
 
 }  // namespace dovetail

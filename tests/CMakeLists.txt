@@ -47,6 +47,8 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
 # Visibility, opacity scale and incremental updates (issue 10, item 2).
 target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
 target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
+# Early termination and the fragment counts (issue 12, item 4).
+target_sources(gl_tests PRIVATE render/early_termination_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.

@@ -16,7 +16,13 @@ void main() {
     // Generated for the scene (slice_shader.cpp): one accumulate<i> per volume,
     // unrolled, so every uniform index is a constant.
     ACCUMULATE_VOLUMES
-    if (extinction <= 0.0) discard;
+    // Empty medium composites nothing; no discard, so llvmpipe tests depth and
+    // stencil before the shader and its occlusion queries count every
+    // fragment shaded (saturation_mask.h).
+    if (extinction <= 0.0) {
+        fragmentColor = vec4(0.0);
+        return;
+    }
     float rayLength = orthographic ? sliceSpacing
                                    : sliceSpacing / dot(normalize(eyePosition), vec3(0.0, 0.0, -1.0));
     float x = extinction * rayLength;

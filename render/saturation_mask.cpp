@@ -1,0 +1,81 @@
+#include "render/saturation_mask.h"
+
+#include <algorithm>
+#include <string>
+
+#include "shaders/fragment_resolve.vert.h"
+#include "shaders/saturation_mask.frag.h"
+
+namespace dovetail {
+
+SaturationMask::SaturationMask() { gl::GenVertexArrays(1, &emptyArray_); }
+
+SaturationMask::~SaturationMask() { gl::DeleteVertexArrays(1, &emptyArray_); }
+
+int SaturationMask::sliceInterval(int sliceCount) {
+    return std::max(kSlicesBetweenPasses, (sliceCount + kMostPasses - 1) / kMostPasses);
+}
+
+void SaturationMask::begin(bool enabled) {
+    enabled_ = enabled;
+    passes_ = 0;
+    gl::StencilMask(0);
+    gl::StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    if (enabled) {
+        gl::Enable(GL_STENCIL_TEST);
+        testLiveAfter(0);
+    } else {
+        gl::Disable(GL_STENCIL_TEST);
+    }
+}
+
+void SaturationMask::testLiveAfter(int passes) { gl::StencilFunc(GL_LESS, passes, 0xFF); }
+
+void SaturationMask::mark(const RenderTarget& target) {
+    if (!enabled_ || full()) return;
+    if (programSamples_ != target.samples()) {
+        program_ = ShaderProgram(k_fragment_resolve_vert, k_saturation_mask_frag,
+                                 "#define SAMPLES " + std::to_string(target.samples()) + "\n");
+        programSamples_ = target.samples();
+        accumulated_ = program_.location("accumulated");
+        saturation_ = program_.location("saturation");
+    }
+    // The colour drawn so far, readable by the pass (it writes no colour).
+    gl::TextureBarrier();
+    const GLenum textureTarget = target.samples() > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+    const GLenum bindingQuery = target.samples() > 1 ? GL_TEXTURE_BINDING_2D_MULTISAMPLE : GL_TEXTURE_BINDING_2D;
+    // The last unit, above the volumes' and tables'; what was bound there is put back.
+    GLint units = 0, previous = 0;
+    gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    const GLint unit = units - 1;
+    gl::ActiveTexture(GL_TEXTURE0 + unit);
+    gl::GetIntegerv(bindingQuery, &previous);
+    gl::BindTexture(textureTarget, target.colorTexture());
+
+    program_.use();
+    setUniform(accumulated_, static_cast<int>(unit));
+    setUniform(saturation_, static_cast<float>(1.0 - kRemainingTransmittance));
+    gl::BindVertexArray(emptyArray_);
+    gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl::Disable(GL_DEPTH_TEST);
+    gl::Disable(GL_CLIP_DISTANCE0);
+    gl::Disable(GL_CLIP_DISTANCE1);
+    ++passes_;
+    // Only live pixels take the new pass's number.
+    gl::StencilFunc(GL_LESS, passes_, 0xFF);
+    gl::StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    gl::StencilMask(0xFF);
+    gl::DrawArrays(GL_TRIANGLES, 0, 3);
+
+    gl::StencilMask(0);
+    gl::StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    testLiveAfter(passes_);
+    gl::Enable(GL_CLIP_DISTANCE0);
+    gl::Enable(GL_CLIP_DISTANCE1);
+    gl::Enable(GL_DEPTH_TEST);
+    gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl::BindTexture(textureTarget, static_cast<GLuint>(previous));
+    gl::ActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace dovetail
