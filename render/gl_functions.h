@@ -81,6 +81,7 @@
     X(PFNGLCLEARTEXIMAGEPROC, ClearTexImage)                                \
     X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData)                          \
     X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                        \
+    X(PFNGLGETSTRINGIPROC, GetStringi)                                      \
     X(PFNGLGETBOOLEANVPROC, GetBooleanv)                                    \
     X(PFNGLSTENCILFUNCPROC, StencilFunc)                                    \
     X(PFNGLSTENCILOPPROC, StencilOp)                                        \

@@ -1,6 +1,7 @@
 #include "render/saturation_mask.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "shaders/fragment_resolve.vert.h"
@@ -8,7 +9,15 @@
 
 namespace dovetail {
 
-SaturationMask::SaturationMask() { gl::GenVertexArrays(1, &emptyArray_); }
+SaturationMask::SaturationMask() {
+    gl::GenVertexArrays(1, &emptyArray_);
+    GLint count = 0;
+    gl::GetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; ++i)
+        if (std::strcmp(reinterpret_cast<const char*>(gl::GetStringi(GL_EXTENSIONS, static_cast<GLuint>(i))),
+                        "GL_EXT_shader_framebuffer_fetch") == 0)
+            framebufferFetch_ = true;
+}
 
 SaturationMask::~SaturationMask() { gl::DeleteVertexArrays(1, &emptyArray_); }
 
@@ -35,25 +44,27 @@ void SaturationMask::mark(const RenderTarget& target) {
     if (!enabled_ || full()) return;
     if (programSamples_ != target.samples()) {
         program_ = ShaderProgram(k_fragment_resolve_vert, k_saturation_mask_frag,
-                                 "#define SAMPLES " + std::to_string(target.samples()) + "\n");
+                                 "#define SAMPLES " + std::to_string(target.samples()) + "\n" +
+                                     (framebufferFetch_ ? "#define FRAMEBUFFER_FETCH\n" : ""));
         programSamples_ = target.samples();
         accumulated_ = program_.location("accumulated");
         saturation_ = program_.location("saturation");
     }
-    // The colour drawn so far, readable by the pass (it writes no colour).
-    gl::TextureBarrier();
     const GLenum textureTarget = target.samples() > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-    const GLenum bindingQuery = target.samples() > 1 ? GL_TEXTURE_BINDING_2D_MULTISAMPLE : GL_TEXTURE_BINDING_2D;
-    // The last unit, above the volumes' and tables'; what was bound there is put back.
-    GLint units = 0, previous = 0;
-    gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    const GLint unit = units - 1;
-    gl::ActiveTexture(GL_TEXTURE0 + unit);
-    gl::GetIntegerv(bindingQuery, &previous);
-    gl::BindTexture(textureTarget, target.colorTexture());
-
+    GLint unit = 0, previous = 0;
+    if (!framebufferFetch_) {
+        // The colour drawn so far, readable by the pass (it writes no colour),
+        // on the last unit, above the volumes' and tables'; what was bound there is put back.
+        gl::TextureBarrier();
+        GLint units = 0;
+        gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+        unit = units - 1;
+        gl::ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        gl::GetIntegerv(target.samples() > 1 ? GL_TEXTURE_BINDING_2D_MULTISAMPLE : GL_TEXTURE_BINDING_2D, &previous);
+        gl::BindTexture(textureTarget, target.colorTexture());
+    }
     program_.use();
-    setUniform(accumulated_, static_cast<int>(unit));
+    if (!framebufferFetch_) setUniform(accumulated_, static_cast<int>(unit));
     setUniform(saturation_, static_cast<float>(1.0 - kRemainingTransmittance));
     gl::BindVertexArray(emptyArray_);
     gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -74,8 +85,10 @@ void SaturationMask::mark(const RenderTarget& target) {
     gl::Enable(GL_CLIP_DISTANCE1);
     gl::Enable(GL_DEPTH_TEST);
     gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl::BindTexture(textureTarget, static_cast<GLuint>(previous));
-    gl::ActiveTexture(GL_TEXTURE0);
+    if (!framebufferFetch_) {
+        gl::BindTexture(textureTarget, static_cast<GLuint>(previous));
+        gl::ActiveTexture(GL_TEXTURE0);
+    }
 }
 
 }  // namespace dovetail

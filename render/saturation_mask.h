@@ -60,6 +60,7 @@ private:
     int programSamples_ = 0;
     GLint accumulated_ = -1, saturation_ = -1;
     GLuint emptyArray_ = 0;
+    bool framebufferFetch_ = false;  // GL_EXT_shader_framebuffer_fetch: no texture barrier
     bool enabled_ = false;
     int passes_ = 0;
 };

@@ -29,8 +29,8 @@ bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order);
 // What every source of settings (scene file, command line) is held to.
 constexpr int kMaxImageSide = 16384;  // pixels per side
 constexpr int kMaxSlices = 16384;
-// width * height * msaa: the float target takes 20 bytes a sample (RGBA32F
-// colour and 32-bit depth), 5 GiB at this many.
+// width * height * msaa: the float target takes 24 bytes a sample (RGBA32F
+// colour, 32-bit depth and 8-bit stencil in 64 bits), 6 GiB at this many.
 constexpr double kMaxSamplesInAll = 16384.0 * 16384.0;
 
 struct RenderSettings;
