@@ -1,6 +1,6 @@
 # OpenGL, the slab algorithm and the GL contexts. Takes a scene in memory.
 set(shader_sources polygon.vert polygon.frag slice.vert slice.frag fragment_resolve.vert fragment_resolve.frag
-  saturation_mask.frag background.frag)
+  saturation_mask.vert saturation_mask.frag background.frag)
 set(shader_headers)
 foreach(shader ${shader_sources})
   set(output ${CMAKE_CURRENT_BINARY_DIR}/shaders/${shader}.h)

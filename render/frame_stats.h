@@ -45,7 +45,8 @@ struct FrameStats {
     // mask passes of this frame.
     int terminationPasses = 0;
     // Fragments (samples, with MSAA) the slices' and the polygons' programs
-    // shaded, and those early termination skipped. Counted only when asked
+    // composited (kept: slices discard where the medium is empty), and those
+    // early termination skipped. Counted only when asked
     // (SlabRenderer::setCountFragments), by occlusion queries over a second
     // drawing of the frame after it was timed (fragment_counts.h). Slices:
     // in front of the opaque depth; polygons: also in their slab (the

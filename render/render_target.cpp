@@ -16,10 +16,12 @@ void RenderTarget::release() {
     drawFramebuffer_ = resolvedFramebuffer_ = colorTexture_ = depthBuffer_ = resolvedColor_ = 0;
 }
 
-void RenderTarget::resize(int width, int height, int samples) {
+void RenderTarget::resize(int width, int height, int samples, bool stencil) {
     int sampleCount = samples > 1 ? samples : 0;
-    if (width == width_ && height == height_ && sampleCount == samples_ && drawFramebuffer_) return;
+    if (width == width_ && height == height_ && sampleCount == samples_ && stencil == stencil_ && drawFramebuffer_)
+        return;
     release();
+    stencil_ = stencil;
     width_ = width;
     height_ = height;
     samples_ = sampleCount;
@@ -40,11 +42,12 @@ void RenderTarget::resize(int width, int height, int samples) {
         gl::TexParameteri(colorTarget, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     }
     gl::BindTexture(colorTarget, 0);
-    storage(depthBuffer_, GL_DEPTH32F_STENCIL8, sampleCount);
+    storage(depthBuffer_, stencil ? GL_DEPTH32F_STENCIL8 : GL_DEPTH_COMPONENT32F, sampleCount);
     gl::GenFramebuffers(1, &drawFramebuffer_);
     gl::BindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
     gl::FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, colorTarget, colorTexture_, 0);
-    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depthBuffer_);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                                GL_RENDERBUFFER, depthBuffer_);
     if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw std::runtime_error("the float render target is not supported with " +
                                  std::to_string(samples) + " samples");

@@ -1,7 +1,8 @@
 #pragma once
 // The accumulation target: RGBA 32-bit float colour (never 8-bit: a thousand
-// faint slices must not band) with 32-bit float depth and 8-bit stencil (early
-// termination's mask, saturation_mask.h), multisampled when asked, so volume
+// faint slices must not band) with 32-bit float depth and, when asked, 8-bit
+// stencil (early termination's mask, saturation_mask.h: 64-bit depth-stencil
+// texels cost llvmpipe about 5% without it), multisampled when asked, so volume
 // samples composite into polygon edges per sample; resolved at the end. The
 // colour is a texture so that a pass can read the accumulated opacity.
 #include "render/gl_functions.h"
@@ -16,8 +17,8 @@ public:
     RenderTarget(const RenderTarget&) = delete;
     RenderTarget& operator=(const RenderTarget&) = delete;
 
-    // Reallocates only when the size or sample count changes.
-    void resize(int width, int height, int samples);
+    // Reallocates only when the size, sample count or stencil changes.
+    void resize(int width, int height, int samples, bool stencil);
     void bindForDrawing() const;
     // Averages the samples into the single-sample target.
     void resolve() const;
@@ -32,6 +33,7 @@ public:
 private:
     void release();
     int width_ = 0, height_ = 0, samples_ = 0;
+    bool stencil_ = false;
     GLuint drawFramebuffer_ = 0, colorTexture_ = 0, depthBuffer_ = 0;
     GLuint resolvedFramebuffer_ = 0, resolvedColor_ = 0;
 };

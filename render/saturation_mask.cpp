@@ -4,13 +4,12 @@
 #include <cstring>
 #include <string>
 
-#include "shaders/fragment_resolve.vert.h"
+#include "shaders/saturation_mask.vert.h"
 #include "shaders/saturation_mask.frag.h"
 
 namespace dovetail {
 
 SaturationMask::SaturationMask() {
-    gl::GenVertexArrays(1, &emptyArray_);
     GLint count = 0;
     gl::GetIntegerv(GL_NUM_EXTENSIONS, &count);
     for (GLint i = 0; i < count; ++i)
@@ -18,8 +17,6 @@ SaturationMask::SaturationMask() {
                         "GL_EXT_shader_framebuffer_fetch") == 0)
             framebufferFetch_ = true;
 }
-
-SaturationMask::~SaturationMask() { gl::DeleteVertexArrays(1, &emptyArray_); }
 
 int SaturationMask::sliceInterval(int sliceCount) {
     return std::max(kSlicesBetweenPasses, (sliceCount + kMostPasses - 1) / kMostPasses);
@@ -40,15 +37,16 @@ void SaturationMask::begin(bool enabled) {
 
 void SaturationMask::testLiveAfter(int passes) { gl::StencilFunc(GL_LESS, passes, 0xFF); }
 
-void SaturationMask::mark(const RenderTarget& target) {
-    if (!enabled_ || full()) return;
+void SaturationMask::mark(const RenderTarget& target, const glm::mat4& projection, int first, int count) {
+    if (!enabled_ || full() || count == 0) return;
     if (programSamples_ != target.samples()) {
-        program_ = ShaderProgram(k_fragment_resolve_vert, k_saturation_mask_frag,
+        program_ = ShaderProgram(k_saturation_mask_vert, k_saturation_mask_frag,
                                  "#define SAMPLES " + std::to_string(target.samples()) + "\n" +
                                      (framebufferFetch_ ? "#define FRAMEBUFFER_FETCH\n" : ""));
         programSamples_ = target.samples();
         accumulated_ = program_.location("accumulated");
         saturation_ = program_.location("saturation");
+        projection_ = program_.location("projection");
     }
     const GLenum textureTarget = target.samples() > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
     GLint unit = 0, previous = 0;
@@ -66,7 +64,7 @@ void SaturationMask::mark(const RenderTarget& target) {
     program_.use();
     if (!framebufferFetch_) setUniform(accumulated_, static_cast<int>(unit));
     setUniform(saturation_, static_cast<float>(1.0 - kRemainingTransmittance));
-    gl::BindVertexArray(emptyArray_);
+    setUniform(projection_, projection);
     gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl::Disable(GL_DEPTH_TEST);
     gl::Disable(GL_CLIP_DISTANCE0);
@@ -76,7 +74,7 @@ void SaturationMask::mark(const RenderTarget& target) {
     gl::StencilFunc(GL_LESS, passes_, 0xFF);
     gl::StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     gl::StencilMask(0xFF);
-    gl::DrawArrays(GL_TRIANGLES, 0, 3);
+    gl::DrawArrays(GL_TRIANGLES, first, count);
 
     gl::StencilMask(0);
     gl::StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);

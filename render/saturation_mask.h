@@ -36,9 +36,6 @@ public:
     static constexpr int kSlicesBetweenPasses = 4;
 
     SaturationMask();
-    ~SaturationMask();
-    SaturationMask(const SaturationMask&) = delete;
-    SaturationMask& operator=(const SaturationMask&) = delete;
 
     // Slices between passes for a frame of `sliceCount` slices: kSlicesBetweenPasses,
     // or more so that the passes fit the stencil's values.
@@ -46,9 +43,11 @@ public:
     // Before a frame's composite (the stencil cleared to kLive): the stencil
     // test on when `enabled`, every pixel live.
     void begin(bool enabled);
-    // Marks the saturated pixels of `target` (being drawn into). Leaves the
-    // depth test, colour writes and clip distances on, as the frame draws.
-    void mark(const RenderTarget& target);
+    // Marks the saturated pixels of `target` (being drawn into) under the
+    // slice just drawn: `count` vertices from `first` of the bound vertex
+    // array (eye coordinates). Leaves the depth test, colour writes and clip
+    // distances on, as the frame draws, and its own program in use.
+    void mark(const RenderTarget& target, const glm::mat4& projection, int first, int count);
     bool enabled() const { return enabled_; }
     int passes() const { return passes_; }
     bool full() const { return passes_ >= kMostPasses; }
@@ -58,8 +57,7 @@ public:
 private:
     ShaderProgram program_;
     int programSamples_ = 0;
-    GLint accumulated_ = -1, saturation_ = -1;
-    GLuint emptyArray_ = 0;
+    GLint accumulated_ = -1, saturation_ = -1, projection_ = -1;
     bool framebufferFetch_ = false;  // GL_EXT_shader_framebuffer_fetch: no texture barrier
     bool enabled_ = false;
     int passes_ = 0;

@@ -211,7 +211,7 @@ void SlabRenderer::uploadSlices() {
 void SlabRenderer::draw(const Scene& scene) {
     const RenderSettings& settings = settings_;
     const SlabLayout& layout = slices_.layout();
-    target_.resize(settings.width, settings.height, settings.msaa);
+    target_.resize(settings.width, settings.height, settings.msaa, settings.earlyTermination);
     target_.bindForDrawing();
     gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl::DepthMask(GL_TRUE);
@@ -296,7 +296,8 @@ void SlabRenderer::draw(const Scene& scene) {
         drawBucket(b);
         // Between a bucket and the next slice: what is left is a whole composite (saturation_mask.h).
         if (saturation_.enabled() && b > 0 && slicesSincePass >= interval) {
-            saturation_.mark(target_);
+            gl::BindVertexArray(sliceArray_);
+            saturation_.mark(target_, projection, slices_.polygons().first(b), slices_.polygons().count(b));
             slicesSincePass = 0;
             currentProgram_ = 0;
         }

@@ -16,13 +16,7 @@ void main() {
     // Generated for the scene (slice_shader.cpp): one accumulate<i> per volume,
     // unrolled, so every uniform index is a constant.
     ACCUMULATE_VOLUMES
-    // Empty medium composites nothing; no discard, so llvmpipe tests depth and
-    // stencil before the shader and its occlusion queries count every
-    // fragment shaded (saturation_mask.h).
-    if (extinction <= 0.0) {
-        fragmentColor = vec4(0.0);
-        return;
-    }
+    if (extinction <= 0.0) discard;
     float rayLength = orthographic ? sliceSpacing
                                    : sliceSpacing / dot(normalize(eyePosition), vec3(0.0, 0.0, -1.0));
     float x = extinction * rayLength;
