@@ -178,6 +178,10 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     stats_.largestUnsortedBound = 0.0;
     stats_.trianglesAfterSplit = stats_.translucentTriangles;
     ordering.order({scene, settings, view_, layout, bucketing_, meshes_, volumes_, extraTriangles_, stats_}, drawList_);
+    // Every order lists a bucket back to front (the later drawn in front);
+    // the frame composites front to back.
+    for (int b = 0; b < layout.bucketCount(); ++b)
+        std::reverse(drawList_.entries.begin() + drawList_.offsets[b], drawList_.entries.begin() + drawList_.offsets[b + 1]);
     stats_.trianglesDrawn = drawList_.entries.size();
     stats_.slices = layout.sliceCount;
     Clock::time_point bucketed = Clock::now();
