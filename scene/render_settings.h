@@ -50,10 +50,12 @@ struct RenderSettings {
     // slice's share of the ray, and a fragment's part of it, takes its medium
     // from the scalars at its two ends (render/preintegration_table.h).
     bool preintegration = false;
-    // Early ray termination: front to back, a pixel stops once its remaining
-    // transmittance is below 1/1024, which moves no channel by more than
-    // 1/1024 (render/saturation_mask.h).
-    bool earlyTermination = true;
+    // Early ray termination: a pixel stops once its remaining transmittance
+    // is below 1/1024, which moves no channel by more than 1/1024
+    // (render/saturation_mask.h). Off by default: on the sample scenes it
+    // skips at most 3% of the fragments and its passes cost more
+    // (docs/performance.md).
+    bool earlyTermination = false;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab

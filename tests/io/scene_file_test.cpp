@@ -263,3 +263,11 @@ TEST(SceneFile, PreintegrationIsABooleanOffByDefault) {
     EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"preintegration": 1}})"),
               "scene.json: render.preintegration: expected true or false");
 }
+
+TEST(SceneFile, EarlyTerminationIsABooleanOffByDefault) {
+    EXPECT_FALSE(parseSceneText("{" + kCamera + "}", "scene.json", ".").render.earlyTermination);
+    EXPECT_TRUE(parseSceneText("{" + kCamera + R"(, "render": {"early_termination": true}})", "scene.json", ".")
+                    .render.earlyTermination);
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"early_termination": "yes"}})"),
+              "scene.json: render.early_termination: expected true or false");
+}

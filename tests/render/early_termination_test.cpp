@@ -110,6 +110,7 @@ TEST(EarlyTermination, CountsFollowTheClosedForm) {
     scene.volumes.push_back(gelBox({0.9, 0.6, 0.3}, 0.5));
     scene.meshes.push_back(flatSquare(kBoxSize - 0.7, 32.0, {0.2, 0.9, 0.3, 0.5}));  // in front: shaded
     scene.meshes.push_back(flatSquare(10.3, 32.0, {0.9, 0.2, 0.3, 0.5}));            // deep: skipped
+    scene.render.earlyTermination = true;
     Frame on = renderCounted(scene);
     EXPECT_EQ(on.stats.sliceFragmentsShaded, 12u * 4096u);
     EXPECT_EQ(on.stats.sliceFragmentsSkipped, 52u * 4096u);
