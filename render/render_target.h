@@ -1,8 +1,8 @@
 #pragma once
 // The accumulation target: RGBA 32-bit float colour (never 8-bit: a thousand
 // faint slices must not band) with 32-bit float depth and, when asked, 8-bit
-// stencil (early termination's mask, saturation_mask.h: 64-bit depth-stencil
-// texels cost llvmpipe about 5% without it), multisampled when asked, so volume
+// stencil (early termination's mask, saturation_mask.h: with 64-bit
+// depth-stencil texels always, the bench frame took 6% more CPU time, one run), multisampled when asked, so volume
 // samples composite into polygon edges per sample; resolved at the end. The
 // colour is a texture so that a pass can read the accumulated opacity.
 #include "render/gl_functions.h"
