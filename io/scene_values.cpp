@@ -72,6 +72,7 @@ nlohmann::json renderSettingsJson(const RenderSettings& settings) {
             {"attenuation_correction", settings.attenuationCorrection},
             {"preintegration", settings.preintegration},
             {"preintegration_substeps", settings.preintegrationSubsteps},
+            {"early_termination", settings.earlyTermination},
             {"adaptive_tolerance", settings.adaptiveTolerance},
             {"slab_assignment", slabAssignmentName(settings.slabAssignment)},
             {"fragment_budget", settings.fragmentBudget}};

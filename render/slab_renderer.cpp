@@ -1,6 +1,7 @@
 #include "render/slab_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -177,6 +178,10 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     stats_.largestUnsortedBound = 0.0;
     stats_.trianglesAfterSplit = stats_.translucentTriangles;
     ordering.order({scene, settings, view_, layout, bucketing_, meshes_, volumes_, extraTriangles_, stats_}, drawList_);
+    // Every order lists a bucket back to front (the later drawn in front);
+    // the frame composites front to back.
+    for (int b = 0; b < layout.bucketCount(); ++b)
+        std::reverse(drawList_.entries.begin() + drawList_.offsets[b], drawList_.entries.begin() + drawList_.offsets[b + 1]);
     stats_.trianglesDrawn = drawList_.entries.size();
     stats_.slices = layout.sliceCount;
     Clock::time_point bucketed = Clock::now();
@@ -192,6 +197,8 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     stats_.bucketingMs = milliseconds(bucketed - start);
     stats_.uploadMs = milliseconds(uploaded - bucketed);
     stats_.drawingMs = milliseconds(drawn - uploaded);
+    stats_.fragmentsCounted = false;
+    if (countFragments_) countFragments();
 }
 
 void SlabRenderer::uploadSlices() {
@@ -208,16 +215,19 @@ void SlabRenderer::uploadSlices() {
 void SlabRenderer::draw(const Scene& scene) {
     const RenderSettings& settings = settings_;
     const SlabLayout& layout = slices_.layout();
-    target_.resize(settings.width, settings.height, settings.msaa);
+    target_.resize(settings.width, settings.height, settings.msaa, settings.earlyTermination);
     target_.bindForDrawing();
     gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl::DepthMask(GL_TRUE);
-    gl::ClearColor(static_cast<float>(scene.background.r), static_cast<float>(scene.background.g),
-                   static_cast<float>(scene.background.b), 1.0f);
+    gl::StencilMask(0xFF);
+    // Front to back from transparent black; the background goes under at the end.
+    gl::ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    gl::ClearStencil(SaturationMask::kLive);
     // Reversed float depth (frame_view.h): 1 at the near plane, 0 at the far one.
     gl::ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     gl::ClearDepth(0.0);
-    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    gl::Disable(GL_STENCIL_TEST);
     gl::Enable(GL_DEPTH_TEST);
     gl::DepthFunc(GL_GREATER);
     gl::Enable(GL_CLIP_DISTANCE0);
@@ -259,36 +269,124 @@ void SlabRenderer::draw(const Scene& scene) {
     // The polygon program is in use now.
     perPixel_ = order_ == IntraSlabOrder::PerPixel;
     if (perPixel_) lists_.prepare(settings);
+    setUniform(programs.polygonUniforms.useEntries, 0);
+    setUniform(programs.polygonUniforms.clipToSlab, 0);
+    setUniform(programs.polygonUniforms.opaquePass, 1);
 
     // (a) opaque meshes write depth; everything after only tests against it.
+    // Their colour comes last, under what lies in front of them.
     meshes_.bind();
     gl::BindVertexArray(emptyArray_);
-    const PolygonUniforms& polygon = programs.polygonUniforms;
-    setUniform(polygon.useEntries, 0);
-    setUniform(polygon.clipToSlab, 0);
-    setUniform(polygon.opaquePass, 1);
     gl::Disable(GL_BLEND);
-    for (size_t m = 0; m < scene.meshes.size(); ++m)
-        if (!scene.meshes[m].translucent() && drawn(scene.meshes[m]) && meshes_.triangleCount(m))
-            gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * meshes_.firstTriangle(m)),
-                           static_cast<GLsizei>(3 * meshes_.triangleCount(m)));
+    gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    drawOpaqueMeshes(scene);
+    gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
-    // (b) to (d): premultiplied over, back to front.
+    // (b) to (d): premultiplied under, front to back: dst += (1 - dst.a) src.
+    const PolygonUniforms& polygon = programs.polygonUniforms;
     gl::Enable(GL_BLEND);
-    gl::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl::BlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
     gl::DepthMask(GL_FALSE);
     setUniform(polygon.useEntries, 1);
     setUniform(polygon.clipToSlab, layout.sliceCount > 0 ? 1 : 0);
     setUniform(polygon.opaquePass, 0);
     currentProgram_ = 0;
-    for (int b = 0; b < layout.bucketCount(); ++b) {
+    saturation_.begin(settings.earlyTermination);
+    passesBefore_.assign(static_cast<size_t>(layout.bucketCount()), 0);
+    const int interval = SaturationMask::sliceInterval(layout.sliceCount);
+    int slicesSincePass = 0;
+    for (int b = layout.bucketCount() - 1; b >= 0; --b) {
+        passesBefore_[b] = saturation_.passes();
+        if (b < layout.sliceCount) drawSlice(b), ++slicesSincePass;
         drawBucket(b);
-        if (b < layout.sliceCount) drawSlice(b);
+        // Between a bucket and the next slice: what is left is a whole composite (saturation_mask.h).
+        if (saturation_.enabled() && b > 0 && slicesSincePass >= interval) {
+            gl::BindVertexArray(sliceArray_);
+            saturation_.mark(target_, projection, slices_.polygons().first(b), slices_.polygons().count(b));
+            slicesSincePass = 0;
+            currentProgram_ = 0;
+        }
     }
+    stats_.terminationPasses = saturation_.passes();
+
+    // (e) the opaque colour where the depth is the opaque meshes', then the background.
+    programs.polygon.use();
+    meshes_.bind();
+    gl::BindVertexArray(emptyArray_);
+    setUniform(polygon.useEntries, 0);
+    setUniform(polygon.clipToSlab, 0);
+    setUniform(polygon.opaquePass, 1);
+    gl::DepthFunc(GL_EQUAL);
+    drawOpaqueMeshes(scene);
+    gl::DepthFunc(GL_GREATER);
+    gl::Disable(GL_STENCIL_TEST);
+    background_.composite(glm::vec3(scene.background));
     gl::BindVertexArray(0);
+    currentProgram_ = 0;
     if (perPixel_) lists_.readCounters();
     target_.resolve();
     gl::ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default, for whoever draws next (the viewer's panel)
+}
+
+// With the polygon program in use, the meshes' records and triangles bound.
+void SlabRenderer::drawOpaqueMeshes(const Scene& scene) {
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+        if (!scene.meshes[m].translucent() && drawn(scene.meshes[m]) && meshes_.triangleCount(m))
+            gl::DrawArrays(GL_TRIANGLES, static_cast<GLint>(3 * meshes_.firstTriangle(m)),
+                           static_cast<GLsizei>(3 * meshes_.triangleCount(m)));
+}
+
+// The frame drawn again with colour writes off, each draw counted twice: with
+// the stencil test it had (the pixels still live then, saturation_mask.h) and
+// without. The depth and stencil are the frame's own, which slices and
+// polygons never write.
+void SlabRenderer::countFragments() {
+    const SlabLayout& layout = slices_.layout();
+    target_.bindForDrawing();
+    gl::ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl::Disable(GL_BLEND);
+    gl::DepthMask(GL_FALSE);
+    gl::Enable(GL_DEPTH_TEST);
+    gl::DepthFunc(GL_GREATER);
+    gl::StencilMask(0);
+    const bool perPixel = perPixel_;
+    perPixel_ = false;  // the polygon program: the lists' would store fragments
+    const PolygonUniforms& polygon = programs_->polygonUniforms;
+    programs_->polygon.use();
+    setUniform(polygon.useEntries, 1);
+    setUniform(polygon.clipToSlab, layout.sliceCount > 0 ? 1 : 0);
+    setUniform(polygon.opaquePass, 0);
+    currentProgram_ = programs_->polygon.id();
+    gl::BindVertexArray(emptyArray_);
+    meshes_.bind();
+    for (bool live : {true, false}) {
+        live ? gl::Enable(GL_STENCIL_TEST) : gl::Disable(GL_STENCIL_TEST);
+        queries_.begin(live ? FragmentQueries::SlicesShaded : FragmentQueries::SlicesInAll);
+        for (int b = 0; b < layout.sliceCount; ++b) {
+            SaturationMask::testLiveAfter(passesBefore_[b]);
+            drawSlice(b);
+        }
+        queries_.end();
+        queries_.begin(live ? FragmentQueries::PolygonsShaded : FragmentQueries::PolygonsInAll);
+        for (int b = 0; b < layout.bucketCount(); ++b) {
+            SaturationMask::testLiveAfter(passesBefore_[b]);
+            drawBucket(b);
+        }
+        queries_.end();
+    }
+    perPixel_ = perPixel;
+    gl::Disable(GL_STENCIL_TEST);
+    gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl::BindVertexArray(0);
+    currentProgram_ = 0;
+    gl::ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    std::array<uint64_t, FragmentQueries::kKinds> counts = queries_.results();
+    stats_.fragmentsCounted = true;
+    stats_.sliceFragmentsShaded = counts[FragmentQueries::SlicesShaded];
+    stats_.sliceFragmentsSkipped = counts[FragmentQueries::SlicesInAll] - counts[FragmentQueries::SlicesShaded];
+    stats_.polygonFragmentsShaded = counts[FragmentQueries::PolygonsShaded];
+    stats_.polygonFragmentsSkipped = counts[FragmentQueries::PolygonsInAll] - counts[FragmentQueries::PolygonsShaded];
 }
 
 void SlabRenderer::drawBucket(int bucket) {

@@ -30,8 +30,8 @@ bool parseIntraSlabOrder(const std::string& name, IntraSlabOrder& order);
 constexpr int kMaxImageSide = 16384;  // pixels per side
 constexpr int kMaxSlices = 16384;
 constexpr int kMaxPreintegrationSubsteps = 64;  // ramps per share
-// width * height * msaa: the float target takes 20 bytes a sample (RGBA32F
-// colour and 32-bit depth), 5 GiB at this many.
+// width * height * msaa: the float target takes 24 bytes a sample (RGBA32F
+// colour, 32-bit depth and 8-bit stencil in 64 bits), 6 GiB at this many.
 constexpr double kMaxSamplesInAll = 16384.0 * 16384.0;
 
 struct RenderSettings;
@@ -55,6 +55,12 @@ struct RenderSettings {
     // into, each between scalars read along the ray and composited front to
     // back: k + 1 scalars per share instead of one sample.
     int preintegrationSubsteps = 2;
+    // Early ray termination: a pixel stops once its remaining transmittance
+    // is below 1/1024, which moves no channel by more than 1/1024
+    // (render/saturation_mask.h). Off by default: on the sample scenes it
+    // skips at most 3% of the fragments and its passes cost more
+    // (docs/performance.md).
+    bool earlyTermination = false;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab

@@ -50,6 +50,8 @@ target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_up
 target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
 # Meshes coloured by clearance bands (issue 13, item 3).
 target_sources(gl_tests PRIVATE render/vertex_bands_test.cpp)
+# Early termination and the fragment counts (issue 12, item 4).
+target_sources(gl_tests PRIVATE render/early_termination_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.

@@ -274,3 +274,11 @@ TEST(SceneFile, PreintegrationSubstepsAreRampsPerShareTwoByDefault) {
     EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"preintegration_substeps": 2.5}})"),
               "scene.json: render.preintegration_substeps: expected an integer");
 }
+
+TEST(SceneFile, EarlyTerminationIsABooleanOffByDefault) {
+    EXPECT_FALSE(parseSceneText("{" + kCamera + "}", "scene.json", ".").render.earlyTermination);
+    EXPECT_TRUE(parseSceneText("{" + kCamera + R"(, "render": {"early_termination": true}})", "scene.json", ".")
+                    .render.earlyTermination);
+    EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"early_termination": "yes"}})"),
+              "scene.json: render.early_termination: expected true or false");
+}
