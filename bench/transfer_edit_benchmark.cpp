@@ -2,9 +2,12 @@
 // under one frame), against one frame of the same scene. The prosthesis_fit
 // sample (the head CT, 8 transfer points, the cranial plate) at 300 x 300,
 // its 320 slices, one sample a pixel. A moved point updates uniforms; an
-// added (or removed) point rebuilds the medium shaders (they unroll the
-// points): neither uploads the volume again. Mesa may finish compiling a
-// shader at its first draw, so the added point is also timed with its frame.
+// added (or removed) point too while the function keeps within the points
+// its shaders hold (transfer_capacity.h); neither uploads the volume again.
+// Mesa may finish compiling a shader at its first draw, so the added point is
+// also timed with its frame. The frame is timed with no spare point and with
+// the default (the spare terms' cost), and every row again pre-integrated
+// (the edit rebuilds its table).
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
@@ -16,6 +19,7 @@
 #include "io/scene_file.h"
 #include "render/gl_context.h"
 #include "render/slab_renderer.h"
+#include "render/transfer_capacity.h"
 
 using namespace dovetail;
 
@@ -32,9 +36,14 @@ struct Fixture {
         scene.render.width = scene.render.height = 300;
         scene.render.msaa = 1;
         renderer = std::make_unique<SlabRenderer>();
+        transferChanged.addObject(scene.volumes[0].id, Change::TransferFunction);
+    }
+    // The renderer set up for `preintegrated` and `headroom` spare points, one frame drawn.
+    void prepare(bool preintegrated, int headroom) {
+        scene.render.preintegration = preintegrated;
+        renderer->setTransferHeadroom(headroom);
         renderer->setScene(scene);
         renderer->render(scene);
-        transferChanged.addObject(scene.volumes[0].id, Change::TransferFunction);
     }
 };
 
@@ -56,8 +65,10 @@ void addOrRemovePoint(Scene& scene, int iteration) {
     else points.erase(points.begin() + 6);
 }
 
+// Arguments: pre-integrated (0 or 1), and for the frame the spare points.
 void BM_UpdateAfterAPointMoved(benchmark::State& state) {
     Fixture& f = fixture();
+    f.prepare(state.range(0), kDefaultTransferHeadroom);
     int i = 0;
     for (auto _ : state) {
         movePoint(f.scene, i++);
@@ -67,6 +78,8 @@ void BM_UpdateAfterAPointMoved(benchmark::State& state) {
 
 void BM_UpdateAfterAPointAddedOrRemoved(benchmark::State& state) {
     Fixture& f = fixture();
+    f.prepare(state.range(0), kDefaultTransferHeadroom);
+    const int built = f.renderer->stats().mediumProgramsBuilt;
     int i = 0;
     for (auto _ : state) {
         addOrRemovePoint(f.scene, i++);
@@ -74,10 +87,14 @@ void BM_UpdateAfterAPointAddedOrRemoved(benchmark::State& state) {
     }
     if (i % 2) addOrRemovePoint(f.scene, i);  // the scene's own points again
     f.renderer->update(f.scene, f.transferChanged);
+    f.renderer->render(f.scene);
+    state.counters["programs_built"] = f.renderer->stats().mediumProgramsBuilt - built;
 }
 
 void BM_UpdateAndFrameAfterAPointAddedOrRemoved(benchmark::State& state) {
     Fixture& f = fixture();
+    f.prepare(state.range(0), kDefaultTransferHeadroom);
+    const int built = f.renderer->stats().mediumProgramsBuilt;
     int i = 0;
     for (auto _ : state) {
         addOrRemovePoint(f.scene, i++);
@@ -86,18 +103,26 @@ void BM_UpdateAndFrameAfterAPointAddedOrRemoved(benchmark::State& state) {
     }
     if (i % 2) addOrRemovePoint(f.scene, i);
     f.renderer->update(f.scene, f.transferChanged);
+    state.counters["programs_built"] = f.renderer->stats().mediumProgramsBuilt - built;
 }
 
 void BM_OneFrame(benchmark::State& state) {
     Fixture& f = fixture();
+    f.prepare(state.range(0), static_cast<int>(state.range(1)));
     for (auto _ : state) f.renderer->render(f.scene);
     state.counters["slices"] = f.renderer->stats().slices;
 }
 
 }  // namespace
 
-BENCHMARK(BM_UpdateAfterAPointMoved)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_UpdateAfterAPointAddedOrRemoved)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_UpdateAndFrameAfterAPointAddedOrRemoved)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_OneFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UpdateAfterAPointMoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UpdateAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UpdateAndFrameAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OneFrame)
+    ->Args({0, 0})
+    ->Args({0, kDefaultTransferHeadroom})
+    ->Args({1, 0})
+    ->Args({1, kDefaultTransferHeadroom})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

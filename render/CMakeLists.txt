@@ -46,6 +46,7 @@ add_library(dovetail_render
   preintegration_table.cpp
   preintegration_textures.cpp
   preintegration_shader.cpp
+  transfer_capacity.cpp
   medium_programs.cpp
   slab_renderer.cpp
   renderer_update.cpp

@@ -12,7 +12,8 @@
 
 namespace dovetail {
 
-MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated) {
+MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes,
+                               const std::vector<int>& capacities, bool preintegrated) {
     if (preintegrated) {  // a table per slot, on the units after every volume's
         GLint units = 0;
         gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
@@ -22,7 +23,7 @@ MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& vo
                                      std::to_string(volumes.size()) + " of " + std::to_string(scene.volumes.size()) +
                                      " volumes shown");
     }
-    sampling.configure(scene, volumes, preintegrated);
+    sampling.configure(scene, volumes, capacities, preintegrated);
     slice = ShaderProgram(k_slice_vert, k_slice_frag, sampling.sliceVertexPrelude(), sampling.slicePrelude());
     polygon = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling.polygonPrelude());
     list = ShaderProgram(k_polygon_vert, k_polygon_frag, "", sampling.polygonPrelude() + "#define FRAGMENT_LISTS 1\n");
@@ -41,14 +42,13 @@ MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& vo
 void MediumProgramCache::reset(const Scene& scene) {
     programs_.clear();
     current_ = nullptr;
-    pointCounts_.clear();
-    for (const Volume& volume : scene.volumes) pointCounts_.push_back(static_cast<int>(volume.transfer.points.size()));
+    capacities_.reset(scene);
 }
 
-bool MediumProgramCache::fits(const Scene& scene) const {
-    if (scene.volumes.size() != pointCounts_.size()) return false;
-    for (size_t v = 0; v < scene.volumes.size(); ++v)
-        if (static_cast<int>(scene.volumes[v].transfer.points.size()) != pointCounts_[v]) return false;
+bool MediumProgramCache::makeRoom(const Scene& scene) {
+    if (!capacities_.grow(scene)) return false;
+    programs_.clear();
+    current_ = nullptr;
     return true;
 }
 
@@ -65,7 +65,7 @@ MediumPrograms& MediumProgramCache::forScene(const Scene& scene, const VolumeTex
         auto found = programs_.find({preintegrated, key_});
         if (found == programs_.end()) {
             found = programs_.emplace(std::pair{preintegrated, key_},
-                                      std::make_unique<MediumPrograms>(scene, key_, preintegrated)).first;
+                                      std::make_unique<MediumPrograms>(scene, key_, capacities_.perVolume(), preintegrated)).first;
             ++built_;
         }
         current_ = found->second.get();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/shader_program.h"
+#include "render/transfer_capacity.h"
 #include "render/volume_sampling.h"
 #include "render/volume_textures.h"
 #include "scene/scene.h"
@@ -27,8 +28,10 @@ struct SliceUniforms {
 
 struct MediumPrograms {
     // `volumes`: the scene's volumes the code samples, in slot order;
+    // `capacities`: the transfer points its code holds per scene volume;
     // `preintegrated`: render.preintegration (other code, and its tables).
-    MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated);
+    MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes, const std::vector<int>& capacities,
+                   bool preintegrated);
     ShaderProgram slice, polygon, list;  // list: polygon.frag storing per-pixel lists
     SliceUniforms sliceUniforms;
     PolygonUniforms polygonUniforms{}, listUniforms{};
@@ -38,14 +41,18 @@ struct MediumPrograms {
 
 class MediumProgramCache {
 public:
-    // A new scene, or transfer functions with other point counts (the code
-    // unrolls them): every program is dropped.
+    // A new scene: every program is dropped, the capacities set anew.
     void reset(const Scene& scene);
-    // Whether the scene's point counts are those the programs were built for.
-    bool fits(const Scene& scene) const;
-    // The transfer functions changed (same point counts): set in the programs
-    // of this frame's set now (they throw if a function gained points), in
-    // the others when next used.
+    // Spare transfer points the programs hold per volume from the next reset
+    // or growth on (transfer_capacity.h).
+    void setTransferHeadroom(int points) { capacities_.setHeadroom(points); }
+    // Transfer functions that gained points past their capacity (the code
+    // unrolls them): their capacity grows and every program is dropped;
+    // within it, nothing. Whether the programs were dropped.
+    bool makeRoom(const Scene& scene);
+    // The transfer functions changed (within their capacities): set in the
+    // programs of this frame's set now (they throw if a function outgrew
+    // its capacity), in the others when next used.
     void transferFunctionsChanged(const Scene& scene, const VolumeTextures& textures);
     // The programs for the scene's contributing volumes and `preintegrated`
     // (render.preintegration of the settings rendered), built on the set's
@@ -59,7 +66,7 @@ public:
 private:
     // Keyed by render.preintegration and the set: the code differs in both.
     std::map<std::pair<bool, std::vector<size_t>>, std::unique_ptr<MediumPrograms>> programs_;
-    std::vector<int> pointCounts_;  // every volume's, as the programs were built
+    TransferCapacities capacities_;  // every volume's, as the programs were built
     std::vector<size_t> key_;       // per frame, kept for its capacity
     MediumPrograms* current_ = nullptr;
     uint64_t transferVersion_ = 1;

@@ -72,6 +72,8 @@ void SlabRenderer::meshesUploaded() {
     extraTriangles_.owner = nullptr;
 }
 
+void SlabRenderer::setTransferHeadroom(int points) { programCache_.setTransferHeadroom(points); }
+
 void SlabRenderer::updateTransferFunctions(const Scene& scene) {
     slices_.transferFunctionsChanged(scene);
     programCache_.transferFunctionsChanged(scene, volumes_);
@@ -94,11 +96,19 @@ void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
     }
     if (meshGeometry) {
         meshes_.uploadChanged(scene.meshes, changes);  // each changed mesh alone
-        meshesUploaded();
+        // The orderings keep what the other meshes' triangles gave (their bsp trees).
+        for (size_t m = 0; m < scene.meshes.size(); ++m) {
+            auto change = changes.objects().find(scene.meshes[m].id);
+            if (change == changes.objects().end() || !contains(change->second, Change::Geometry)) continue;
+            bspOrder_.meshChanged(m);
+            if (paperAssignment_) paperAssignment_->meshChanged(m);
+        }
+        extraTriangles_.owner = nullptr;
     }
     if (transfer) {
-        // The shaders unroll each transfer function point by point (slice_shader.h).
-        if (!programCache_.fits(scene)) programCache_.reset(scene);
+        // The shaders unroll each transfer function point by point, with spare
+        // points: rebuilt only past those (transfer_capacity.h).
+        programCache_.makeRoom(scene);
         updateTransferFunctions(scene);
     }
 }

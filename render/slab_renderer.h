@@ -45,9 +45,14 @@ public:
     void setScene(const Scene& scene);
     // After a transfer function changed.
     void updateTransferFunctions(const Scene& scene);
+    // The transfer points the medium shaders hold beyond each function's own
+    // (default kDefaultTransferHeadroom): a function may gain that many
+    // without a shader being built. Takes effect at the next setScene, or
+    // when a function outgrows its points.
+    void setTransferHeadroom(int points);
     // After edits to the scene given to setScene (same objects, same order),
     // redoing only what they need: a transfer function's uniforms (its
-    // shaders when its point count changed; never a volume upload), a mesh's
+    // shaders when it outgrew the points they hold; never a volume upload), a mesh's
     // triangles after a Geometry change, the volumes after theirs. Placement,
     // appearance, visibility, camera and render settings need nothing here:
     // render() reads them each frame. The caller clears the report after.

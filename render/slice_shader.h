@@ -7,7 +7,9 @@
 
 namespace dovetail {
 
-// `pointCounts[i]`: transfer points of volume i. The text goes right after #version.
+// `pointCounts[i]`: the transfer points volume i's code holds, its capacity
+// (transfer_capacity.h: a spare term, its delta zero, adds an exact zero).
+// The text goes right after #version.
 // It defines accumulate<i>(coordinate, extinction, emission) per volume and
 //   slice shader:   ACCUMULATE_VOLUMES, from the interpolated textureCoordinate[i];
 //   polygon shader: MEDIUM_AT(eyePoint), from the textureFromEye[i] uniforms

@@ -29,24 +29,25 @@ void MediumUniforms::locate(const ShaderProgram& program, const std::vector<size
     }
 }
 
-void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated) {
+void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& volumes,
+                               const std::vector<int>& capacities, bool preintegrated) {
     volumes_ = volumes;
-    pointCounts_.clear();
-    pointCapacity_ = 1;
+    pointCapacities_.clear();
+    stride_ = 1;
     preintegrated_ = preintegrated;
     tableUnit_ = static_cast<int>(scene.volumes.size());
     if (!preintegrated_) tables_.release();
     for (size_t v : volumes) {
-        pointCounts_.push_back(static_cast<int>(scene.volumes[v].transfer.points.size()));
-        pointCapacity_ = std::max(pointCapacity_, pointCounts_.back());
+        pointCapacities_.push_back(std::max(capacities.at(v), static_cast<int>(scene.volumes[v].transfer.points.size())));
+        stride_ = std::max(stride_, pointCapacities_.back());
     }
 }
 
 std::string VolumeSampling::sliceVertexPrelude() const {
-    return "#define VOLUME_COUNT " + std::to_string(std::max<size_t>(1, pointCounts_.size())) + "\n";
+    return "#define VOLUME_COUNT " + std::to_string(std::max<size_t>(1, pointCapacities_.size())) + "\n";
 }
-std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCounts_, preintegrated_); }
-std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_, preintegrated_); }
+std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCapacities_, preintegrated_); }
+std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCapacities_, preintegrated_); }
 
 void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs) {
     programs_.clear();
@@ -57,17 +58,17 @@ void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs
 }
 
 void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextures& textures) {
-    std::vector<glm::vec2> segments(volumes_.size() * pointCapacity_, glm::vec2(0.0f));
+    std::vector<glm::vec2> segments(volumes_.size() * stride_, glm::vec2(0.0f));
     std::vector<glm::vec4> deltas(segments.size(), glm::vec4(0.0f));
     std::vector<TransferUniforms> functions;
     for (size_t i = 0; i < volumes_.size(); ++i) {
         const Volume& volume = scene.volumes[volumes_[i]];
         functions.push_back(transferUniforms(volume.transfer));
         const TransferUniforms& u = functions.back();
-        if (u.pointCount > pointCapacity_)
-            throw std::runtime_error("transfer function of '" + volume.name + "' gained points: call setScene again");
-        std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * pointCapacity_);
-        std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
+        if (u.pointCount > pointCapacities_[i])
+            throw std::runtime_error("transfer function of '" + volume.name + "' outgrew the points its shaders hold: call setScene again");
+        std::copy(u.segments.begin(), u.segments.end(), segments.begin() + i * stride_);
+        std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * stride_);
     }
     if (preintegrated_) tables_.upload(scene, volumes_, textures);  // a transfer function changed: its table too
     for (const Attached& attached : programs_) {

@@ -1,6 +1,6 @@
 #pragma once
 // The volumes as the shaders sample them: the code generated for the scene's
-// volumes and transfer point counts (slice_shader.h), and the uniforms that
+// volumes and transfer point capacities (slice_shader.h), and the uniforms that
 // code reads in every program built with it (transfer functions, value maps,
 // placements, opacity scales). What is drawn when and how it is blended, the
 // compositing, is the renderer's (slab_renderer.h).
@@ -30,9 +30,12 @@ struct MediumUniforms {
 class VolumeSampling {
 public:
     // The code samples `volumes` of the scene (indices, in slot order), each
-    // unrolled for its point count; the others are not in it at all.
+    // unrolled for `capacities[v]` points (scene volume v's, at least its
+    // point count: the spare terms add exact zeros, transfer_capacity.h); the
+    // others are not in it at all.
     // `preintegrated`: render.preintegration of the settings rendered (other code).
-    void configure(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated);
+    void configure(const Scene& scene, const std::vector<size_t>& volumes, const std::vector<int>& capacities,
+                   bool preintegrated);
     const std::vector<size_t>& volumes() const { return volumes_; }
     bool preintegrated() const { return preintegrated_; }
     // Preludes for the programs (right after #version): the slice vertex
@@ -45,7 +48,7 @@ public:
     // and set from here on. Replaces the programs attached before.
     void attach(std::initializer_list<const ShaderProgram*> programs);
     // The transfer functions and value maps (after configure, and after a
-    // transfer function changed with the same point count).
+    // transfer function changed within its capacity).
     void setTransferFunctions(const Scene& scene, const VolumeTextures& textures);
     // Each frame: where the volumes are, and their opacity scales.
     void setFrame(const Scene& scene, const FrameView& view, const VolumeTextures& textures);
@@ -61,8 +64,8 @@ private:
     // scene volume's unit (the volumes keep their scene index's unit).
     PreintegrationTextures tables_;
     int tableUnit_ = 0;
-    std::vector<int> pointCounts_;  // each slot's transfer points, as the code was generated
-    int pointCapacity_ = 1;         // the most of any volume: the uniform arrays' stride
+    std::vector<int> pointCapacities_;  // each slot's transfer points, as the code was generated
+    int stride_ = 1;                    // the most of any slot: the uniform arrays' stride
     std::vector<Attached> programs_;
     std::vector<glm::mat4> textureFromEye_;  // per frame, kept for its capacity
 };

@@ -32,6 +32,7 @@ target_link_libraries(slab_tests PRIVATE dovetail_render)
 dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/distance_transform_test.cpp
   geometry/closest_point_test.cpp geometry/half_edge_mesh_test.cpp geometry/mesh_cross_section_test.cpp)
 target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
+target_sources(geometry_tests PRIVATE scene/sample_meshes_test.cpp)  # the sample meshes are closed solids
 
 # Image tests: rendered through OSMesa (no display, no GPU).
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
@@ -47,6 +48,7 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
 # Visibility, opacity scale and incremental updates (issue 10, item 2).
 target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
 target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
+target_sources(gl_tests PRIVATE render/transfer_capacity_test.cpp)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
