@@ -55,6 +55,14 @@ void BspForest::clear() {
     meshes_.clear();
 }
 
+void BspForest::meshChanged(size_t mesh) {
+    if (mesh >= trees_.size()) return;  // not built yet: the next update builds it
+    trees_[mesh] = MeshTree{};
+    for (Group& group : groups_)
+        if (std::find(group.members.begin(), group.members.end(), mesh) != group.members.end()) group.stale = true;
+    placements_.clear();  // the next update looks again, even if nothing moved
+}
+
 const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
     auto start = std::chrono::steady_clock::now();
     report_ = {};
@@ -129,7 +137,7 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
         for (uint32_t m : members) relative.push_back(baseFromWorld * worldFromStored(meshes[m], trees_[m].origin));
         bool found = false;
         for (size_t g = 0; g < groups_.size() && !found; ++g) {
-            if (taken[g] || groups_[g].members != members) continue;
+            if (taken[g] || groups_[g].stale || groups_[g].members != members) continue;
             taken[g] = found = true;
             next[w] = std::move(groups_[g]);
             changed |= g != w;

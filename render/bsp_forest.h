@@ -26,6 +26,9 @@ struct BspForestUpdate {
 class BspForest {
 public:
     void clear();  // the meshes' triangles changed: every tree goes
+    // Mesh `mesh`'s triangles changed: its tree, and that of a group it is
+    // in, are built again at the next update; the other trees are kept.
+    void meshChanged(size_t mesh);
     // Brings the trees and groups up to date with the meshes' placement and
     // translucency and visibility (opaque and hidden meshes are left out).
     const BspForestUpdate& update(const std::vector<Mesh>& meshes);
@@ -58,6 +61,7 @@ private:
         std::vector<uint32_t> meshes;
         uint32_t pieceOffset = 0;
         glm::dmat4 baseFromWorld{1.0};
+        bool stale = false;  // a member's triangles changed: never kept
     };
     struct Box {
         glm::dvec3 low, high;

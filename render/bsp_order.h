@@ -16,6 +16,7 @@ public:
     bool usesStorageBuckets() const override { return false; }
     void order(const OrderingFrame& frame, SlabDrawList& drawList) override;
     void meshesChanged() override { forest_.clear(); }
+    void meshChanged(size_t mesh) override { forest_.meshChanged(mesh); }
     // Rebuilds what the meshes' motion invalidated, uploads the pieces when
     // they changed, and buckets them in visibility order (for the adaptive order too).
     void bucketPieces(const OrderingFrame& frame);

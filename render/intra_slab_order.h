@@ -60,6 +60,9 @@ public:
     virtual void order(const OrderingFrame& frame, SlabDrawList& drawList) = 0;
     // After the meshes' triangles were uploaded again.
     virtual void meshesChanged() {}
+    // After mesh `mesh`'s triangles alone were uploaded again (the others'
+    // state may be kept).
+    virtual void meshChanged(size_t /*mesh*/) { meshesChanged(); }
     // How the polygon shader treats the drawn triangles: those at most this
     // many slabs deep are drawn whole (polygon.vert says why), and pieces
     // already cut to their slab skip the per-sample slab test (polygon.frag).

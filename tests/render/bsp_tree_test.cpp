@@ -294,3 +294,52 @@ TEST(BspForest, RebuildsOnlyWhatRelativeMotionInvalidates) {
     EXPECT_TRUE(opaque.piecesChanged);
     EXPECT_EQ(std::count(forest.pieceMeshes().begin(), forest.pieceMeshes().end(), 0u), 0);
 }
+
+// A mesh given new triangles: its own tree is built again, or its group's,
+// and no other; the pieces are those of a forest built afresh.
+TEST(BspForest, RebuildsOnlyTheTreeOfAMeshWithNewTriangles) {
+    Mesh a = proceduralMesh(MeshShape::Sphere, 10.0, 0.0, 16, 8);
+    Mesh b = proceduralMesh(MeshShape::Torus, 15.0, 4.0, 16, 8);
+    Mesh c = proceduralMesh(MeshShape::Sphere, 5.0, 0.0, 12, 6);
+    a.transform = translation({-100, 0, 0});
+    b.transform = translation({100, 0, 0});
+    c.transform = translation({0, 100, 0});
+    std::vector<Mesh> meshes = {a, b, c};
+    BspForest forest;
+    ASSERT_EQ(forest.update(meshes).meshTreesBuilt, 3);
+    auto expectFresh = [&](const char* step) {
+        BspForest fresh;
+        fresh.update(meshes);
+        EXPECT_EQ(forest.piecePositions(), fresh.piecePositions()) << step;
+        EXPECT_EQ(forest.pieceMeshes(), fresh.pieceMeshes()) << step;
+        std::vector<uint32_t> kept, freshOrder;
+        forest.backToFront(glm::dvec3(20, 30, 200), kept);
+        fresh.backToFront(glm::dvec3(20, 30, 200), freshOrder);
+        EXPECT_EQ(kept, freshOrder) << step;
+    };
+
+    // A lone mesh: its tree alone.
+    meshes[0] = proceduralMesh(MeshShape::Sphere, 12.0, 0.0, 20, 10);
+    meshes[0].transform = a.transform;
+    forest.meshChanged(0);
+    BspForestUpdate lone = forest.update(meshes);
+    EXPECT_EQ(lone.meshTreesBuilt, 1);
+    EXPECT_EQ(lone.groupTreesBuilt, 0);
+    EXPECT_TRUE(lone.piecesChanged);
+    expectFresh("a lone mesh");
+
+    // In a group: the group's tree alone (c inside b's ring).
+    meshes[2].transform = translation({100, 8, 0});
+    ASSERT_EQ(forest.update(meshes).groupTreesBuilt, 1);
+    meshes[2] = proceduralMesh(MeshShape::Sphere, 4.0, 0.0, 10, 5);
+    meshes[2].transform = translation({100, 8, 0});
+    forest.meshChanged(2);
+    BspForestUpdate grouped = forest.update(meshes);
+    EXPECT_EQ(grouped.meshTreesBuilt, 0);
+    EXPECT_EQ(grouped.groupTreesBuilt, 1);
+    expectFresh("a group's member");
+
+    // Nothing changed since: nothing built.
+    BspForestUpdate after = forest.update(meshes);
+    EXPECT_EQ(after.meshTreesBuilt + after.groupTreesBuilt, 0);
+}

@@ -11,6 +11,7 @@
 #include "edit/document.h"
 #include "edit/scene_commands.h"
 #include "render/slab_renderer.h"
+#include "scene/procedural.h"
 #include "scene/sample_meshes.h"
 #include "tests/render/gl_test_support.h"
 
@@ -171,6 +172,45 @@ TEST(IncrementalUpdate, AChangedMeshUploadsOnlyItsOwnTriangles) {
     Image last;
     renderer.readImage(last);
     EXPECT_FALSE(sameBytes(first, last));  // the edits reached the image
+}
+
+// A changed mesh in the bsp order: its tree is built again, the other
+// meshes' are kept (three balls apart: a tree each), and the image is a
+// fresh renderer's.
+TEST(IncrementalUpdate, AChangedMeshRebuildsOnlyItsOwnBspTree) {
+    auto ball = [](double radius, int segments, const glm::dvec3& centre, ObjectId id) {
+        Mesh mesh;
+        ProceduralMesh description;
+        description.shape = MeshShape::Sphere;
+        description.radius = radius;
+        description.segments = segments;
+        description.rings = segments / 2;
+        generateMesh(description, mesh);
+        mesh.transform = glm::translate(glm::dmat4(1.0), centre);
+        mesh.color = glm::vec4(0.3f, 0.6f, 0.9f, 0.4f);
+        mesh.id = id;
+        return mesh;
+    };
+    Scene scene = headOnScene(32, 16, false);
+    scene.volumes.push_back(gelBox(glm::dvec3(0.3, 0.5, 0.9), 0.02));
+    scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
+    scene.meshes = {ball(8.0, 16, {14.0, 14.0, 30.0}, 11), ball(8.0, 16, {50.0, 20.0, 34.0}, 12),
+                    ball(6.0, 12, {32.0, 50.0, 28.0}, 13)};
+    render(scene);  // makes the shared context current
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.render(scene);
+    ASSERT_EQ(renderer.stats().bspTreesBuilt, 3);
+    ASSERT_EQ(renderer.stats().bspGroups, 3);
+    scene.meshes[1] = ball(9.0, 20, {50.0, 20.0, 34.0}, 12);
+    ChangeReport changes;
+    changes.addObject(12, Change::Geometry);
+    renderer.update(scene, changes);
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().bspTreesBuilt, 1);
+    Image kept, fresh = render(scene);
+    renderer.readImage(kept);
+    EXPECT_TRUE(sameBytes(kept, fresh));
 }
 
 // The viewer draws the document's scene at its window's size and quality
