@@ -15,7 +15,6 @@
 #include "app/replay_command.h"
 #ifdef DOVETAIL_HAS_UI
 #include "app/view_command.h"
-#include "ui/viewer.h"
 #endif
 
 namespace {

@@ -13,10 +13,28 @@
 #include "io/scene_file.h"
 #include "render/gl_context.h"
 #include "render/slab_renderer.h"
-#include "ui/viewer.h"
 #include "ui/viewer_window.h"
 
 namespace dovetail {
+
+const char* const kViewUsage =
+    "usage: dovetail view SCENE.json [--target-ms MS] [--screenshot OUT.png|pfm --frames N]\n"
+    "                                [--state-file STATE.json [--screenshot OUT.png|pfm]] [--record S.jsonl]\n"
+    "                                [--msaa S] [--width W --height H]\n"
+    "  --target-ms MS      frame time to hold while dragging (default 60)\n"
+    "  --msaa S, --width W, --height H  replace the plan's render settings (as many as the\n"
+    "                      GL context gives: else exit 2)\n"
+    "  --max-error E       idle quality: the fewest slices whose RMSE against the exact reference is at\n"
+    "                      most E (linear RGB 0..1; chosen offscreen before the window opens)\n"
+    "  --frames N          quit after N frames of the scene, writing --screenshot\n"
+    "  --state-file PATH   for tests: F12 writes the viewer's state (and --screenshot)\n"
+    "  --record S.jsonl    record every edit of the scene, the camera included, as a session\n"
+    "                      (docs/session-format.md; dovetail replay renders it)\n"
+    "usage: dovetail view [SCENE.json] --replay S.jsonl [--force] [options above]\n"
+    "  --replay S.jsonl    play a session on its scene: Play / Pause (Space), step ('.' ','), scrub, speed ('[' ']');\n"
+    "                      any edit takes over; Record in the panel continues the session from there\n"
+    "  --force             replay on a scene file whose SHA-256 is not the recorded one (warns)\n";
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -46,7 +64,7 @@ std::string replayedScene(const std::string& sessionPath, const std::string& giv
 }  // namespace
 
 // The viewer's options, read strictly (the whole word, nothing else) before a
-// window opens; ui/viewer.cpp keeps the usage text.
+// window opens (kViewUsage above says them).
 int runViewCommand(const std::vector<std::string>& arguments) {
     ViewerOptions options;
     std::optional<double> maxError;

@@ -15,7 +15,7 @@ target_link_libraries(dovetail_ui_math PUBLIC dovetail_scene)
 add_library(dovetail_ui_support scene_loading.cpp plan_saving.cpp replay_timeline.cpp session_recording.cpp)
 target_link_libraries(dovetail_ui_support PUBLIC dovetail_edit dovetail_io Threads::Threads)
 
-add_library(dovetail_ui viewer.cpp viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
+add_library(dovetail_ui viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
   mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp
   session_panel.cpp slice_views.cpp)
 target_link_libraries(dovetail_ui PUBLIC dovetail_scene dovetail_ui_math dovetail_ui_support
