@@ -7,7 +7,8 @@
 // Mesa may finish compiling a shader at its first draw, so the added point is
 // also timed with its frame. The frame is timed with no spare point and with
 // the default (the spare terms' cost), and every row again pre-integrated
-// (the edit rebuilds its table).
+// (the edit rebuilds its table). CPU time is the process's, llvmpipe's
+// threads included: the work, whatever else the machine runs.
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
@@ -115,14 +116,15 @@ void BM_OneFrame(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_UpdateAfterAPointMoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_UpdateAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_UpdateAndFrameAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UpdateAfterAPointMoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_UpdateAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_UpdateAndFrameAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_OneFrame)
     ->Args({0, 0})
     ->Args({0, kDefaultTransferHeadroom})
     ->Args({1, 0})
     ->Args({1, kDefaultTransferHeadroom})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK_MAIN();

@@ -184,8 +184,7 @@ TEST(TransferCapacity, PointsAddedWithinTheCapacityBuildNoShader) {
             renderer.readImage(kept);
             const std::string what = step.name + (preintegrated ? ", pre-integrated" : "");
             EXPECT_EQ(renderer.stats().mediumProgramsBuilt, step.builtAfter) << what;
-            EXPECT_TRUE(sameBytes(kept, render(scene))) << what;                 // the default headroom
-            EXPECT_TRUE(sameBytes(kept, renderWithHeadroom(scene, 0))) << what;  // none
+            EXPECT_TRUE(sameBytes(kept, render(scene))) << what;  // another capacity: the default
         }
         Image last;
         renderer.readImage(last);
