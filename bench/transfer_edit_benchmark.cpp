@@ -6,7 +6,7 @@
 // its shaders hold (transfer_capacity.h); neither uploads the volume again.
 // Mesa may finish compiling a shader at its first draw, so the added point is
 // also timed with its frame. The frame is timed with no spare point and with
-// the default (the spare terms' cost), and every row again pre-integrated
+// the editor's headroom (the spare terms' cost), and every row again pre-integrated
 // (the edit rebuilds its table). CPU time is the process's, llvmpipe's
 // threads included: the work, whatever else the machine runs.
 #include <cstdlib>
@@ -69,7 +69,7 @@ void addOrRemovePoint(Scene& scene, int iteration) {
 // Arguments: pre-integrated (0 or 1), and for the frame the spare points.
 void BM_UpdateAfterAPointMoved(benchmark::State& state) {
     Fixture& f = fixture();
-    f.prepare(state.range(0), kDefaultTransferHeadroom);
+    f.prepare(state.range(0), kEditingTransferHeadroom);
     int i = 0;
     for (auto _ : state) {
         movePoint(f.scene, i++);
@@ -79,7 +79,7 @@ void BM_UpdateAfterAPointMoved(benchmark::State& state) {
 
 void BM_UpdateAfterAPointAddedOrRemoved(benchmark::State& state) {
     Fixture& f = fixture();
-    f.prepare(state.range(0), kDefaultTransferHeadroom);
+    f.prepare(state.range(0), kEditingTransferHeadroom);
     const int built = f.renderer->stats().mediumProgramsBuilt;
     int i = 0;
     for (auto _ : state) {
@@ -94,7 +94,7 @@ void BM_UpdateAfterAPointAddedOrRemoved(benchmark::State& state) {
 
 void BM_UpdateAndFrameAfterAPointAddedOrRemoved(benchmark::State& state) {
     Fixture& f = fixture();
-    f.prepare(state.range(0), kDefaultTransferHeadroom);
+    f.prepare(state.range(0), kEditingTransferHeadroom);
     const int built = f.renderer->stats().mediumProgramsBuilt;
     int i = 0;
     for (auto _ : state) {
@@ -121,9 +121,9 @@ BENCHMARK(BM_UpdateAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::k
 BENCHMARK(BM_UpdateAndFrameAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_OneFrame)
     ->Args({0, 0})
-    ->Args({0, kDefaultTransferHeadroom})
+    ->Args({0, kEditingTransferHeadroom})
     ->Args({1, 0})
-    ->Args({1, kDefaultTransferHeadroom})
+    ->Args({1, kEditingTransferHeadroom})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();

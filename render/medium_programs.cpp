@@ -43,6 +43,13 @@ void MediumProgramCache::reset(const Scene& scene) {
     programs_.clear();
     current_ = nullptr;
     capacities_.reset(scene);
+    headroomChanged_ = false;
+}
+
+void MediumProgramCache::setTransferHeadroom(int points) {
+    if (points == capacities_.headroom()) return;
+    capacities_.setHeadroom(points);
+    headroomChanged_ = true;
 }
 
 bool MediumProgramCache::makeRoom(const Scene& scene) {
@@ -58,6 +65,7 @@ void MediumProgramCache::transferFunctionsChanged(const Scene& scene, const Volu
 }
 
 MediumPrograms& MediumProgramCache::forScene(const Scene& scene, const VolumeTextures& textures, bool preintegrated) {
+    if (headroomChanged_) reset(scene);  // capacities anew, up or down
     key_.clear();
     for (size_t v = 0; v < scene.volumes.size(); ++v)
         if (contributes(scene.volumes[v])) key_.push_back(v);

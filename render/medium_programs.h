@@ -43,9 +43,9 @@ class MediumProgramCache {
 public:
     // A new scene: every program is dropped, the capacities set anew.
     void reset(const Scene& scene);
-    // Spare transfer points the programs hold per volume from the next reset
-    // or growth on (transfer_capacity.h).
-    void setTransferHeadroom(int points) { capacities_.setHeadroom(points); }
+    // Spare transfer points the programs hold per volume (transfer_capacity.h):
+    // another number rebuilds the programs at the next forScene, once.
+    void setTransferHeadroom(int points);
     // Transfer functions that gained points past their capacity (the code
     // unrolls them): their capacity grows and every program is dropped;
     // within it, nothing. Whether the programs were dropped.
@@ -67,6 +67,7 @@ private:
     // Keyed by render.preintegration and the set: the code differs in both.
     std::map<std::pair<bool, std::vector<size_t>>, std::unique_ptr<MediumPrograms>> programs_;
     TransferCapacities capacities_;  // every volume's, as the programs were built
+    bool headroomChanged_ = false;
     std::vector<size_t> key_;       // per frame, kept for its capacity
     MediumPrograms* current_ = nullptr;
     uint64_t transferVersion_ = 1;

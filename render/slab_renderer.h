@@ -46,9 +46,9 @@ public:
     // After a transfer function changed.
     void updateTransferFunctions(const Scene& scene);
     // The transfer points the medium shaders hold beyond each function's own
-    // (default kDefaultTransferHeadroom): a function may gain that many
-    // without a shader being built. Takes effect at the next setScene, or
-    // when a function outgrows its points.
+    // (default kDefaultTransferHeadroom; spare points cost a frame time): a
+    // function may gain that many without a shader being built. Another
+    // number rebuilds the shaders at the next frame, once.
     void setTransferHeadroom(int points);
     // After edits to the scene given to setScene (same objects, same order),
     // redoing only what they need: a transfer function's uniforms (its

@@ -12,9 +12,11 @@
 
 namespace dovetail {
 
-// Spare points by default: docs/performance.md ("A transfer-function edit")
-// has what they cost a frame on llvmpipe.
-constexpr int kDefaultTransferHeadroom = 8;
+// Spare points by default, and while a transfer function is being edited
+// (the viewer's editor on screen): each costs about a twentieth of a frame on
+// llvmpipe, docs/performance.md ("A transfer-function edit").
+constexpr int kDefaultTransferHeadroom = 0;
+constexpr int kEditingTransferHeadroom = 4;
 
 class TransferCapacities {
 public:

@@ -488,6 +488,10 @@ void ViewerWindow::overlays(const ImageArea& area) {
 // (render/renderer_update.h): only what the change report asks for.
 void ViewerWindow::syncRenderer() {
     Document& document = workspace_->document;
+    // Spare transfer points while an editor is on screen: a point added there
+    // builds no shader (render/transfer_capacity.h); none otherwise (they cost each frame).
+    renderer_->setTransferHeadroom(volumePanel_.editor().canvases().empty() ? kDefaultTransferHeadroom
+                                                                            : kEditingTransferHeadroom);
     rendererUpdate_.apply(*renderer_, document.scene(), document.changes());
     document.clearChanges();
 }

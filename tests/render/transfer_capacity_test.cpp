@@ -184,10 +184,42 @@ TEST(TransferCapacity, PointsAddedWithinTheCapacityBuildNoShader) {
             renderer.readImage(kept);
             const std::string what = step.name + (preintegrated ? ", pre-integrated" : "");
             EXPECT_EQ(renderer.stats().mediumProgramsBuilt, step.builtAfter) << what;
-            EXPECT_TRUE(sameBytes(kept, render(scene))) << what;  // another capacity: the default
+            EXPECT_TRUE(sameBytes(kept, render(scene))) << what;  // another capacity: the default, none
         }
         Image last;
         renderer.readImage(last);
         EXPECT_FALSE(sameBytes(first, last));  // the edits reached the image
     }
+}
+
+// The viewer asks for spare points while a transfer-function editor is on
+// screen and for none after: another headroom rebuilds the programs at the
+// next frame, once, and draws the same bytes.
+TEST(TransferCapacity, AnotherHeadroomRebuildsTheProgramsOnce) {
+    Scene scene = noiseScene();
+    render(scene);  // makes the shared context current
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.render(scene);
+    ASSERT_EQ(renderer.stats().mediumProgramsBuilt, 1);
+    Image before, after;
+    renderer.readImage(before);
+    renderer.setTransferHeadroom(kEditingTransferHeadroom);
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 2);
+    renderer.readImage(after);
+    EXPECT_TRUE(sameBytes(before, after));
+    renderer.setTransferHeadroom(kEditingTransferHeadroom);  // the same: nothing
+    auto& points = scene.volumes[0].transfer.points;
+    points.insert(points.begin() + 1, TransferPoint{0.2, glm::dvec4(0.9, 0.1, 0.9, 0.05)});
+    ChangeReport changes;
+    changes.addObject(scene.volumes[0].id, Change::TransferFunction);
+    renderer.update(scene, changes);
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 2);
+    renderer.setTransferHeadroom(kDefaultTransferHeadroom);  // the editor closed
+    renderer.render(scene);
+    EXPECT_EQ(renderer.stats().mediumProgramsBuilt, 3);
+    renderer.readImage(after);
+    EXPECT_TRUE(sameBytes(after, render(scene)));
 }
