@@ -121,7 +121,10 @@ BENCHMARK(BM_UpdateAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::k
 BENCHMARK(BM_UpdateAndFrameAfterAPointAddedOrRemoved)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_OneFrame)
     ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({0, 2})
     ->Args({0, kEditingTransferHeadroom})
+    ->Args({0, 8})
     ->Args({1, 0})
     ->Args({1, kEditingTransferHeadroom})
     ->Unit(benchmark::kMillisecond)
