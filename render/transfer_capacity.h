@@ -13,7 +13,7 @@
 namespace dovetail {
 
 // Spare points by default, and while a transfer function is being edited
-// (the viewer's editor on screen): each costs about a twentieth of a frame on
+// (the viewer: from the first edit while its editor is on screen): each costs about a twentieth of a frame on
 // llvmpipe, docs/performance.md ("A transfer-function edit").
 constexpr int kDefaultTransferHeadroom = 0;
 constexpr int kEditingTransferHeadroom = 4;

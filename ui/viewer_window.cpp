@@ -104,6 +104,7 @@ private:
     std::unique_ptr<SlabRenderer> renderer_;
     ContextLimits limits_;
     RendererUpdate rendererUpdate_;
+    bool editingTransfer_ = false;  // a transfer function edited since its editor came on screen
     ViewerMessages messages_;
     SceneLoading loading_;
     std::unique_ptr<Workspace> workspace_;
@@ -488,10 +489,13 @@ void ViewerWindow::overlays(const ImageArea& area) {
 // (render/renderer_update.h): only what the change report asks for.
 void ViewerWindow::syncRenderer() {
     Document& document = workspace_->document;
-    // Spare transfer points while an editor is on screen: a point added there
-    // builds no shader (render/transfer_capacity.h); none otherwise (they cost each frame).
-    renderer_->setTransferHeadroom(volumePanel_.editor().canvases().empty() ? kDefaultTransferHeadroom
-                                                                            : kEditingTransferHeadroom);
+    // Spare transfer points from the first transfer edit while an editor is
+    // on screen: the next points added there build no shader
+    // (render/transfer_capacity.h); none otherwise (they cost each frame).
+    if (volumePanel_.editor().canvases().empty()) editingTransfer_ = false;
+    for (const auto& [id, change] : document.changes().objects())
+        if (contains(change, Change::TransferFunction)) editingTransfer_ = true;
+    renderer_->setTransferHeadroom(editingTransfer_ ? kEditingTransferHeadroom : kDefaultTransferHeadroom);
     rendererUpdate_.apply(*renderer_, document.scene(), document.changes());
     document.clearChanges();
 }
