@@ -13,8 +13,9 @@
 namespace dovetail {
 
 // Spare points by default, and while a transfer function is being edited
-// (the viewer: from the first edit while its editor is on screen): each costs about a twentieth of a frame on
-// llvmpipe, docs/performance.md ("A transfer-function edit").
+// (the viewer: from the first edit while its editor is on screen). They cost
+// each frame on llvmpipe (one about a sixth of a frame, four about half):
+// docs/performance.md, "A transfer-function edit".
 constexpr int kDefaultTransferHeadroom = 0;
 constexpr int kEditingTransferHeadroom = 4;
 
