@@ -21,7 +21,7 @@ target_link_libraries(dovetail_ui_support PUBLIC dovetail_edit dovetail_io dovet
 add_library(dovetail_ui_planning pick_mode.cpp landmark_registration.cpp planning_state.cpp)
 target_link_libraries(dovetail_ui_planning PUBLIC dovetail_scene dovetail_planning dovetail_edit dovetail_io)
 
-add_library(dovetail_ui viewer.cpp viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
+add_library(dovetail_ui viewer_window.cpp input_queue.cpp viewer_context.cpp file_actions.cpp scene_panel.cpp
   mesh_panel.cpp volume_panel.cpp transfer_function_editor.cpp handles_overlay.cpp camera_controls.cpp
   session_panel.cpp slice_views.cpp scalpel_path_panel.cpp clearance_panel.cpp)
 target_sources(dovetail_ui PRIVATE planning_tools.cpp landmark_panel.cpp measurement_panel.cpp planning_overlay.cpp
