@@ -14,6 +14,7 @@ namespace dovetail {
 //   Appearance        a mesh's colour (opacity included) or lit; a volume's opacity scale
 //   TransferFunction  a volume's transfer function (points added or removed included)
 //   Visibility        shown or hidden
+//   Shading           a volume's gradient shading (on or off, its terms)
 enum class Change : uint32_t {
     None = 0,
     Geometry = 1u << 0,
@@ -21,6 +22,7 @@ enum class Change : uint32_t {
     Appearance = 1u << 2,
     TransferFunction = 1u << 3,
     Visibility = 1u << 4,
+    Shading = 1u << 5,
 };
 constexpr Change operator|(Change a, Change b) { return Change(uint32_t(a) | uint32_t(b)); }
 constexpr Change operator&(Change a, Change b) { return Change(uint32_t(a) & uint32_t(b)); }

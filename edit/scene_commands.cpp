@@ -64,6 +64,14 @@ VolumeOpacityScaleProperty::Value VolumeOpacityScaleProperty::fromJson(const Jso
     return readOpacityScale(event.child("opacity_scale"));
 }
 
+std::string VolumeShadingProperty::name(const std::string& object, const Value& value) {
+    return (value.enabled ? "Shading of " : "Shading off for ") + quoted(object);
+}
+nlohmann::json VolumeShadingProperty::toJson(const Value& value) { return {{"shading", volumeShadingJson(value)}}; }
+VolumeShadingProperty::Value VolumeShadingProperty::fromJson(const JsonFields& event, const Value& current) {
+    return readVolumeShading(event.child("shading"), current);
+}
+
 std::string RenderSettingsProperty::name(const std::string&, const Value&) { return "Render settings"; }
 nlohmann::json RenderSettingsProperty::toJson(const Value& value) { return {{"render", renderSettingsJson(value)}}; }
 RenderSettingsProperty::Value RenderSettingsProperty::fromJson(const JsonFields& event, const Value& current) {
@@ -82,6 +90,7 @@ template class SetProperty<MeshVisibilityProperty>;
 template class SetProperty<VolumeTransferFunctionProperty>;
 template class SetProperty<VolumeVisibilityProperty>;
 template class SetProperty<VolumeOpacityScaleProperty>;
+template class SetProperty<VolumeShadingProperty>;
 template class SetProperty<RenderSettingsProperty>;
 template class SetProperty<CameraProperty>;
 
@@ -92,6 +101,7 @@ void addSceneCommands(CommandRegistry& registry) {
     addPropertyCommand<VolumeTransferFunctionProperty>(registry);
     addPropertyCommand<VolumeVisibilityProperty>(registry);
     addPropertyCommand<VolumeOpacityScaleProperty>(registry);
+    addPropertyCommand<VolumeShadingProperty>(registry);
     addPropertyCommand<RenderSettingsProperty>(registry);
     addPropertyCommand<CameraProperty>(registry);
     addScalpelDepthCommand(registry);
@@ -105,6 +115,7 @@ std::vector<std::unique_ptr<Command>> currentStateCommands(const Scene& scene) {
         commands.push_back(std::make_unique<SetVolumeTransferFunction>(volume.id, volume.transfer));
         commands.push_back(std::make_unique<SetVolumeOpacityScale>(volume.id, volume.opacityScale));
         commands.push_back(std::make_unique<SetVolumeVisibility>(volume.id, volume.visible));
+        commands.push_back(std::make_unique<SetVolumeShading>(volume.id, volume.shading));
     }
     for (const Mesh& mesh : scene.meshes) {
         commands.push_back(std::make_unique<SetMeshPose>(mesh.id, mesh.transform));

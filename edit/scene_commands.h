@@ -10,6 +10,7 @@
 //   SetVolumeTransferFunction {"volume": "NAME", "transfer_function": {"points": [...], "unit_distance": 1}}
 //   SetVolumeVisibility       {"volume": "NAME", "visible": true}
 //   SetVolumeOpacityScale     {"volume": "NAME", "opacity_scale": 0.5}
+//   SetVolumeShading          {"volume": "NAME", "shading": {"enabled": true, "ambient": 0.3, ...}}
 //   SetRenderSettings         {"render": {"slices": 128, ...}}  (keys left out keep their values)
 //   SetCamera                 {"camera": {"eye": [..], "center": [..], "up": [..], "projection": ...,
 //                                        "fov_deg": 30, "ortho_height": 100}}  (not an undo step by default)
@@ -115,6 +116,20 @@ struct VolumeOpacityScaleProperty {
     static Value fromJson(const JsonFields& event, const Value& current);
 };
 
+struct VolumeShadingProperty {
+    using Object = Volume;
+    using Value = VolumeShading;
+    static constexpr const char* kKind = "volume shading";
+    static constexpr Change kChange = Change::Shading;
+    static constexpr bool kUndoStep = true;
+    static std::vector<std::string> keys() { return {"shading"}; }
+    static Value get(const Volume& volume) { return volume.shading; }
+    static void set(Volume& volume, const Value& value) { volume.shading = value; }
+    static std::string name(const std::string& object, const Value&);
+    static nlohmann::json toJson(const Value& value);
+    static Value fromJson(const JsonFields& event, const Value& current);
+};
+
 struct RenderSettingsProperty {
     using Object = Scene;
     using Value = RenderSettings;
@@ -150,6 +165,7 @@ using SetMeshVisibility = SetProperty<MeshVisibilityProperty>;
 using SetVolumeTransferFunction = SetProperty<VolumeTransferFunctionProperty>;
 using SetVolumeVisibility = SetProperty<VolumeVisibilityProperty>;
 using SetVolumeOpacityScale = SetProperty<VolumeOpacityScaleProperty>;
+using SetVolumeShading = SetProperty<VolumeShadingProperty>;
 using SetRenderSettings = SetProperty<RenderSettingsProperty>;
 using SetCamera = SetProperty<CameraProperty>;
 

@@ -89,6 +89,8 @@ Json volumeJson(const Volume& volume, size_t index, const std::string& planDirec
     node["transfer_function"] = transferFunctionJson(volume.transfer);
     node["visible"] = volume.visible;
     node["opacity_scale"] = volume.opacityScale;
+    // Only when it differs from unshaded defaults: plans of unshaded scenes stay as they were.
+    if (!(volume.shading == VolumeShading{})) node["shading"] = volumeShadingJson(volume.shading);
     return node;
 }
 

@@ -204,7 +204,7 @@ struct SceneReader {
     // `warnings` gains what the volume's reader found, each line naming the volume.
     Volume volume(const JsonFields& node, size_t index, std::vector<std::string>& warnings) const {
         node.expectObject({"name", "id", "file", "procedural", "transform", "transfer_function", "series", "spacing",
-                           "visible", "opacity_scale"});
+                           "visible", "opacity_scale", "shading"});
         Volume volume;
         if (node.has("file") == node.has("procedural"))
             node.fail("expected exactly one of 'file' or 'procedural'");
@@ -247,6 +247,7 @@ struct SceneReader {
         if (node.has("id")) volume.id = static_cast<ObjectId>(node.child("id").integer(1, kMaxObjectId));
         if (node.has("visible")) volume.visible = node.child("visible").boolean();
         if (node.has("opacity_scale")) volume.opacityScale = readOpacityScale(node.child("opacity_scale"));
+        if (node.has("shading")) volume.shading = readVolumeShading(node.child("shading"), volume.shading);
         return volume;
     }
 

@@ -34,6 +34,33 @@ double readOpacityScale(const JsonFields& node) {
     return scale;
 }
 
+VolumeShading readVolumeShading(const JsonFields& node, const VolumeShading& base) {
+    node.expectObject({"enabled", "ambient", "diffuse", "specular", "shininess"});
+    VolumeShading shading = base;
+    shading.enabled = node.has("enabled") ? node.child("enabled").boolean() : true;
+    auto within = [&](const char* key, double low, double high, double& value) {
+        if (!node.has(key)) return;
+        JsonFields field = node.child(key);
+        double number = field.number();
+        if (!(number >= low && number <= high))
+            field.fail("expected a number from " + std::to_string(int(low)) + " to " + std::to_string(int(high)));
+        value = number;
+    };
+    within("ambient", 0, 10, shading.ambient);
+    within("diffuse", 0, 10, shading.diffuse);
+    within("specular", 0, 10, shading.specular);
+    within("shininess", 1, 1000, shading.shininess);
+    return shading;
+}
+
+nlohmann::json volumeShadingJson(const VolumeShading& shading) {
+    return {{"enabled", shading.enabled},
+            {"ambient", shading.ambient},
+            {"diffuse", shading.diffuse},
+            {"specular", shading.specular},
+            {"shininess", shading.shininess}};
+}
+
 nlohmann::json transformJson(const glm::dmat4& transform) {
     nlohmann::json values = nlohmann::json::array();
     for (int row = 0; row < 4; ++row)

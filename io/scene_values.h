@@ -22,6 +22,10 @@ RenderSettings readRenderSettings(const JsonFields& node, const RenderSettings& 
 glm::vec4 readColor(const JsonFields& node);
 // A finite number of at least 0.
 double readOpacityScale(const JsonFields& node);
+// {"enabled": true, "ambient": 0.3, "diffuse": 0.6, "specular": 0.3, "shininess": 20}:
+// the keys given replace those of `base`; "enabled" left out is true (an
+// object given turns shading on). Terms from 0 to 10, shininess from 1 to 1000.
+VolumeShading readVolumeShading(const JsonFields& node, const VolumeShading& base);
 
 // 16 numbers, row-major.
 nlohmann::json transformJson(const glm::dmat4& transform);
@@ -31,6 +35,8 @@ nlohmann::json vectorJson(const glm::dvec3& vector);
 nlohmann::json transferFunctionJson(const TransferFunction& function);
 // Every field, `projection` included (both fov_deg and ortho_height are kept).
 nlohmann::json cameraJson(const Camera& camera);
+// Every key, "enabled" included.
+nlohmann::json volumeShadingJson(const VolumeShading& shading);
 // Every key of `render`.
 nlohmann::json renderSettingsJson(const RenderSettings& settings);
 

@@ -29,6 +29,7 @@ add_library(dovetail_render
   brick_occupancy.cpp
   slice_polygons.cpp
   slice_shader.cpp
+  volume_shading.cpp
   image_texture.cpp
   shader_program.cpp
   render_target.cpp

@@ -42,13 +42,19 @@ void MediumProgramCache::reset(const Scene& scene) {
     programs_.clear();
     current_ = nullptr;
     pointCounts_.clear();
-    for (const Volume& volume : scene.volumes) pointCounts_.push_back(static_cast<int>(volume.transfer.points.size()));
+    shading_.clear();
+    for (const Volume& volume : scene.volumes) {
+        pointCounts_.push_back(static_cast<int>(volume.transfer.points.size()));
+        shading_.push_back(volume.shading.enabled);
+    }
 }
 
 bool MediumProgramCache::fits(const Scene& scene) const {
     if (scene.volumes.size() != pointCounts_.size()) return false;
     for (size_t v = 0; v < scene.volumes.size(); ++v)
-        if (static_cast<int>(scene.volumes[v].transfer.points.size()) != pointCounts_[v]) return false;
+        if (static_cast<int>(scene.volumes[v].transfer.points.size()) != pointCounts_[v] ||
+            scene.volumes[v].shading.enabled != shading_[v])
+            return false;
     return true;
 }
 

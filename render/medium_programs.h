@@ -38,10 +38,10 @@ struct MediumPrograms {
 
 class MediumProgramCache {
 public:
-    // A new scene, or transfer functions with other point counts (the code
-    // unrolls them): every program is dropped.
+    // A new scene, transfer functions with other point counts (the code
+    // unrolls them) or shading turned on or off: every program is dropped.
     void reset(const Scene& scene);
-    // Whether the scene's point counts are those the programs were built for.
+    // Whether the scene's point counts and shading switches are those the programs were built for.
     bool fits(const Scene& scene) const;
     // The transfer functions changed (same point counts): set in the programs
     // of this frame's set now (they throw if a function gained points), in
@@ -60,6 +60,7 @@ private:
     // Keyed by render.preintegration and the set: the code differs in both.
     std::map<std::pair<bool, std::vector<size_t>>, std::unique_ptr<MediumPrograms>> programs_;
     std::vector<int> pointCounts_;  // every volume's, as the programs were built
+    std::vector<bool> shading_;     // every volume's shading.enabled, likewise
     std::vector<size_t> key_;       // per frame, kept for its capacity
     MediumPrograms* current_ = nullptr;
     uint64_t transferVersion_ = 1;

@@ -86,7 +86,8 @@ void SlabRenderer::update(const Scene& scene, const ChangeReport& changes) {
     for (const auto& [id, change] : changes.objects()) {
         bool isVolume = findVolume(scene, id) != nullptr;
         if (contains(change, Change::Geometry)) (isVolume ? volumeGeometry : meshGeometry) = true;
-        if (isVolume && contains(change, Change::TransferFunction)) transfer = true;
+        // Shading is generated code and uniforms, as a transfer function is.
+        if (isVolume && (contains(change, Change::TransferFunction) || contains(change, Change::Shading))) transfer = true;
     }
     if (volumeGeometry) {
         setScene(scene);  // new voxels: their textures, ranges and bricks

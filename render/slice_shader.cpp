@@ -3,12 +3,14 @@
 #include <algorithm>
 
 #include "render/preintegration_shader.h"
+#include "render/volume_shading.h"
 
 namespace dovetail {
 
 namespace {
 
-std::string mediumPrelude(const std::vector<int>& pointCounts, bool forSlices, bool preintegrated) {
+std::string mediumPrelude(const std::vector<int>& pointCounts, bool forSlices, bool preintegrated,
+                          const std::vector<bool>& shaded) {
     int volumes = std::max<int>(1, static_cast<int>(pointCounts.size()));
     int points = 1;
     for (int count : pointCounts) points = std::max(points, count);
@@ -35,9 +37,12 @@ float opticalDepth(float a) {
 }
 )glsl";
     if (preintegrated) return text + preintegratedMediumCode(static_cast<int>(pointCounts.size()), forSlices);
+    text += shadingDeclarations(shaded);
     std::string calls;
     for (size_t i = 0; i < pointCounts.size(); ++i) {
         std::string v = std::to_string(i);
+        const bool shadedSlot = i < shaded.size() && shaded[i];
+        if (shadedSlot) text += shadingFunction(static_cast<int>(i));
         int base = static_cast<int>(i) * points;
         text += "void accumulate" + v + "(vec3 coordinate, inout float extinction, inout vec3 emission) {\n"
                 "    float inside = float(all(greaterThanEqual(coordinate, vec3(0.0))) &&\n"
@@ -52,6 +57,7 @@ float opticalDepth(float a) {
                     "].x) * transferSegment[" + k + "].y, 0.0, 1.0);\n";
         }
         text += "    float sigma = inside * opticalDepth(rgba.a) / unitDistance[" + v + "] * extinctionScale[" + v + "];\n"
+                + std::string(shadedSlot ? "    if (sigma > 0.0) rgba.rgb = shade" + v + "(coordinate, rgba.rgb);\n" : "") +
                 "    extinction += sigma;\n"
                 "    emission += sigma * rgba.rgb;\n}\n";
         calls += forSlices ? " accumulate" + v + "(textureCoordinate[" + v + "], extinction, emission);"
@@ -69,11 +75,12 @@ float opticalDepth(float a) {
 
 }  // namespace
 
-std::string sliceShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated) {
-    return mediumPrelude(pointCounts, true, preintegrated);
+std::string sliceShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated, const std::vector<bool>& shaded) {
+    return mediumPrelude(pointCounts, true, preintegrated, shaded);
 }
-std::string polygonShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated) {
-    return mediumPrelude(pointCounts, false, preintegrated);
+std::string polygonShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated,
+                                 const std::vector<bool>& shaded) {
+    return mediumPrelude(pointCounts, false, preintegrated, shaded);
 }
 
 }  // namespace dovetail

@@ -32,6 +32,7 @@ void MediumUniforms::locate(const ShaderProgram& program, const std::vector<size
 void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated) {
     volumes_ = volumes;
     pointCounts_.clear();
+    shaded_.clear();
     pointCapacity_ = 1;
     preintegrated_ = preintegrated;
     tableUnit_ = static_cast<int>(scene.volumes.size());
@@ -39,20 +40,22 @@ void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& vo
     for (size_t v : volumes) {
         pointCounts_.push_back(static_cast<int>(scene.volumes[v].transfer.points.size()));
         pointCapacity_ = std::max(pointCapacity_, pointCounts_.back());
+        shaded_.push_back(!preintegrated && scene.volumes[v].shading.enabled);
     }
 }
 
 std::string VolumeSampling::sliceVertexPrelude() const {
     return "#define VOLUME_COUNT " + std::to_string(std::max<size_t>(1, pointCounts_.size())) + "\n";
 }
-std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCounts_, preintegrated_); }
-std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_, preintegrated_); }
+std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCounts_, preintegrated_, shaded_); }
+std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCounts_, preintegrated_, shaded_); }
 
 void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs) {
     programs_.clear();
     for (const ShaderProgram* program : programs) {
         programs_.push_back({program, {}});
         programs_.back().uniforms.locate(*program, volumes_, tableUnit_);
+        programs_.back().shading.locate(*program, shaded_);
     }
 }
 
@@ -82,6 +85,7 @@ void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextur
             gl::Uniform2fv(medium.transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
             gl::Uniform4fv(medium.transferDelta, static_cast<GLsizei>(deltas.size()), &deltas[0].x);
         }
+        attached.shading.setVolumes(scene, volumes_);
     }
 }
 
@@ -103,6 +107,7 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
             setUniform(attached.uniforms.extinctionScale[i], static_cast<float>(extinctionScale(scene.volumes[volumes_[i]])));
             setUniform(attached.uniforms.textureFromEye[i], textureFromEye_[i]);
         }
+        attached.shading.setFrame(scene, volumes_, view, textureFromEye_);
     }
 }
 

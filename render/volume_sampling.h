@@ -13,6 +13,7 @@
 #include "render/frame_view.h"
 #include "render/preintegration_textures.h"
 #include "render/shader_program.h"
+#include "render/volume_shading.h"
 #include "render/volume_textures.h"
 #include "scene/scene.h"
 
@@ -35,6 +36,8 @@ public:
     void configure(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated);
     const std::vector<size_t>& volumes() const { return volumes_; }
     bool preintegrated() const { return preintegrated_; }
+    // Whether each slot's code shades its emission (volume_shading.h).
+    const std::vector<bool>& shaded() const { return shaded_; }
     // Preludes for the programs (right after #version): the slice vertex
     // shader's VOLUME_COUNT, and the fragment code for slices and polygons.
     std::string sliceVertexPrelude() const;
@@ -54,6 +57,7 @@ private:
     struct Attached {
         const ShaderProgram* program;
         MediumUniforms uniforms;
+        VolumeShadingUniforms shading;
     };
     std::vector<size_t> volumes_;   // the scene's volume in each slot
     bool preintegrated_ = false;    // render.preintegration, as the code was generated
@@ -62,6 +66,7 @@ private:
     PreintegrationTextures tables_;
     int tableUnit_ = 0;
     std::vector<int> pointCounts_;  // each slot's transfer points, as the code was generated
+    std::vector<bool> shaded_;      // each slot's shading, as the code was generated
     int pointCapacity_ = 1;         // the most of any volume: the uniform arrays' stride
     std::vector<Attached> programs_;
     std::vector<glm::mat4> textureFromEye_;  // per frame, kept for its capacity

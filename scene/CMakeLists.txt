@@ -12,6 +12,7 @@ add_library(dovetail_scene
   voxel_data.cpp
   render_settings.cpp
   scene_objects.cpp
-  transfer_presets.cpp)
+  transfer_presets.cpp
+  volume_shading.cpp)
 target_include_directories(dovetail_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dovetail_scene PUBLIC glm::glm)

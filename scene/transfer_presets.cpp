@@ -22,6 +22,8 @@ const std::vector<TransferPresetInfo>& transferPresets() {
         {TransferPreset::CtSkin, "CT skin"},
         {TransferPreset::MrT1Head, "MR T1 head"},
         {TransferPreset::FileWindow, "file's window"},
+        {TransferPreset::CtBoneShaded, "CT bone, shaded"},
+        {TransferPreset::MrT1HeadShaded, "MR T1 head, shaded"},
     };
     return presets;
 }
@@ -30,6 +32,8 @@ const std::vector<TransferPresetInfo>& transferPresets() {
 // brain 20 to 80, trabecular bone from about 200, cortical bone 700 to 2000.
 TransferFunction transferPreset(TransferPreset preset, const glm::dvec2& scalarRange) {
     switch (preset) {
+        case TransferPreset::CtBoneShaded: return transferPreset(TransferPreset::CtBone, scalarRange);
+        case TransferPreset::MrT1HeadShaded: return transferPreset(TransferPreset::MrT1Head, scalarRange);
         case TransferPreset::CtBone:
             // Everything below trabecular bone clear; cortical bone dense and ivory.
             return fromPoints({{-1024, {0, 0, 0, 0}},
@@ -71,6 +75,13 @@ TransferFunction transferPreset(TransferPreset preset, const glm::dvec2& scalarR
             break;
     }
     throw std::invalid_argument("the file's window preset is built from a window: use windowTransfer");
+}
+
+VolumeShading presetShading(TransferPreset preset) {
+    VolumeShading shading;
+    if (preset == TransferPreset::CtBoneShaded) shading = {true, 0.25, 0.75, 0.35, 30.0};
+    if (preset == TransferPreset::MrT1HeadShaded) shading = {true, 0.4, 0.6, 0.15, 10.0};
+    return shading;
 }
 
 TransferFunction windowTransfer(double center, double width, double topOpacity) {

@@ -9,10 +9,13 @@
 #include <glm/glm.hpp>
 
 #include "scene/transfer_function.h"
+#include "scene/volume_shading.h"
 
 namespace dovetail {
 
-enum class TransferPreset { CtBone, CtSoftTissue, CtSkin, MrT1Head, FileWindow };
+// The shaded presets set the same transfer function as their unshaded one,
+// and gradient shading with it (presetShading).
+enum class TransferPreset { CtBone, CtSoftTissue, CtSkin, MrT1Head, FileWindow, CtBoneShaded, MrT1HeadShaded };
 
 struct TransferPresetInfo {
     TransferPreset preset;
@@ -25,6 +28,11 @@ const std::vector<TransferPresetInfo>& transferPresets();
 // volume's smallest and largest voxel). Throws std::invalid_argument for
 // FileWindow (it needs a window: windowTransfer) or an empty range.
 TransferFunction transferPreset(TransferPreset preset, const glm::dvec2& scalarRange);
+
+// The shading a preset sets: on for the shaded presets (bone: a strong
+// diffuse term and a sharp highlight, for its surfaces; MR: more ambient and
+// a softer highlight, its boundaries being gentler), off for the others.
+VolumeShading presetShading(TransferPreset preset);
 
 // A grey ramp: clear and black at or below center - width / 2, white with
 // opacity `topOpacity` per mm at or above center + width / 2 (linear between),

@@ -8,6 +8,7 @@
 #include "scene/object_id.h"
 #include "scene/source.h"
 #include "scene/transfer_function.h"
+#include "scene/volume_shading.h"
 #include "scene/voxel_data.h"
 
 namespace dovetail {
@@ -27,6 +28,8 @@ struct Volume {
     // Multiplies the extinction the transfer function gives (1: as it says;
     // 0: the volume lets all light through, as if hidden).
     double opacityScale = 1.0;
+    // Gradient shading of the emission by the headlight (off by default).
+    VolumeShading shading;
     VolumeSource source;
     // What the file said (empty or defaults for procedural volumes).
     std::string modality;

@@ -37,7 +37,7 @@ target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
   io/plan_render_test.cpp render/sample_positions_test.cpp render/volume_limit_test.cpp
-  render/exact_reference_test.cpp render/preintegration_test.cpp)
+  render/exact_reference_test.cpp render/preintegration_test.cpp render/volume_shading_test.cpp)
 add_dependencies(gl_tests dovetail)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit dovetail_paper_assignments)
 # Precision and correctness of the GL path (issue 9).

@@ -24,12 +24,32 @@ void VolumePanel::presets(ViewerContext& context, const Volume& volume) {
                 TransferFunction function = window ? windowTransfer(volume.windowCenter, volume.windowWidth)
                                                    : transferPreset(info.preset, volume.scalarRange());
                 context.execute(std::make_unique<SetVolumeTransferFunction>(volume.id, function));
+                // A shaded preset turns shading on; the others leave it as it is.
+                VolumeShading shading = presetShading(info.preset);
+                if (shading.enabled) context.execute(std::make_unique<SetVolumeShading>(volume.id, shading));
             } catch (const std::invalid_argument& error) {
                 context.messages.error(error.what());
             }
         }
     }
     ImGui::EndCombo();
+}
+
+void VolumePanel::shading(ViewerContext& context, const Volume& volume) {
+    VolumeShading shading = volume.shading;
+    if (ImGui::Checkbox("shading", &shading.enabled))
+        context.execute(std::make_unique<SetVolumeShading>(volume.id, shading));
+    if (!shading.enabled) return;
+    // One slider per term; a drag is one gesture (one undo step).
+    auto slider = [&](const char* label, double& value, double lowest, double highest, const char* format) {
+        if (ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &lowest, &highest, format))
+            context.execute(std::make_unique<SetVolumeShading>(volume.id, shading));
+        followItemGesture(context.document);
+    };
+    slider("ambient", shading.ambient, 0.0, 1.0, "%.2f");
+    slider("diffuse", shading.diffuse, 0.0, 1.0, "%.2f");
+    slider("specular", shading.specular, 0.0, 1.0, "%.2f");
+    slider("shininess", shading.shininess, 1.0, 100.0, "%.0f");
 }
 
 void VolumePanel::draw(ViewerContext& context, const FrameInput& input) {
@@ -49,6 +69,7 @@ void VolumePanel::draw(ViewerContext& context, const FrameInput& input) {
             if (ImGui::SliderScalar("opacity scale", ImGuiDataType_Double, &scale, &lowest, &highest, "%.3f"))
                 context.execute(std::make_unique<SetVolumeOpacityScale>(volume.id, scale));
             followItemGesture(context.document);
+            shading(context, volume);
             presets(context, *findVolume(context.document.scene(), volume.id));
             editor_.draw(context, *findVolume(context.document.scene(), volume.id), input);
             ImGui::TreePop();

@@ -1,5 +1,5 @@
 #pragma once
-// The panel's volume section: per volume, visibility, the opacity scale, the
+// The panel's volume section: per volume, visibility, the opacity scale, shading, the
 // transfer-function presets and editor. Every edit is a document command.
 #include "ui/input_queue.h"
 #include "ui/transfer_function_editor.h"
@@ -15,6 +15,8 @@ public:
 
 private:
     void presets(ViewerContext& context, const Volume& volume);
+    // The shading switch and, when on, its terms' sliders.
+    void shading(ViewerContext& context, const Volume& volume);
     TransferFunctionEditor editor_;
 };
 

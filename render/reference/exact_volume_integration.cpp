@@ -17,6 +17,9 @@ ExactVolumeIntegration::ExactVolumeIntegration(const std::vector<Volume>& volume
     double voxel = std::numeric_limits<double>::max();
     for (const Volume& volume : volumes) {
         worldToIndex_.push_back(glm::inverse(volume.indexToWorld()));
+        gradientToWorld_.push_back(glm::transpose(glm::dmat3(worldToIndex_.back())));
+        gradientFloor_.push_back(gradientFloor(volume));
+        anyShaded_ = anyShaded_ || volume.shading.enabled;
         glm::dmat3 axes(volume.indexToWorld());
         for (int a = 0; a < 3; ++a) voxel = std::min(voxel, glm::length(axes[a]));
         double narrowest = std::numeric_limits<double>::infinity();
@@ -38,6 +41,7 @@ VolumeOnRay ExactVolumeIntegration::onRay(size_t i, const glm::dvec3& origin, co
     r.direction = glm::dvec3(worldToIndex_[i] * glm::dvec4(direction, 0.0));
     r.tEnter = tNear;
     r.tExit = tFar;
+    r.towardEye = -glm::normalize(direction);
     if (!contributes(volume)) r.tEnter = r.tExit + 1;  // never entered: the ray meets no medium of it
     for (int a = 0; a < 3; ++a) {
         double low = -0.5, high = volume.dims[a] - 0.5;
@@ -85,9 +89,18 @@ ExactVolumeIntegration::MediumSample ExactVolumeIntegration::sampleAt(const Volu
         glm::dvec4 rgba = volume.transfer.evaluate(sample.scalars[i]);
         double sigma = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance) * extinctionScale(volume);
         sample.sigma += sigma;
-        sample.emission += sigma * glm::dvec3(rgba);
+        sample.emission += sigma * (sigma > 0 ? emittedColor(volumes[i], i, index, glm::dvec3(rgba)) : glm::dvec3(rgba));
     }
     return sample;
+}
+
+glm::dvec3 ExactVolumeIntegration::emittedColor(const VolumeOnRay& ray, size_t i, const glm::dvec3& index,
+                                                const glm::dvec3& rgb) const {
+    const Volume& volume = volumes_[i];
+    if (!volume.shading.enabled) return rgb;
+    glm::dvec3 gradient = indexGradient(volume, index);
+    return shadeEmission(volume.shading, rgb, glm::length(gradient), gradientFloor_[i], gradientToWorld_[i] * gradient,
+                         ray.towardEye);
 }
 
 // Exact: cut at every volume's entry and exit (where the medium jumps),
@@ -140,6 +153,10 @@ bool ExactVolumeIntegration::integrateStep(const VolumeOnRay* volumes, const boo
     const double length = end.t - start.t;
     const MediumSample middle = sampleAt(volumes, present, 0.5 * (start.t + end.t));
     bool refine = std::abs(middle.sigma - 0.5 * (start.sigma + end.sigma)) * length > opticalDepthStep_;
+    // Shaded, the colour no longer follows the extinction: the emission's
+    // trapezoid and midpoint integrals must agree to the same tolerance.
+    for (int c = 0; c < 3 && anyShaded_ && !refine; ++c)
+        refine = std::abs(middle.emission[c] - 0.5 * (start.emission[c] + end.emission[c])) * length > opticalDepthStep_;
     for (size_t i = 0; i < count && !refine; ++i)
         refine = present[i] && std::max(std::abs(middle.scalars[i] - start.scalars[i]),
                                         std::abs(end.scalars[i] - middle.scalars[i])) > scalarStep_[i];

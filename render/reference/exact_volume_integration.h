@@ -18,6 +18,7 @@ namespace dovetail {
 struct VolumeOnRay {
     glm::dvec3 origin, direction;  // index coordinates at t = 0 and per unit t
     double tEnter, tExit;          // tEnter > tExit: the ray meets no medium of it
+    glm::dvec3 towardEye{0.0};     // world, unit: the headlight's direction (shading)
 };
 
 class ExactVolumeIntegration {
@@ -48,6 +49,10 @@ public:
     // Extinction per mm of volume i at ray parameter t (0 outside it).
     double extinction(const VolumeOnRay* volumes, size_t i, double t) const;
 
+    // The colour volume i emits at `index` (its transfer function's `rgb`
+    // there), shaded by its gradient when its shading is on (scene/volume_shading.h).
+    glm::dvec3 emittedColor(const VolumeOnRay& ray, size_t i, const glm::dvec3& index, const glm::dvec3& rgb) const;
+
 private:
     struct MediumSample {
         double t = 0, sigma = 0;
@@ -71,6 +76,12 @@ private:
     static constexpr int kDeepestHalving = 12;
     double exactStep_ = 1, opticalDepthStep_ = 1e-3;
     std::vector<double> scalarStep_;
+    // Shading: each volume's gradient from index axes to world (the inverse
+    // transpose of index-to-world) and fade-out floor; whether any is shaded
+    // (then a step is also halved while the emission curves, integrateStep).
+    std::vector<glm::dmat3> gradientToWorld_;
+    std::vector<double> gradientFloor_;
+    bool anyShaded_ = false;
 };
 
 }  // namespace dovetail

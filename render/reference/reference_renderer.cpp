@@ -192,7 +192,8 @@ private:
             glm::dvec4 rgba = volume.transfer.evaluate(scalar);
             double s = extinctionFromOpacity(rgba.a, volume.transfer.unitDistance) * extinctionScale(volume);
             sigma += s;
-            emission += s * glm::dvec3(rgba);
+            glm::dvec3 index = volumes[i].origin + volumes[i].direction * t;
+            emission += s * (s > 0 ? exact_.emittedColor(volumes[i], i, index, glm::dvec3(rgba)) : glm::dvec3(rgba));
         }
     }
 

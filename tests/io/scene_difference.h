@@ -22,6 +22,7 @@ inline std::string sceneDifference(const Scene& a, const Scene& b) {
         if (!(x.transfer == y.transfer)) return at + "transfer";
         if (x.visible != y.visible) return at + "visible";
         if (x.opacityScale != y.opacityScale) return at + "opacityScale";
+        if (!(x.shading == y.shading)) return at + "shading";
         if (!(x.source == y.source)) return at + "source";
         if (!(x == y)) return at + "(modality or window)";
     }

@@ -1,0 +1,165 @@
+// Gradient shading (scene/volume_shading.h) in the GL path and both references
+// on an analytic volume whose gradient is known: a cone of scalar,
+// s = 1 - r / R, whose gradient is -r_hat / R everywhere but at its apex, so
+// the normal -gradient / |gradient| is r_hat, the outward radius. The transfer
+// function is clear below s = 0 and of one colour and opacity above
+// s = kEdge: a homogeneous ball of radius R. Seen orthographically down -z
+// through its centre, the front half faces the headlight (n.l = 1) and the
+// back half faces away (n.l = -1, ambient only): closed forms.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "render/reference/reference_renderer.h"
+#include "render/slice_shader.h"
+#include "tests/render/gl_test_support.h"
+
+using namespace dovetail;
+using namespace dovetail::testing;
+
+namespace {
+
+constexpr int kDims = 65;         // odd: the apex on a voxel centre (index 32)
+constexpr double kRadius = 24.0;  // voxels of 1 mm
+constexpr double kEdge = 1e-3;    // the opacity rises over s in [0, kEdge]: a shell of kEdge R mm
+constexpr int kPixels = 33;       // odd: the centre pixel's ray through the apex
+const glm::dvec3 kColor(0.8, 0.5, 0.3), kBackground(0.1, 0.1, 0.1);
+const double kAlpha = 0.05;  // opacity of 1 mm
+
+Volume cone() {
+    Volume volume;
+    volume.name = "cone";
+    volume.dims = glm::ivec3(kDims);
+    volume.voxels.allocate(ScalarType::Float32, size_t(kDims) * kDims * kDims);
+    volume.indexToLocal = indexToLocalFromSpacing(glm::dvec3(1.0));
+    const glm::dvec3 apex(kDims / 2);
+    for (int z = 0; z < kDims; ++z)
+        for (int y = 0; y < kDims; ++y)
+            for (int x = 0; x < kDims; ++x)
+                volume.voxels.set((size_t(z) * kDims + y) * kDims + x,
+                                  float(1.0 - glm::length(glm::dvec3(x, y, z) - apex) / kRadius));
+    volume.transfer.points = {{0.0, glm::dvec4(kColor, 0.0)}, {kEdge, glm::dvec4(kColor, kAlpha)},
+                              {1.0, glm::dvec4(kColor, kAlpha)}};
+    return volume;
+}
+
+VolumeShading terms(double diffuse) { return {true, 0.2, diffuse, 0.25, 8.0}; }
+
+// Orthographic, head-on, 2 mm pixels: the centre pixel (16, 16) looks down
+// the z axis through the apex at (32.5, 32.5, 32.5) mm.
+Scene coneScene(int slices, const VolumeShading& shading) {
+    Scene scene;
+    scene.camera.eye = {32.5, 32.5, 200.0};
+    scene.camera.center = {32.5, 32.5, 0.0};
+    scene.camera.up = {0, 1, 0};
+    scene.camera.projection = Projection::Orthographic;
+    scene.camera.orthoHeight = 2.0 * kPixels;
+    scene.render.width = scene.render.height = kPixels;
+    scene.render.slices = slices;
+    scene.render.msaa = 1;
+    scene.render.attenuationCorrection = false;
+    scene.background = kBackground;
+    scene.volumes.push_back(cone());
+    scene.volumes[0].shading = shading;
+    return scene;
+}
+
+double H(double a) { return (1 - a) * std::log1p(-a) + a; }
+
+// Transmittance through one half of the ball along the axis: R (1 - kEdge)
+// of sigma, and the shell, where the opacity of 1 mm rises linearly to
+// kAlpha over kEdge R mm: mean extinction H(kAlpha) / kAlpha.
+double halfTransmittance() {
+    double sigma = extinction(kAlpha);
+    return std::exp(-sigma * kRadius * (1 - kEdge) - kEdge * kRadius * H(kAlpha) / kAlpha);
+}
+
+// The centre pixel: the front half emits rgb (a + d) + s (clamped to 1), the back half rgb a.
+glm::dvec3 centreClosedForm(const VolumeShading& s) {
+    double t = halfTransmittance();
+    glm::dvec3 front = glm::min(kColor * (s.ambient + s.diffuse) + s.specular, glm::dvec3(1.0));
+    glm::dvec3 back = glm::min(kColor * s.ambient, glm::dvec3(1.0));
+    return front * (1 - t) + t * back * (1 - t) + t * t * kBackground;
+}
+
+Image exactReference(const Scene& scene) {
+    ReferenceOptions options;
+    options.mode = ReferenceMode::Exact;
+    return renderReference(scene, options);
+}
+
+}  // namespace
+
+// The exact reference at the centre pixel against the closed form. What it
+// leaves out: the apex, where the central difference shrinks (|g| = |dz| / R
+// per voxel) and the shading fades out within R * 1e-3 = 0.024 mm of it:
+// at most 2 x 0.024 mm x sigma x |lit - rgb| < 1e-4 of colour; and the
+// integration's tolerance (1.25e-4 of optical depth per step, far less
+// summed over the few steps the homogeneous ball needs). Bound 5e-4.
+TEST(VolumeShading, ExactReferenceMatchesTheClosedFormAtTheCentre) {
+    const VolumeShading shading = terms(0.5);
+    glm::dvec3 got(exactReference(coneScene(64, shading)).at(kPixels / 2, kPixels / 2));
+    glm::dvec3 expected = centreClosedForm(shading);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 5e-4) << "channel " << c;
+    // Unshaded, the same pixel is rgb over both halves: shading changed it.
+    glm::dvec3 unshaded(exactReference(coneScene(64, VolumeShading{})).at(kPixels / 2, kPixels / 2));
+    EXPECT_GT(glm::length(got - unshaded), 0.05);
+}
+
+// The lit side brighter by the diffuse term: with the diffuse term d against
+// none, the centre pixel gains rgb d (1 - T) (the front half faces the light;
+// the back half, n.l = -1, gains nothing). A flipped gradient would light the
+// back half instead: rgb d T (1 - T), 0.29 of it. In GL the ball's front edge
+// falls between slices: the front half is n slabs of spacing D with
+// |n D - R| <= D, so the gain is off by at most rgb d T (exp(sigma D) - 1),
+// plus float (slices x 2^-22 + 1e-4, hard_case_test.cpp).
+TEST(VolumeShading, TheLitSideGainsTheDiffuseTermsClosedForm) {
+    const int slices = 256;
+    const double d = 0.5;
+    Scene lit = coneScene(slices, terms(d)), unlit = coneScene(slices, terms(0.0));
+    const double t = halfTransmittance();
+    // The volume's depth range over the slices: 65 mm along z.
+    const double spacing = 65.0 / slices;
+    Image litImage = render(lit), unlitImage = render(unlit);
+    Image litExact = exactReference(lit), unlitExact = exactReference(unlit);
+    const int centre = kPixels / 2;
+    for (int c = 0; c < 3; ++c) {
+        double expected = kColor[c] * d * (1 - t);
+        double bound = kColor[c] * d * t * std::expm1(extinction(kAlpha) * spacing) + slices * std::ldexp(1.0, -22) + 1e-4;
+        EXPECT_NEAR(litImage.at(centre, centre)[c] - unlitImage.at(centre, centre)[c], expected, bound) << "channel " << c;
+        EXPECT_NEAR(litExact.at(centre, centre)[c] - unlitExact.at(centre, centre)[c], expected, 5e-4) << "channel " << c;
+    }
+}
+
+// GL against the slab reference, which samples the same slice planes with
+// the same model: what differs is float against double and the GL texture's
+// 16-bit voxels (a step of 2.3 / 65535 in s, 1e-3 of the gradient's 1 / 24
+// per voxel: a normal 1e-3 rad off, some 4e-4 of colour where the shading
+// turns fastest). Bound: 1e-3 in every pixel.
+TEST(VolumeShading, GlMatchesTheSlabReference) {
+    Scene scene = coneScene(128, terms(0.6));
+    Image gl = render(scene);
+    ReferenceOptions options;
+    options.mode = ReferenceMode::Slab;
+    Image reference = renderReference(scene, options);
+    double worst = 0.0;
+    for (int y = 0; y < kPixels; ++y)
+        for (int x = 0; x < kPixels; ++x)
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(gl.at(x, y)[c] - reference.at(x, y)[c])));
+    EXPECT_LT(worst, 1e-3);
+}
+
+// Off, the volume renders to the very bytes it did before shading existed,
+// whatever terms it holds: the same generated code, so the same image.
+TEST(VolumeShading, OffIsTheUnshadedImageByteForByte) {
+    Scene plain = coneScene(64, VolumeShading{});
+    VolumeShading off = terms(0.9);
+    off.enabled = false;
+    Scene offScene = coneScene(64, off);
+    EXPECT_TRUE(sameBytes(render(plain), render(offScene)));
+    EXPECT_EQ(sliceShaderPrelude({3}, false, {false}), sliceShaderPrelude({3}));
+    EXPECT_EQ(polygonShaderPrelude({3}, false, {false}), polygonShaderPrelude({3}));
+    EXPECT_NE(sliceShaderPrelude({3}, false, {true}), sliceShaderPrelude({3}));
+    // On, it differs.
+    EXPECT_FALSE(sameBytes(render(plain), render(coneScene(64, terms(0.9)))));
+}
