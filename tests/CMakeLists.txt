@@ -11,7 +11,7 @@ function(dovetail_test name)
 endfunction()
 
 dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp scene/scene_objects_test.cpp
-  scene/transfer_presets_test.cpp)
+  scene/transfer_presets_test.cpp scene/volume_shading_test.cpp)
 
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp
   io/plan_file_test.cpp io/dicom_geometry_test.cpp io/synthetic_dicom.cpp io/anatomy_test.cpp

@@ -82,6 +82,11 @@ std::vector<CommandCase> commandCases() {
                      [] { return std::make_unique<SetVolumeOpacityScale>(kMr, 0.0); },
                      [] { return std::make_unique<SetVolumeOpacityScale>(kCt, -1.0); },
                      objectReport(kCt, Change::Appearance)});
+    cases.push_back({"VolumeShading", [] { return std::make_unique<SetVolumeShading>(kCt, VolumeShading{true, 0.3, 0.6, 0.3, 20}); },
+                     [] { return std::make_unique<SetVolumeShading>(kCt, VolumeShading{true, 0.1, 0.9, 0.0, 5}); },
+                     [] { return std::make_unique<SetVolumeShading>(kMr, VolumeShading{false, 0.3, 0.6, 0.3, 20}); },
+                     [] { return std::make_unique<SetVolumeShading>(kCt, VolumeShading{true, 0.3, 0.6, 0.3, 0.5}); },
+                     objectReport(kCt, Change::Shading)});
     ChangeReport render;
     render.addRenderSettings();
     cases.push_back({"RenderSettings",
@@ -263,6 +268,7 @@ TEST(CommandJson, ReadsEveryEventOfTheSessionFormat) {
         R"({"volume": "ct", "transfer_function": {"points": [[0, 0, 0, 0, 0], [2, 1, 0, 0, 0.75]], "unit_distance": 3}})",
         R"({"volume": "mr", "visible": false})",
         R"({"volume": "ct", "opacity_scale": 0.5})",
+        R"({"volume": "ct", "shading": {"diffuse": 0.9, "shininess": 40}})",
         R"({"render": {"slices": 128}})",
         R"({"camera": {"eye": [1, 2, 3], "center": [0, 0, 0], "up": [0, 0, 1], "fov_deg": 30}})",
     };
@@ -276,11 +282,31 @@ TEST(CommandJson, ReadsEveryEventOfTheSessionFormat) {
     EXPECT_EQ(scene.volumes[0].transfer.unitDistance, 3.0);
     EXPECT_FALSE(scene.volumes[1].visible);
     EXPECT_EQ(scene.volumes[0].opacityScale, 0.5);
+    // The object given turns shading on; keys left out keep the volume's values.
+    EXPECT_EQ(scene.volumes[0].shading, (VolumeShading{true, 0.3, 0.9, 0.3, 40.0}));
     EXPECT_EQ(scene.render.slices, 128);
     EXPECT_EQ(scene.render.width, RenderSettings().width);  // keys left out keep their values
     EXPECT_EQ(scene.camera.eye, glm::dvec3(1, 2, 3));
     EXPECT_EQ(scene.camera.up, glm::dvec3(0, 0, 1));
     EXPECT_EQ(scene.camera.fovDegrees, 30.0);
+}
+
+// Shading set, undone and written as its event: every key, read back as itself.
+TEST(CommandJson, ShadingIsAnUndoableCommandWithItsChangeFlag) {
+    Scene scene = editTestScene();
+    VolumeShading shading{true, 0.1, 0.8, 0.4, 12.0};
+    SetVolumeShading command(scene.volumes[0].id, shading);
+    command.check(scene);
+    command.apply(scene);
+    EXPECT_EQ(scene.volumes[0].shading, shading);
+    ChangeReport report;
+    command.reportChanges(report);
+    EXPECT_EQ(report.object(scene.volumes[0].id), Change::Shading);
+    EXPECT_EQ(read(command.toJson(scene).dump(), scene)->name(scene), command.name(scene));
+    command.inverse()->apply(scene);
+    EXPECT_EQ(scene.volumes[0].shading, VolumeShading{});
+    EXPECT_EQ(errorOf(R"({"volume": "ct", "shading": {"specular": 11}})"),
+              "events.jsonl: line 7: shading.specular: expected a number from 0 to 10");
 }
 
 TEST(CommandJson, PartialRenderSettingsKeepTheScenesOthers) {

@@ -56,6 +56,7 @@ void editEverything(Document& document) {
     document.execute(std::make_unique<SetVolumeTransferFunction>(ct, function));
     document.execute(std::make_unique<SetVolumeVisibility>(shell, false));
     document.execute(std::make_unique<SetVolumeOpacityScale>(ct, 0.37));
+    document.execute(std::make_unique<SetVolumeShading>(ct, VolumeShading{true, 0.125, 0.7, 0.05, 33.0}));
     RenderSettings settings = scene.render;
     settings.msaa = 4;
     settings.intraSlabOrder = IntraSlabOrder::Adaptive;
@@ -91,6 +92,8 @@ TEST(PlanFile, ReadsBackEqualInEveryField) {
     EXPECT_FALSE(loaded.meshes[2].visible);
     EXPECT_FALSE(loaded.volumes[1].visible);
     EXPECT_EQ(loaded.volumes[0].opacityScale, 0.37);
+    EXPECT_EQ(loaded.volumes[0].shading, (VolumeShading{true, 0.125, 0.7, 0.05, 33.0}));
+    EXPECT_FALSE(written["volumes"][1].contains("shading"));  // unshaded: not written
     EXPECT_EQ(loaded.volumes[0].transfer.points.size(), 3u);
     EXPECT_EQ(loaded.camera.projection, Projection::Orthographic);
     EXPECT_EQ(loaded.camera.fovDegrees, 21.0);
@@ -140,6 +143,8 @@ TEST(PlanFile, DoublesReadBackBitForBit) {
         }
         volume.transfer.unitDistance = std::abs(anyDouble(random, -10, 10));
         volume.opacityScale = std::abs(anyDouble(random, -1074, 1023));  // denormals to the largest
+        volume.shading = {true, randomDouble(random, 0, 10), randomDouble(random, 0, 10), randomDouble(random, 0, 10),
+                          randomDouble(random, 1, 1000)};
         volume.transform[3] = glm::dvec4(anyDouble(random, -30, 30), anyDouble(random, -30, 30), 0.1 + 0.2, 1.0);
     }
     scene.camera.eye = {anyDouble(random, -30, 30), -0.0, 5e-324};
