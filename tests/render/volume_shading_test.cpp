@@ -10,7 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include "edit/document.h"
+#include "edit/scene_commands.h"
 #include "render/reference/reference_renderer.h"
+#include "render/renderer_update.h"
 #include "render/slice_shader.h"
 #include "tests/render/gl_test_support.h"
 
@@ -162,4 +165,32 @@ TEST(VolumeShading, OffIsTheUnshadedImageByteForByte) {
     EXPECT_NE(sliceShaderPrelude({3}, false, {true}), sliceShaderPrelude({3}));
     // On, it differs.
     EXPECT_FALSE(sameBytes(render(plain), render(coneScene(64, terms(0.9)))));
+}
+
+// Shading edited through the document: on (new code), its terms (uniforms),
+// off again; after each update the frame is a fresh renderer's of the edited
+// scene, and each edit changed it.
+TEST(VolumeShading, EditsReachTheRendererThroughItsChangeFlag) {
+    Document document(coneScene(32, VolumeShading{}));
+    render(document.scene());  // makes the shared context current
+    SlabRenderer renderer;
+    RendererUpdate update;
+    update.apply(renderer, document.scene(), document.changes());
+    document.clearChanges();
+    const ObjectId cone = document.scene().volumes[0].id;
+    Image before = render(document.scene());
+    VolumeShading off = terms(0.3);
+    off.enabled = false;
+    for (const VolumeShading& shading : {terms(0.3), terms(0.7), off}) {
+        ASSERT_TRUE(document.execute(std::make_unique<SetVolumeShading>(cone, shading)));
+        update.apply(renderer, document.scene(), document.changes());
+        document.clearChanges();
+        renderer.render(document.scene());
+        Image kept;
+        renderer.readImage(kept);
+        Image fresh = render(document.scene());
+        EXPECT_TRUE(sameBytes(kept, fresh));
+        EXPECT_FALSE(sameBytes(fresh, before));
+        before = fresh;
+    }
 }
