@@ -30,6 +30,7 @@ add_library(dovetail_render
   slice_polygons.cpp
   slice_shader.cpp
   volume_shading.cpp
+  gradient_textures.cpp
   image_texture.cpp
   shader_program.cpp
   render_target.cpp

@@ -13,12 +13,14 @@
 namespace dovetail {
 
 MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes, bool preintegrated) {
-    if (preintegrated) {  // a table per slot, on the units after every volume's
+    bool shaded = false;
+    for (size_t v : volumes) shaded = shaded || scene.volumes[v].shading.enabled;
+    if (preintegrated || (shaded && kGradientFromTexture)) {  // a table (or gradient) per slot, on the units after every volume's
         GLint units = 0;
         gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
         if (static_cast<GLint>(scene.volumes.size() + volumes.size()) > units)
             throw std::runtime_error("this GL context can sample at most " + std::to_string(units) +
-                                     " textures at once: too few for render.preintegration with " +
+                                     " textures at once: too few for render.preintegration or shading with " +
                                      std::to_string(volumes.size()) + " of " + std::to_string(scene.volumes.size()) +
                                      " volumes shown");
     }

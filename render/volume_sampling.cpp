@@ -55,7 +55,7 @@ void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs
     for (const ShaderProgram* program : programs) {
         programs_.push_back({program, {}});
         programs_.back().uniforms.locate(*program, volumes_, tableUnit_);
-        programs_.back().shading.locate(*program, shaded_);
+        programs_.back().shading.locate(*program, shaded_, tableUnit_);
     }
 }
 
@@ -73,6 +73,9 @@ void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextur
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * pointCapacity_);
     }
     if (preintegrated_) tables_.upload(scene, volumes_, textures);  // a transfer function changed: its table too
+    if (kGradientFromTexture && !gradients_.uploaded() &&
+        std::find(shaded_.begin(), shaded_.end(), true) != shaded_.end())
+        gradients_.upload(scene, volumes_, shaded_);
     for (const Attached& attached : programs_) {
         attached.program->use();
         const MediumUniforms& medium = attached.uniforms;
@@ -100,6 +103,7 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
             glm::mat4(textures.textureFromIndex(v) * glm::inverse(scene.volumes[v].indexToWorld()) * worldFromEye);
     }
     if (preintegrated_) tables_.bind(tableUnit_);
+    if (gradients_.uploaded()) gradients_.bind(tableUnit_);
     // Opacity scales: read each frame, like the placements.
     for (const Attached& attached : programs_) {
         attached.program->use();

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "render/frame_view.h"
+#include "render/gradient_textures.h"
 #include "render/preintegration_textures.h"
 #include "render/shader_program.h"
 #include "render/volume_shading.h"
@@ -64,6 +65,9 @@ private:
     // When preintegrated_: slot i's table on unit tableUnit_ + i, after every
     // scene volume's unit (the volumes keep their scene index's unit).
     PreintegrationTextures tables_;
+    // The shaded slots' gradients, on the same units as the tables (shading
+    // is off with pre-integration), uploaded once: they depend on the voxels only.
+    GradientTextures gradients_;
     int tableUnit_ = 0;
     std::vector<int> pointCounts_;  // each slot's transfer points, as the code was generated
     std::vector<bool> shaded_;      // each slot's shading, as the code was generated

@@ -16,6 +16,7 @@ uniform vec3 texelSize[VOLUME_COUNT];       // one voxel in texture coordinates
 uniform vec4 shadingTerms[VOLUME_COUNT];    // ambient, diffuse, specular, shininess
 uniform float gradientFloor[VOLUME_COUNT];  // |gradient| per voxel below which shading fades out
 uniform bool headlightOrthographic;
+)glsl" + std::string(kGradientFromTexture ? "uniform sampler3D gradients[VOLUME_COUNT];  // index-axis gradient per voxel\n" : "") + R"glsl(
 
 // One-sided Blinn-Phong with the light at the eye: the half vector is the
 // direction toward the eye. The colour is clamped to 1, as the reference's.
@@ -39,16 +40,19 @@ std::string shadingFunction(int slot) {
         std::string step = std::string("vec3(") + (axis[0] == 'x' ? "h.x, 0.0, 0.0" : axis[0] == 'y' ? "0.0, h.y, 0.0" : "0.0, 0.0, h.z") + ")";
         return sample + "+ " + step + ", 0.0).r - " + sample + "- " + step + ", 0.0).r";
     };
-    return "vec3 shade" + v + "(vec3 coordinate, vec3 rgb) {\n"
-           "    vec3 h = texelSize[" + v + "];\n"
-           "    vec3 gradient = 0.5 * valueToScalar[" + v + "].x * vec3(" + difference("x") + ",\n"
-           "        " + difference("y") + ",\n        " + difference("z") + ");\n"
+    std::string gradient =
+        kGradientFromTexture
+            ? "    vec3 gradient = textureLod(gradients[" + v + "], coordinate, 0.0).xyz;\n"
+            : "    vec3 h = texelSize[" + v + "];\n"
+              "    vec3 gradient = 0.5 * valueToScalar[" + v + "].x * vec3(" + difference("x") + ",\n"
+              "        " + difference("y") + ",\n        " + difference("z") + ");\n";
+    return "vec3 shade" + v + "(vec3 coordinate, vec3 rgb) {\n" + gradient +
            "    vec3 eyePoint = (eyeFromTexture[" + v + "] * vec4(coordinate, 1.0)).xyz;\n"
            "    return headlightShade(rgb, gradient, (gradientToEye[" + v + "] * vec4(gradient, 0.0)).xyz,\n"
            "                          shadingTerms[" + v + "], gradientFloor[" + v + "], eyePoint);\n}\n";
 }
 
-void VolumeShadingUniforms::locate(const ShaderProgram& program, const std::vector<bool>& shaded) {
+void VolumeShadingUniforms::locate(const ShaderProgram& program, const std::vector<bool>& shaded, int gradientUnit) {
     shaded_ = shaded;
     eyeFromTexture_.clear();
     gradientToEye_.clear();
@@ -62,6 +66,10 @@ void VolumeShadingUniforms::locate(const ShaderProgram& program, const std::vect
         texelSize_.push_back(program.location(("texelSize" + index).c_str()));
         terms_.push_back(program.location(("shadingTerms" + index).c_str()));
         floor_.push_back(program.location(("gradientFloor" + index).c_str()));
+        if (kGradientFromTexture && shaded[i]) {
+            program.use();
+            setUniform(program.location(("gradients" + index).c_str()), gradientUnit + static_cast<int>(i));
+        }
     }
     headlightOrthographic_ = program.location("headlightOrthographic");
 }

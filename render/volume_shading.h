@@ -15,6 +15,12 @@
 
 namespace dovetail {
 
+// Where the gradient comes from: six reads of the voxels (central differences
+// one texel apart) or one read of a precomputed gradient texture
+// (gradient_textures.h), the same model either way. docs/performance.md
+// has what llvmpipe makes of each.
+constexpr bool kGradientFromTexture = true;
+
 // Declarations shared by every shaded slot (after VOLUME_COUNT and the
 // samplers and value maps): empty when no slot is shaded.
 std::string shadingDeclarations(const std::vector<bool>& shaded);
@@ -24,8 +30,9 @@ std::string shadingFunction(int slot);
 
 class VolumeShadingUniforms {
 public:
-    // `volumes`: the scene's volume in each slot; `shaded`: whether its code shades.
-    void locate(const ShaderProgram& program, const std::vector<bool>& shaded);
+    // `shaded`: whether each slot's code shades; `gradientUnit`: the texture
+    // unit of slot 0's gradient texture (kGradientFromTexture).
+    void locate(const ShaderProgram& program, const std::vector<bool>& shaded, int gradientUnit);
     // Each shaded slot's terms, gradient floor and texel size (after its
     // shading or transfer function changed). The program must be in use.
     void setVolumes(const Scene& scene, const std::vector<size_t>& volumes) const;

@@ -37,7 +37,7 @@ target_link_libraries(geometry_tests PRIVATE dovetail_geometry)
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
   io/plan_render_test.cpp render/sample_positions_test.cpp render/volume_limit_test.cpp
-  render/exact_reference_test.cpp render/preintegration_test.cpp render/volume_shading_test.cpp)
+  render/exact_reference_test.cpp render/preintegration_test.cpp)
 add_dependencies(gl_tests dovetail)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit dovetail_paper_assignments)
 # Precision and correctness of the GL path (issue 9).
@@ -47,6 +47,9 @@ target_sources(gl_tests PRIVATE render/depth_precision_test.cpp render/mesh_orig
 # Visibility, opacity scale and incremental updates (issue 10, item 2).
 target_sources(gl_tests PRIVATE render/visibility_test.cpp render/incremental_update_test.cpp)
 target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
+# Shaded volumes against closed forms and both references (issue 12, item 5).
+dovetail_test(shading_tests render/gl_test_support.cpp render/volume_shading_test.cpp)
+target_link_libraries(shading_tests PRIVATE dovetail_render dovetail_edit)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
