@@ -14,7 +14,11 @@ namespace dovetail {
 //                   (the medium a fragment's slab correction needs).
 // preintegrated: the medium of each slice's share, and of a fragment's wrong
 // part, from pre-integration tables instead (preintegration_shader.h).
-std::string sliceShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated = false);
-std::string polygonShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated = false);
+// shaded[i]: volume i's emission is shaded by its gradient (volume_shading.h);
+// not with pre-integration, whose tables hold the unshaded emission.
+std::string sliceShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated = false,
+                               const std::vector<bool>& shaded = {});
+std::string polygonShaderPrelude(const std::vector<int>& pointCounts, bool preintegrated = false,
+                                 const std::vector<bool>& shaded = {});
 
 }  // namespace dovetail

@@ -53,7 +53,7 @@ std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude
 void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs) {
     programs_.clear();
     for (const ShaderProgram* program : programs) {
-        programs_.push_back({program, {}});
+        programs_.push_back({program, {}, {}});
         programs_.back().uniforms.locate(*program, volumes_, tableUnit_);
         programs_.back().shading.locate(*program, shaded_, tableUnit_);
     }
