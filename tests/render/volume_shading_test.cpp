@@ -7,7 +7,9 @@
 // through its centre, the front half faces the headlight (n.l = 1) and the
 // back half faces away (n.l = -1, ambient only): closed forms.
 #include <cmath>
+#include <cstdio>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "edit/document.h"
@@ -104,6 +106,7 @@ TEST(VolumeShading, ExactReferenceMatchesTheClosedFormAtTheCentre) {
     glm::dvec3 got(exactReference(coneScene(64, shading)).at(kPixels / 2, kPixels / 2));
     glm::dvec3 expected = centreClosedForm(shading);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 5e-4) << "channel " << c;
+    std::printf("exact - closed form: %.2e %.2e %.2e\n", got.x - expected.x, got.y - expected.y, got.z - expected.z);
     // Unshaded, the same pixel is rgb over both halves: shading changed it.
     glm::dvec3 unshaded(exactReference(coneScene(64, VolumeShading{})).at(kPixels / 2, kPixels / 2));
     EXPECT_GT(glm::length(got - unshaded), 0.05);
@@ -131,25 +134,43 @@ TEST(VolumeShading, TheLitSideGainsTheDiffuseTermsClosedForm) {
         double bound = kColor[c] * d * t * std::expm1(extinction(kAlpha) * spacing) + slices * std::ldexp(1.0, -22) + 1e-4;
         EXPECT_NEAR(litImage.at(centre, centre)[c] - unlitImage.at(centre, centre)[c], expected, bound) << "channel " << c;
         EXPECT_NEAR(litExact.at(centre, centre)[c] - unlitExact.at(centre, centre)[c], expected, 5e-4) << "channel " << c;
+        std::printf("channel %d: gain %.5f, GL %.5f (bound %.1e), exact %.5f\n", c, expected,
+                    litImage.at(centre, centre)[c] - unlitImage.at(centre, centre)[c], bound,
+                    litExact.at(centre, centre)[c] - unlitExact.at(centre, centre)[c]);
     }
 }
 
 // GL against the slab reference, which samples the same slice planes with
 // the same model: what differs is float against double and the GL texture's
-// 16-bit voxels (a step of 2.3 / 65535 in s, 1e-3 of the gradient's 1 / 24
-// per voxel: a normal 1e-3 rad off, some 4e-4 of colour where the shading
-// turns fastest). Bound: 1e-3 in every pixel.
+// 16-bit voxels and half-float gradients (a relative 2^-11: a normal 5e-4 rad
+// off, some 3e-4 of colour where the shading turns fastest). Bound: 1e-3 in
+// every pixel. Also in perspective, with the cone rotated and its voxels
+// anisotropic, so that the gradient's way to eye space (the inverse transpose
+// of the placement, not the placement) and the headlight's direction per
+// pixel matter.
 TEST(VolumeShading, GlMatchesTheSlabReference) {
-    Scene scene = coneScene(128, terms(0.6));
-    Image gl = render(scene);
-    ReferenceOptions options;
-    options.mode = ReferenceMode::Slab;
-    Image reference = renderReference(scene, options);
-    double worst = 0.0;
-    for (int y = 0; y < kPixels; ++y)
-        for (int x = 0; x < kPixels; ++x)
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(gl.at(x, y)[c] - reference.at(x, y)[c])));
-    EXPECT_LT(worst, 1e-3);
+    Scene turned = coneScene(128, terms(0.6));
+    Volume& volume = turned.volumes[0];
+    const glm::dvec3 spacing(1.2, 1.0, 0.8);
+    volume.indexToLocal = indexToLocalFromSpacing(spacing);
+    glm::dmat4 about = glm::translate(glm::dmat4(1.0), glm::dvec3(32.5));
+    about = glm::rotate(about, glm::radians(35.0), glm::normalize(glm::dvec3(1.0, 1.0, 0.0)));
+    volume.transform = glm::translate(about, -32.5 * spacing);
+    turned.camera.projection = Projection::Perspective;
+    turned.camera.fovDegrees = 30.0;
+    for (const Scene& scene : {coneScene(128, terms(0.6)), turned}) {
+        Image gl = render(scene);
+        ReferenceOptions options;
+        options.mode = ReferenceMode::Slab;
+        Image reference = renderReference(scene, options);
+        double worst = 0.0;
+        for (int y = 0; y < kPixels; ++y)
+            for (int x = 0; x < kPixels; ++x)
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, double(std::abs(gl.at(x, y)[c] - reference.at(x, y)[c])));
+        EXPECT_LT(worst, 1e-3);
+        std::printf("GL against the slab reference: at most %.2e\n", worst);
+    }
 }
 
 // Off, the volume renders to the very bytes it did before shading existed,
