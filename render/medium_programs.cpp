@@ -14,12 +14,14 @@ namespace dovetail {
 
 MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& volumes,
                                const std::vector<int>& capacities, bool preintegrated) {
-    if (preintegrated) {  // a table per slot, on the units after every volume's
+    bool shaded = false;
+    for (size_t v : volumes) shaded = shaded || scene.volumes[v].shading.enabled;
+    if (preintegrated || (shaded && kGradientFromTexture)) {  // a table (or gradient) per slot, on the units after every volume's
         GLint units = 0;
         gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
         if (static_cast<GLint>(scene.volumes.size() + volumes.size()) > units)
             throw std::runtime_error("this GL context can sample at most " + std::to_string(units) +
-                                     " textures at once: too few for render.preintegration with " +
+                                     " textures at once: too few for render.preintegration or shading with " +
                                      std::to_string(volumes.size()) + " of " + std::to_string(scene.volumes.size()) +
                                      " volumes shown");
     }
@@ -44,6 +46,8 @@ void MediumProgramCache::reset(const Scene& scene) {
     current_ = nullptr;
     capacities_.reset(scene);
     headroomChanged_ = false;
+    shading_.clear();
+    for (const Volume& volume : scene.volumes) shading_.push_back(volume.shading.enabled);
 }
 
 void MediumProgramCache::setTransferHeadroom(int points) {
@@ -53,7 +57,13 @@ void MediumProgramCache::setTransferHeadroom(int points) {
 }
 
 bool MediumProgramCache::makeRoom(const Scene& scene) {
-    if (!capacities_.grow(scene)) return false;
+    bool shadingChanged = scene.volumes.size() != shading_.size();
+    for (size_t v = 0; !shadingChanged && v < scene.volumes.size(); ++v)
+        shadingChanged = scene.volumes[v].shading.enabled != shading_[v];
+    const bool grown = capacities_.grow(scene);
+    if (!grown && !shadingChanged) return false;
+    shading_.clear();
+    for (const Volume& volume : scene.volumes) shading_.push_back(volume.shading.enabled);
     programs_.clear();
     current_ = nullptr;
     return true;

@@ -47,8 +47,8 @@ public:
     // another number rebuilds the programs at the next forScene, once.
     void setTransferHeadroom(int points);
     // Transfer functions that gained points past their capacity (the code
-    // unrolls them): their capacity grows and every program is dropped;
-    // within it, nothing. Whether the programs were dropped.
+    // unrolls them), or shading turned on or off: capacities grow and every
+    // program is dropped; otherwise, nothing. Whether the programs were dropped.
     bool makeRoom(const Scene& scene);
     // The transfer functions changed (within their capacities): set in the
     // programs of this frame's set now (they throw if a function outgrew
@@ -68,6 +68,7 @@ private:
     std::map<std::pair<bool, std::vector<size_t>>, std::unique_ptr<MediumPrograms>> programs_;
     TransferCapacities capacities_;  // every volume's, as the programs were built
     bool headroomChanged_ = false;
+    std::vector<bool> shading_;      // every volume's shading.enabled, as the programs were built
     std::vector<size_t> key_;       // per frame, kept for its capacity
     MediumPrograms* current_ = nullptr;
     uint64_t transferVersion_ = 1;

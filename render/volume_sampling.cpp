@@ -34,6 +34,7 @@ void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& vo
                                const std::vector<int>& capacities, bool preintegrated) {
     volumes_ = volumes;
     pointCapacities_.clear();
+    shaded_.clear();
     stride_ = 1;
     preintegrated_ = preintegrated;
     tableUnit_ = static_cast<int>(scene.volumes.size());
@@ -41,20 +42,22 @@ void VolumeSampling::configure(const Scene& scene, const std::vector<size_t>& vo
     for (size_t v : volumes) {
         pointCapacities_.push_back(std::max(capacities.at(v), static_cast<int>(scene.volumes[v].transfer.points.size())));
         stride_ = std::max(stride_, pointCapacities_.back());
+        shaded_.push_back(!preintegrated && scene.volumes[v].shading.enabled);
     }
 }
 
 std::string VolumeSampling::sliceVertexPrelude() const {
     return "#define VOLUME_COUNT " + std::to_string(std::max<size_t>(1, pointCapacities_.size())) + "\n";
 }
-std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCapacities_, preintegrated_); }
-std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCapacities_, preintegrated_); }
+std::string VolumeSampling::slicePrelude() const { return sliceShaderPrelude(pointCapacities_, preintegrated_, shaded_); }
+std::string VolumeSampling::polygonPrelude() const { return polygonShaderPrelude(pointCapacities_, preintegrated_, shaded_); }
 
 void VolumeSampling::attach(std::initializer_list<const ShaderProgram*> programs) {
     programs_.clear();
     for (const ShaderProgram* program : programs) {
-        programs_.push_back({program, {}});
+        programs_.push_back({program, {}, {}});
         programs_.back().uniforms.locate(*program, volumes_, tableUnit_);
+        programs_.back().shading.locate(*program, shaded_, tableUnit_);
     }
 }
 
@@ -72,6 +75,9 @@ void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextur
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * stride_);
     }
     if (preintegrated_) tables_.upload(scene, volumes_, textures);  // a transfer function changed: its table too
+    if (kGradientFromTexture && !gradients_.uploaded() &&
+        std::find(shaded_.begin(), shaded_.end(), true) != shaded_.end())
+        gradients_.upload(scene, volumes_, shaded_);
     for (const Attached& attached : programs_) {
         attached.program->use();
         const MediumUniforms& medium = attached.uniforms;
@@ -84,6 +90,7 @@ void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextur
             gl::Uniform2fv(medium.transferSegment, static_cast<GLsizei>(segments.size()), &segments[0].x);
             gl::Uniform4fv(medium.transferDelta, static_cast<GLsizei>(deltas.size()), &deltas[0].x);
         }
+        attached.shading.setVolumes(scene, volumes_);
     }
 }
 
@@ -98,6 +105,7 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
             glm::mat4(textures.textureFromIndex(v) * glm::inverse(scene.volumes[v].indexToWorld()) * worldFromEye);
     }
     if (preintegrated_) tables_.bind(tableUnit_);
+    if (gradients_.uploaded()) gradients_.bind(tableUnit_);
     // Opacity scales: read each frame, like the placements.
     for (const Attached& attached : programs_) {
         attached.program->use();
@@ -105,6 +113,7 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
             setUniform(attached.uniforms.extinctionScale[i], static_cast<float>(extinctionScale(scene.volumes[volumes_[i]])));
             setUniform(attached.uniforms.textureFromEye[i], textureFromEye_[i]);
         }
+        attached.shading.setFrame(scene, volumes_, view, textureFromEye_);
     }
 }
 

@@ -11,8 +11,10 @@
 #include <glm/glm.hpp>
 
 #include "render/frame_view.h"
+#include "render/gradient_textures.h"
 #include "render/preintegration_textures.h"
 #include "render/shader_program.h"
+#include "render/volume_shading.h"
 #include "render/volume_textures.h"
 #include "scene/scene.h"
 
@@ -39,6 +41,8 @@ public:
                    bool preintegrated);
     const std::vector<size_t>& volumes() const { return volumes_; }
     bool preintegrated() const { return preintegrated_; }
+    // Whether each slot's code shades its emission (volume_shading.h).
+    const std::vector<bool>& shaded() const { return shaded_; }
     // Preludes for the programs (right after #version): the slice vertex
     // shader's VOLUME_COUNT, and the fragment code for slices and polygons.
     std::string sliceVertexPrelude() const;
@@ -61,15 +65,20 @@ private:
     struct Attached {
         const ShaderProgram* program;
         MediumUniforms uniforms;
+        VolumeShadingUniforms shading;
     };
     std::vector<size_t> volumes_;   // the scene's volume in each slot
     bool preintegrated_ = false;    // render.preintegration, as the code was generated
     // When preintegrated_: slot i's table on unit tableUnit_ + i, after every
     // scene volume's unit (the volumes keep their scene index's unit).
     PreintegrationTextures tables_;
+    // The shaded slots' gradients, on the same units as the tables (shading
+    // is off with pre-integration), uploaded once: they depend on the voxels only.
+    GradientTextures gradients_;
     int tableUnit_ = 0;
     std::vector<int> pointCapacities_;  // each slot's transfer points, as the code was generated
     int stride_ = 1;                    // the most of any slot: the uniform arrays' stride
+    std::vector<bool> shaded_;          // each slot's shading, as the code was generated
     std::vector<Attached> programs_;
     std::vector<glm::mat4> textureFromEye_;  // per frame, kept for its capacity
 };

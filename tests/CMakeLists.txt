@@ -11,7 +11,7 @@ function(dovetail_test name)
 endfunction()
 
 dovetail_test(scene_tests scene/transfer_function_test.cpp scene/volume_test.cpp scene/scene_objects_test.cpp
-  scene/transfer_presets_test.cpp)
+  scene/transfer_presets_test.cpp scene/volume_shading_test.cpp)
 
 dovetail_test(io_tests io/scene_file_test.cpp io/image_file_test.cpp io/volume_file_test.cpp io/mesh_file_test.cpp
   io/plan_file_test.cpp io/dicom_geometry_test.cpp io/synthetic_dicom.cpp io/anatomy_test.cpp
@@ -54,6 +54,9 @@ target_sources(gl_tests PRIVATE render/vertex_bands_test.cpp)
 # Early termination and the fragment counts (issue 12, item 4).
 target_sources(gl_tests PRIVATE render/early_termination_test.cpp)
 target_sources(gl_tests PRIVATE render/transfer_capacity_test.cpp)
+# Shaded volumes against closed forms and both references (issue 12, item 5).
+dovetail_test(shading_tests render/gl_test_support.cpp render/volume_shading_test.cpp)
+target_link_libraries(shading_tests PRIVATE dovetail_render dovetail_edit)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.
 # It links the renderer only to check against its projection and images.
