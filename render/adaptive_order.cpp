@@ -30,8 +30,8 @@ void AdaptiveOrder::order(const OrderingFrame& frame, SlabDrawList& drawList) {
 
 // The paper's bound on the storage-order error of each slab: the sum over
 // pairs of its triangles whose screen boxes overlap of a_i a_j |C_i - C_j|
-// (largest channel), over the colours composited (order_bound.h): lit
-// colours at the ends of their shading range [0.3, 1] (see polygon.frag),
+// (largest channel), over the colours composited (order_bound.h; a mesh's
+// band colours when it is coloured by bands): lit colours at the ends of their shading range [0.3, 1] (see polygon.frag),
 // and with the slab correction on, rewritten by up to half a slab of medium.
 void AdaptiveOrder::measureOrderBounds(const OrderingFrame& frame) {
     const Scene& scene = frame.scene;
@@ -59,8 +59,12 @@ void AdaptiveOrder::measureOrderBounds(const OrderingFrame& frame) {
         mediumOpacity = -std::expm1(-medium.extinction * 0.5 * layout.spacing * perDepth);
     }
     meshColors_.resize(scene.meshes.size());
-    for (size_t m = 0; m < scene.meshes.size(); ++m)
-        meshColors_[m] = correctedRange(shadedRange(scene.meshes[m]), medium, mediumOpacity);
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        // A mesh coloured by bands composites its band colours, not its own.
+        const VertexBands* bands = frame.meshes.bandsOf(m);
+        const ColorRange shaded = bands ? bandedRange(scene.meshes[m], bands->colors) : shadedRange(scene.meshes[m]);
+        meshColors_[m] = correctedRange(shaded, medium, mediumOpacity);
+    }
     // Screen boxes of the storage-order triangles, in NDC.
     const std::vector<glm::vec3>& positions = frame.meshes.positions();
     const size_t triangles = frame.storage.translucentToGlobal().size();

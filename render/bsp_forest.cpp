@@ -53,6 +53,7 @@ void BspForest::clear() {
     positions_.clear();
     normals_.clear();
     meshes_.clear();
+    sources_.clear();
 }
 
 void BspForest::meshChanged(size_t mesh) {
@@ -163,16 +164,19 @@ const BspForestUpdate& BspForest::update(const std::vector<Mesh>& meshes) {
         positions_.clear();
         normals_.clear();
         meshes_.clear();
+        sources_.clear();
         size_t total = 0;
         for (const Group& group : groups_) total += group.meshes.size();
         positions_.reserve(3 * total);
         normals_.reserve(3 * total);
         meshes_.reserve(total);
+        sources_.reserve(total);
         for (Group& group : groups_) {
             group.pieceOffset = static_cast<uint32_t>(meshes_.size());
             positions_.insert(positions_.end(), group.positions.begin(), group.positions.end());
             normals_.insert(normals_.end(), group.normals.begin(), group.normals.end());
             meshes_.insert(meshes_.end(), group.meshes.begin(), group.meshes.end());
+            sources_.insert(sources_.end(), group.sources.begin(), group.sources.end());
         }
     }
     report_.piecesChanged = changed;
@@ -266,9 +270,11 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
     group.positions.clear();
     group.normals.clear();
     group.meshes.clear();
+    group.sources.clear();
     group.positions.reserve(3 * pieces.size());
     group.normals.reserve(3 * pieces.size());
     group.meshes.reserve(pieces.size());
+    group.sources.reserve(pieces.size());
     for (const BspTriangle& piece : pieces) {
         size_t member = std::upper_bound(group.sourceStart.begin(), group.sourceStart.end(), piece.source) -
                         group.sourceStart.begin() - 1;
@@ -277,21 +283,26 @@ void BspForest::buildGroup(Group& group, const std::vector<Mesh>& meshes) {
         const size_t triangle = piece.source - group.sourceStart[member];
         const glm::dvec3 origin = trees_[m].origin;
         group.meshes.push_back(m);
+        PieceSource source;
+        source.triangle = static_cast<uint32_t>(triangle);
         for (int c = 0; c < 3; ++c) {
             // The base's own pieces are in its frame already: copied exactly.
             glm::dvec3 local = member == 0 ? piece.position[c]
                                            : glm::dvec3(memberFromBase[member] * glm::dvec4(piece.position[c], 1.0));
             group.positions.push_back(glm::vec3(local));
+            // Its weights in the source triangle: normals and per-vertex
+            // values are interpolated by them, as the GPU would across the source.
+            glm::dvec3 b = barycentric(local, mesh.positions[3 * triangle] - origin,
+                                       mesh.positions[3 * triangle + 1] - origin,
+                                       mesh.positions[3 * triangle + 2] - origin);
+            source.weights[c] = glm::vec3(b);
             glm::dvec3 normal(0.0, 0.0, 1.0);
-            if (!mesh.normals.empty()) {
-                glm::dvec3 b = barycentric(local, mesh.positions[3 * triangle] - origin,
-                                           mesh.positions[3 * triangle + 1] - origin,
-                                           mesh.positions[3 * triangle + 2] - origin);
+            if (!mesh.normals.empty())
                 normal = b.x * glm::dvec3(mesh.normals[3 * triangle]) + b.y * glm::dvec3(mesh.normals[3 * triangle + 1]) +
                          b.z * glm::dvec3(mesh.normals[3 * triangle + 2]);
-            }
             group.normals.push_back(glm::vec3(normal));
         }
+        group.sources.push_back(source);
     }
 }
 

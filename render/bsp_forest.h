@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "render/bsp_tree.h"
+#include "render/piece_source.h"
 #include "scene/mesh.h"
 
 namespace dovetail {
@@ -41,6 +42,8 @@ public:
     const std::vector<glm::vec3>& piecePositions() const { return positions_; }
     const std::vector<glm::vec3>& pieceNormals() const { return normals_; }
     const std::vector<uint32_t>& pieceMeshes() const { return meshes_; }
+    // Each piece's source triangle and its corners' weights there (piece_source.h).
+    const std::vector<PieceSource>& pieceSources() const { return sources_; }
     size_t pieceCount() const { return meshes_.size(); }
     size_t groupCount() const { return groups_.size(); }
 
@@ -59,6 +62,7 @@ private:
         BspTree combined;                  // for two members or more
         std::vector<glm::vec3> positions, normals;
         std::vector<uint32_t> meshes;
+        std::vector<PieceSource> sources;
         uint32_t pieceOffset = 0;
         glm::dmat4 baseFromWorld{1.0};
         bool stale = false;  // a member's triangles changed: never kept
@@ -87,6 +91,7 @@ private:
     int32_t root_ = -1;
     std::vector<glm::vec3> positions_, normals_;
     std::vector<uint32_t> meshes_;
+    std::vector<PieceSource> sources_;
     BspForestUpdate report_;
     mutable std::vector<int32_t> stack_;
 };

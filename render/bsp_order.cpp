@@ -11,7 +11,8 @@ void BspOrder::bucketPieces(const OrderingFrame& frame) {
     // pieces go to the GPU after the meshes' own triangles, in their mesh's frame.
     const BspForestUpdate& update = forest_.update(frame.scene.meshes);
     if (update.piecesChanged || frame.extra.owner != this)
-        frame.meshes.setExtraTriangles(forest_.piecePositions(), forest_.pieceNormals(), forest_.pieceMeshes());
+        frame.meshes.setExtraTriangles(forest_.piecePositions(), forest_.pieceNormals(), forest_.pieceMeshes(),
+                                       forest_.pieceSources());
     frame.extra.owner = this;
     frame.stats.bspBuildMs = update.buildMs;
     frame.stats.bspTreesBuilt = update.meshTreesBuilt + update.groupTreesBuilt;

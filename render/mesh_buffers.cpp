@@ -79,6 +79,8 @@ void MeshBuffers::upload(const std::vector<Mesh>& meshes) {
         appendMesh(mesh, origins_.back(), static_cast<uint32_t>(m), positions_, baseVertices_);
     }
     baseTriangles_ = static_cast<uint32_t>(positions_.size() / 3);
+    extraMeshes_.clear();
+    extraSources_.clear();
     // A buffer of exactly the meshes' size: nothing in it is kept.
     gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, vertexBuffer_);
     vertexCapacity_ = std::max<size_t>(1, baseTriangles_) * kTriangleBytes;
@@ -112,6 +114,8 @@ void MeshBuffers::uploadMesh(const std::vector<Mesh>& meshes, size_t index) {
     const size_t first = firstTriangle_[index], before = triangleCount_[index], after = mesh.triangleCount();
     const size_t tail = baseTriangles_ - (first + before);  // the triangles of the meshes after it
     positions_.resize(3 * static_cast<size_t>(baseTriangles_));  // the extra triangles go
+    extraMeshes_.clear();
+    extraSources_.clear();
     baseVertices_.resize(kVerticesPerTriangle * baseTriangles_);
     positions_.erase(positions_.begin() + 3 * first, positions_.begin() + 3 * (first + before));
     positions_.insert(positions_.begin() + 3 * first, positions.begin(), positions.end());
@@ -151,13 +155,14 @@ void MeshBuffers::uploadMesh(const std::vector<Mesh>& meshes, size_t index) {
     }
 }
 
-// Every base vertex's value from bands_, in a buffer of exactly their size
-// (the shader tells a piece past the base by the buffer's length).
+// Every vertex's value from bands_ (the base's and the extra triangles'), in
+// a buffer of exactly their size (the shader tells a vertex past it by its length).
 void MeshBuffers::resendValues() {
-    values_.assign(3 * static_cast<size_t>(baseTriangles_), 0.0f);
+    values_.assign(3 * (static_cast<size_t>(baseTriangles_) + extraSources_.size()), 0.0f);
     for (size_t m = 0; m < bands_.size() && m < firstTriangle_.size(); ++m)
         if (bands_[m].values.size() == 3 * size_t(triangleCount_[m]))
             std::copy(bands_[m].values.begin(), bands_[m].values.end(), values_.begin() + 3 * size_t(firstTriangle_[m]));
+    fillExtraValues();
     gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, valueBuffer_);
     const size_t bytes = std::max<size_t>(1, values_.size()) * sizeof(float);
     gl::BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_DRAW);
@@ -167,9 +172,28 @@ void MeshBuffers::resendValues() {
     valuesUploaded_ += values_.size();
 }
 
+// The extra triangles' values, from their source triangles' in values_: the
+// value at a corner is the source's interpolated at it, as the GPU does
+// across the source, so a piece bands every pixel as its source would.
+void MeshBuffers::fillExtraValues() {
+    const size_t base = 3 * static_cast<size_t>(baseTriangles_);
+    for (size_t k = 0; k < extraSources_.size(); ++k) {
+        const uint32_t m = extraMeshes_[k];
+        const PieceSource& source = extraSources_[k];
+        const bool banded = m < bands_.size() && bands_[m].values.size() == 3 * size_t(triangleCount_[m]);
+        const size_t from = 3 * (size_t(firstTriangle_[m]) + source.triangle);
+        for (int c = 0; c < 3; ++c) {
+            const glm::vec3& w = source.weights[c];
+            values_[base + 3 * k + c] =
+                banded ? w.x * values_[from] + w.y * values_[from + 1] + w.z * values_[from + 2] : 0.0f;
+        }
+    }
+}
+
 void MeshBuffers::setVertexBands(const std::vector<Mesh>& meshes, const MeshVertexBands& bands) {
     bands_.resize(meshes.size());
     gl::BindBuffer(GL_SHADER_STORAGE_BUFFER, valueBuffer_);
+    bool anyChanged = false;
     for (size_t m = 0; m < meshes.size() && m < firstTriangle_.size(); ++m) {
         auto found = bands.find(meshes[m].id);
         const VertexBands none;
@@ -180,6 +204,7 @@ void MeshBuffers::setVertexBands(const std::vector<Mesh>& meshes, const MeshVert
                                         " vertices");
         const bool valuesChanged = wanted.values != bands_[m].values;
         bands_[m] = wanted;  // limits and colours go with the records, each frame
+        anyChanged |= valuesChanged;
         if (!valuesChanged || wanted.values.empty()) continue;
         const size_t first = 3 * size_t(firstTriangle_[m]), count = wanted.values.size();
         std::copy(wanted.values.begin(), wanted.values.end(), values_.begin() + first);
@@ -187,6 +212,14 @@ void MeshBuffers::setVertexBands(const std::vector<Mesh>& meshes, const MeshVert
                           static_cast<GLsizeiptr>(count * sizeof(float)), values_.data() + first);
         valuesUploaded_ += count;
     }
+    // The extra triangles' values follow their sources' (all of them: a
+    // mesh's pieces are spread over its group's range).
+    if (!anyChanged || extraSources_.empty()) return;
+    fillExtraValues();
+    const size_t first = 3 * static_cast<size_t>(baseTriangles_), count = 3 * extraSources_.size();
+    gl::BufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(first * sizeof(float)),
+                      static_cast<GLsizeiptr>(count * sizeof(float)), values_.data() + first);
+    valuesUploaded_ += count;
 }
 
 // Grows the vertex buffer to hold `bytes`, keeping its first `keptBytes`.
@@ -211,7 +244,7 @@ void MeshBuffers::sendVertices(size_t firstTriangle, size_t triangles) {
 }
 
 void MeshBuffers::setExtraTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
-                                    const std::vector<uint32_t>& meshIndex) {
+                                    const std::vector<uint32_t>& meshIndex, const std::vector<PieceSource>& sources) {
     positions_.resize(3 * static_cast<size_t>(baseTriangles_));
     baseVertices_.resize(kVerticesPerTriangle * baseTriangles_);
     positions_.reserve(positions_.size() + positions.size());
@@ -225,6 +258,14 @@ void MeshBuffers::setExtraTriangles(const std::vector<glm::vec3>& positions, con
     const size_t extra = positions.size() / 3;
     growVertexBuffer((baseTriangles_ + extra) * kTriangleBytes, baseTriangles_ * kTriangleBytes);
     sendVertices(baseTriangles_, extra);
+    // Their values, when their sources are known (else none: past the buffer's end).
+    extraMeshes_.clear();
+    extraSources_.clear();
+    if (sources.size() == extra) {
+        extraMeshes_.assign(meshIndex.begin(), meshIndex.begin() + extra);
+        extraSources_ = sources;
+    }
+    resendValues();
 }
 
 void MeshBuffers::uploadRecords(const std::vector<MeshRecord>& records) {

@@ -14,6 +14,7 @@
 
 #include "edit/change_report.h"
 #include "render/gl_functions.h"
+#include "render/piece_source.h"
 #include "scene/mesh.h"
 #include "scene/vertex_bands.h"
 
@@ -47,9 +48,10 @@ public:
     void uploadMesh(const std::vector<Mesh>& meshes, size_t index);
     // Triangles appended after every mesh's (split pieces from the BSP tree),
     // each in its source mesh's frame relative to its origin: positions,
-    // normals, mesh index.
+    // normals, mesh index and, when given, each one's source triangle (its
+    // band values are then interpolated from the source's; without, it has none).
     void setExtraTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
-                           const std::vector<uint32_t>& meshIndex);
+                           const std::vector<uint32_t>& meshIndex, const std::vector<PieceSource>& sources = {});
     uint32_t baseTriangleCount() const { return baseTriangles_; }
     // A triangle's mesh, and the normal at one of its corners.
     uint32_t meshOf(uint32_t triangle) const { return static_cast<uint32_t>(baseVertices_[6 * triangle].w); }
@@ -92,12 +94,16 @@ private:
     std::vector<glm::vec4> baseVertices_;
     uint32_t baseTriangles_ = 0;
     uint64_t trianglesUploaded_ = 0;
-    // Band values: per mesh as set, and per base vertex as the GPU has them
-    // (0 where a mesh has none); the pieces past the base have none.
+    // Band values: per mesh as set, and per vertex as the GPU has them (0
+    // where a mesh has none): the base's, then the extra triangles', each
+    // interpolated from its source triangle's by its weights.
     std::vector<VertexBands> bands_;
     std::vector<float> values_;
+    std::vector<uint32_t> extraMeshes_;
+    std::vector<PieceSource> extraSources_;
     uint64_t valuesUploaded_ = 0;
     void resendValues();
+    void fillExtraValues();
     void growVertexBuffer(size_t bytes, size_t keptBytes);
     void sendVertices(size_t firstTriangle, size_t triangles);
 };

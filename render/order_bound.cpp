@@ -37,6 +37,12 @@ ColorRange shadedRange(const Mesh& mesh) {
     return {mesh.lit ? 0.3 * color : color, color};
 }
 
+ColorRange bandedRange(const Mesh& mesh, const BandColors& colors) {
+    glm::dvec3 low = glm::min(glm::min(glm::dvec3(colors.red), glm::dvec3(colors.amber)), glm::dvec3(colors.green));
+    glm::dvec3 high = glm::max(glm::max(glm::dvec3(colors.red), glm::dvec3(colors.amber)), glm::dvec3(colors.green));
+    return {mesh.lit ? 0.3 * low : low, high};
+}
+
 ColorRange correctedRange(const ColorRange& shaded, const MediumBounds& medium, double mediumOpacity) {
     if (mediumOpacity <= 0.0) return shaded;
     ColorRange range = shaded;

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/mesh.h"
+#include "scene/vertex_bands.h"
 #include "scene/volume.h"
 
 namespace dovetail {
@@ -32,6 +33,9 @@ MediumBounds mediumBounds(const std::vector<Volume>& volumes, const std::vector<
 
 // The mesh's colour, times the headlight's [0.3, 1] when lit.
 ColorRange shadedRange(const Mesh& mesh);
+// The same over the band colours of a mesh coloured by bands (polygon.frag
+// replaces its colour by one of them), per channel from the least to the largest.
+ColorRange bandedRange(const Mesh& mesh, const BandColors& colors);
 
 // The colours after the correction, for a medium share of opacity up to
 // `mediumOpacity` on the wrong side: c' = (c - a_m E) / (1 - a_m) for medium

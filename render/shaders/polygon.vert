@@ -16,8 +16,9 @@ struct MeshRecord {
 layout(std430, binding = 0) readonly buffer Vertices { Vertex vertices[]; };
 layout(std430, binding = 1) readonly buffer Entries { uint entries[]; };
 layout(std430, binding = 2) readonly buffer Meshes { MeshRecord meshes[]; };
-// Per base vertex, the value a mesh coloured by bands is banded by
-// (scene/vertex_bands.h); the BSP pieces past its end have none.
+// Per vertex, the value a mesh coloured by bands is banded by
+// (scene/vertex_bands.h); the BSP pieces' interpolated from their source
+// triangles' (mesh_buffers.h); extra triangles past its end have none.
 layout(std430, binding = 4) readonly buffer BandValues { float bandValues[]; };
 
 uniform mat4 projection;

@@ -1,6 +1,7 @@
 // Meshes coloured by bands of per-vertex values (scene/vertex_bands.h): the GL
 // renderer against the closed form and against the reference, and the
 // uploads a recolouring costs.
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "render/gl_context.h"
@@ -38,15 +39,38 @@ Scene squareScene(float alpha) {
     return scene;
 }
 
-Image renderWithBands(const Scene& scene, const MeshVertexBands& bands) {
+Image renderWithBands(const Scene& scene, const MeshVertexBands& bands, FrameStats* stats = nullptr) {
     render(scene);  // makes the shared context current
     SlabRenderer renderer;
     renderer.setScene(scene);
     renderer.setVertexBands(scene, bands);
     renderer.render(scene);
+    if (stats) *stats = renderer.stats();
     Image image;
     renderer.readImage(image);
     return image;
+}
+
+// The square and an invisible (alpha 0: it adds nothing to any pixel) square
+// crossing it along a slanted line, so the bsp tree cuts the banded square's
+// triangles into pieces whose corners lie inside them.
+Scene cutSquareScene(float alpha) {
+    Scene scene = squareScene(alpha);
+    Mesh cutter = flatSquare(0.0, 60.0, glm::vec4(1.0f, 0.0f, 0.0f, 0.0f));
+    cutter.id = 8;
+    cutter.transform = glm::translate(glm::dmat4(1.0), glm::dvec3(31.0, 32.0, 30.0)) *
+                       glm::rotate(glm::dmat4(1.0), glm::radians(25.0), glm::dvec3(0, 0, 1)) *
+                       glm::rotate(glm::dmat4(1.0), glm::radians(80.0), glm::dvec3(0, 1, 0));
+    scene.meshes.push_back(cutter);
+    return scene;
+}
+
+// Pixel (x, y) against the closed form of EveryPixelShowsTheBandOfItsInterpolatedValue.
+glm::dvec3 expectedPixel(const Scene& scene, const VertexBands& bands, float alpha, int x, int y) {
+    const double worldX = 2.0 * x - 7.0, worldY = 2.0 * y - 7.0;
+    if (!(worldX > 12 && worldX < 52 && worldY > 12 && worldY < 52)) return scene.background;
+    glm::dvec3 band(bandColor(bands, valueAtColumn(x)));
+    return double(alpha) * band + (1.0 - double(alpha)) * scene.background;
 }
 
 }  // namespace
@@ -124,4 +148,79 @@ TEST(VertexBands, RecolouringSendsValuesNotTriangles) {
     ReferenceOptions options;
     options.vertexBands = bands;
     EXPECT_THROW(renderReference(scene, options), std::invalid_argument);
+}
+
+// In every order the pieces the bsp tree cut from a banded triangle carry its
+// values (interpolated at their corners), so every pixel shows its band as in
+// storage order: the closed form, with the square cut by an invisible mesh.
+// The adaptive order at a negative tolerance sorts every slab (draws the
+// pieces). Tolerance as in EveryPixelShowsTheBandOfItsInterpolatedValue;
+// the interpolated values stand a whole 1 mm from every band limit, far
+// beyond the float rounding of the weights.
+TEST(VertexBands, BspAndAdaptivePiecesShowTheBandsOfTheirSourceTriangles) {
+    const float alpha = 0.5f;
+    for (IntraSlabOrder order :
+         {IntraSlabOrder::None, IntraSlabOrder::Bsp, IntraSlabOrder::Adaptive, IntraSlabOrder::PerPixel}) {
+        Scene scene = cutSquareScene(alpha);
+        scene.render.intraSlabOrder = order;
+        scene.render.adaptiveTolerance = -1.0;
+        MeshVertexBands bands{{7, squareBands(scene.meshes[0])}};
+        FrameStats stats;
+        Image gl = renderWithBands(scene, bands, &stats);
+        const char* name = intraSlabOrderName(order);
+        if (order == IntraSlabOrder::Bsp || order == IntraSlabOrder::Adaptive) {
+            EXPECT_GT(stats.trianglesAfterSplit, 4u) << name << ": the cutter split no triangle";
+        }
+        if (order == IntraSlabOrder::Adaptive) {
+            EXPECT_GT(stats.slabsSorted, 0) << name;
+        }
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                glm::dvec3 expected = expectedPixel(scene, bands[7], alpha, x, y);
+                for (int c = 0; c < 3; ++c) {
+                    ASSERT_NEAR(gl.at(x, y)[c], expected[c], 2e-4) << name << ", pixel " << x << ", " << y;
+                }
+            }
+    }
+}
+
+// The adaptive order's bound takes the band colours of a banded mesh: the
+// square's two triangles overlap on screen in one slab, so with bands their
+// pair can err by a^2 times the band colours' spread (0.25 * 0.8 on the red
+// channel, amber 0.95 to green 0.15: far over the default 1/255) and the slab is sorted; in its own plain colour they commute.
+TEST(VertexBands, AdaptiveBoundUsesTheBandColours) {
+    Scene scene = squareScene(0.5f);
+    scene.render.intraSlabOrder = IntraSlabOrder::Adaptive;
+    FrameStats plain, banded;
+    renderWithBands(scene, {}, &plain);
+    renderWithBands(scene, {{7, squareBands(scene.meshes[0])}}, &banded);
+    EXPECT_EQ(plain.slabsSorted, 0);
+    EXPECT_GT(banded.slabsSorted, 0);
+}
+
+// Bands set after the pieces were cut (a recolouring during a bsp view) reach
+// the pieces too, and the values alone are sent: no triangle.
+TEST(VertexBands, RecolouringAfterTheCutReachesThePieces) {
+    const float alpha = 0.5f;
+    Scene scene = cutSquareScene(alpha);
+    scene.render.intraSlabOrder = IntraSlabOrder::Bsp;
+    render(scene);
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.render(scene);  // pieces on the GPU, without bands
+    const uint64_t triangles = renderer.meshBuffers().trianglesUploaded();
+    MeshVertexBands bands{{7, squareBands(scene.meshes[0])}};
+    renderer.setVertexBands(scene, bands);
+    renderer.render(scene);
+    EXPECT_EQ(renderer.meshBuffers().trianglesUploaded(), triangles);
+    EXPECT_GT(renderer.stats().trianglesAfterSplit, 4u);
+    Image gl;
+    renderer.readImage(gl);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            glm::dvec3 expected = expectedPixel(scene, bands[7], alpha, x, y);
+            for (int c = 0; c < 3; ++c) {
+                ASSERT_NEAR(gl.at(x, y)[c], expected[c], 2e-4) << "pixel " << x << ", " << y;
+            }
+        }
 }
