@@ -105,8 +105,9 @@ ViewerProcess::ViewerProcess(const std::string& scene, const std::string& stateF
     }
     words.insert(words.end(), extra.begin(), extra.end());
     pid_ = spawn(words, logFile_);
-    // The window is mapped at once (the scene loads behind it).
-    for (int i = 0; i < 100 && window_.empty(); ++i) {
+    // The window is mapped at once (the scene loads behind it); a viewer that
+    // exited (e.g. refused its options) shows none: stop looking.
+    for (int i = 0; i < 100 && window_.empty() && running(); ++i) {
         std::string found = output("xdotool search --onlyvisible --pid " + std::to_string(pid_) + " 2>/dev/null");
         if (!found.empty()) window_ = found.substr(0, found.find('\n'));
         else std::this_thread::sleep_for(std::chrono::milliseconds(200));
