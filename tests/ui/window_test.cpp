@@ -278,20 +278,24 @@ TEST_F(WindowTest, TransferFunctionPointsDraggedAddedDeletedAndUndone) {
     viewer.drag(px, py, px, py - 40);
     nlohmann::json dragged = viewer.state();
     ASSERT_EQ(points(dragged).size(), 3u);
-    // ImGui keeps positions in float: 1e-6 of the canvas's span.
-    EXPECT_NEAR(points(dragged)[1][0].get<double>(), canvas.scalarAt(px), 1e-6);
-    EXPECT_NEAR(points(dragged)[1][4].get<double>(), canvas.opacityAt(py - 40), 1e-6);
+    // The point is where the pointer is on the canvas as drawn when the drag
+    // ended (the panel's layout may change on the first edit, e.g. its scroll
+    // bar). ImGui keeps positions in float: 1e-6 of the canvas's span.
+    const Canvas draggedCanvas(dragged["volumes"][0]);
+    EXPECT_NEAR(points(dragged)[1][0].get<double>(), draggedCanvas.scalarAt(px), 1e-6);
+    EXPECT_NEAR(points(dragged)[1][4].get<double>(), draggedCanvas.opacityAt(py - 40), 1e-6);
     EXPECT_GT(points(dragged)[1][4].get<double>(), 0.04 + 0.05) << "up is more opaque";
     EXPECT_EQ(dragged["undo_count"], 1) << "a point drag is one undo step";
 
     // A double-click on the curve's empty stretch adds a point there, the curve unchanged.
-    const double addX = std::round(canvas.x + 0.75 * canvas.width), addY = std::round(canvas.y + canvas.height - 5);
+    const double addX = std::round(draggedCanvas.x + 0.75 * draggedCanvas.width),
+                 addY = std::round(draggedCanvas.y + draggedCanvas.height - 5);
     viewer.moveTo(addX, addY);
     // One xdotool run, so the two clicks fall within ImGui's 0.3 s double-click time.
     viewer.xdotool("mousedown 1 sleep 0.05 mouseup 1 sleep 0.05 mousedown 1 sleep 0.05 mouseup 1");
     nlohmann::json added = viewer.state();
     ASSERT_EQ(points(added).size(), 4u);
-    EXPECT_NEAR(points(added)[2][0].get<double>(), canvas.scalarAt(addX), 1e-6);
+    EXPECT_NEAR(points(added)[2][0].get<double>(), Canvas(added["volumes"][0]).scalarAt(addX), 1e-6);
     EXPECT_EQ(added["undo_count"], 2);
 
     // A right-click on it deletes it.
