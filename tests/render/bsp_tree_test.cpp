@@ -247,17 +247,22 @@ TEST(BspForest, OrdersInterlockedAndSeparateMeshes) {
     }
 }
 
-// What each motion costs: moving a lone mesh rebuilds nothing, moving a group
-// as a whole rebuilds nothing, moving one member of a group rebuilds that
-// group's tree only.
-TEST(BspForest, RebuildsOnlyWhatRelativeMotionInvalidates) {
+// A ball, a ring and a small ball, each 100 mm from the others: three groups.
+static std::vector<Mesh> threeMeshesApart() {
     Mesh a = proceduralMesh(MeshShape::Sphere, 10.0, 0.0, 16, 8);
     Mesh b = proceduralMesh(MeshShape::Torus, 15.0, 4.0, 16, 8);
     Mesh c = proceduralMesh(MeshShape::Sphere, 5.0, 0.0, 12, 6);
     a.transform = translation({-100, 0, 0});
     b.transform = translation({100, 0, 0});
     c.transform = translation({0, 100, 0});
-    std::vector<Mesh> meshes = {a, b, c};
+    return {a, b, c};
+}
+
+// What each motion costs: moving a lone mesh rebuilds nothing, moving a group
+// as a whole rebuilds nothing, moving one member of a group rebuilds that
+// group's tree only.
+TEST(BspForest, RebuildsOnlyWhatRelativeMotionInvalidates) {
+    std::vector<Mesh> meshes = threeMeshesApart();
     BspForest forest;
     BspForestUpdate first = forest.update(meshes);
     EXPECT_EQ(first.meshTreesBuilt, 3);
@@ -298,13 +303,7 @@ TEST(BspForest, RebuildsOnlyWhatRelativeMotionInvalidates) {
 // A mesh given new triangles: its own tree is built again, or its group's,
 // and no other; the pieces are those of a forest built afresh.
 TEST(BspForest, RebuildsOnlyTheTreeOfAMeshWithNewTriangles) {
-    Mesh a = proceduralMesh(MeshShape::Sphere, 10.0, 0.0, 16, 8);
-    Mesh b = proceduralMesh(MeshShape::Torus, 15.0, 4.0, 16, 8);
-    Mesh c = proceduralMesh(MeshShape::Sphere, 5.0, 0.0, 12, 6);
-    a.transform = translation({-100, 0, 0});
-    b.transform = translation({100, 0, 0});
-    c.transform = translation({0, 100, 0});
-    std::vector<Mesh> meshes = {a, b, c};
+    std::vector<Mesh> meshes = threeMeshesApart();
     BspForest forest;
     ASSERT_EQ(forest.update(meshes).meshTreesBuilt, 3);
     auto expectFresh = [&](const char* step) {
@@ -319,8 +318,9 @@ TEST(BspForest, RebuildsOnlyTheTreeOfAMeshWithNewTriangles) {
     };
 
     // A lone mesh: its tree alone.
+    const glm::dmat4 pose = meshes[0].transform;
     meshes[0] = proceduralMesh(MeshShape::Sphere, 12.0, 0.0, 20, 10);
-    meshes[0].transform = a.transform;
+    meshes[0].transform = pose;
     forest.meshChanged(0);
     BspForestUpdate lone = forest.update(meshes);
     EXPECT_EQ(lone.meshTreesBuilt, 1);
