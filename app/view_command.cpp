@@ -114,6 +114,7 @@ int runViewCommand(const std::vector<std::string>& arguments) {
             renderer.setScene(scene);
             BudgetChoice choice = chooseForMaxError(renderer, scene, *maxError, ReferenceOptions{});
             options.idleSlices = choice.slices;
+            if (choice.errorFit.c > 0.0) options.errorModel = choice.errorFit;  // c = 0: no error measured
             std::cerr << "dovetail view: " << choice.line() << "\n";
         } catch (const InputError& error) {
             std::cerr << "dovetail view: " << error.what() << "\n";

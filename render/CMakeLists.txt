@@ -22,7 +22,6 @@ add_library(dovetail_render
   frame_view.cpp
   mesh_origin.cpp
   order_bound.cpp
-  quality_model.cpp
   slab_layout.cpp
   slab_buckets.cpp
   bsp_tree.cpp
@@ -68,3 +67,9 @@ target_link_libraries(dovetail_render PUBLIC dovetail_scene dovetail_geometry do
 # renderer and picking (planning/) composite volumes with the same code.
 add_library(dovetail_exact_integration reference/exact_volume_integration.cpp)
 target_link_libraries(dovetail_exact_integration PUBLIC dovetail_scene)
+
+# The quality models (GL-free): render --max-error / --target-ms fit them, and
+# the viewer's interactive quality (ui/interactive_quality.h) fits the time model too.
+add_library(dovetail_quality_model quality_model.cpp)
+target_include_directories(dovetail_quality_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dovetail_render PUBLIC dovetail_quality_model)

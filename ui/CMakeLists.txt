@@ -7,8 +7,9 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # pixel rays, frames and poses, handles and their drags, camera moves,
 # transfer-function point edits, histograms and the interactive quality.
 add_library(dovetail_ui_math camera_orbit.cpp standard_views.cpp axis_frames.cpp handle_geometry.cpp
-  handle_drag.cpp handle_settings.cpp transfer_editing.cpp volume_histogram.cpp interactive_quality.cpp)
-target_link_libraries(dovetail_ui_math PUBLIC dovetail_scene)
+  handle_drag.cpp handle_settings.cpp transfer_editing.cpp volume_histogram.cpp interactive_quality.cpp
+  frame_time_model.cpp)
+target_link_libraries(dovetail_ui_math PUBLIC dovetail_scene dovetail_quality_model)
 
 # What the window needs beside ImGui: loading off the UI thread, saving, the title,
 # the replay timeline and recording from it.

@@ -5,34 +5,38 @@
 
 namespace dovetail {
 
-Quality InteractiveQuality::choose(bool interacting, int fullSlices, int fullMsaa) const {
+const TimeModel& InteractiveQuality::model() const { return frames_.known() ? frames_.model() : multisampled_; }
+
+Quality InteractiveQuality::choose(bool interacting, int fullSlices, int fullMsaa, double viewPixels) const {
     if (!interacting) return Quality{true, fullSlices, fullMsaa, 1.0};
     Quality quality{false, std::min(fullSlices, minimumSlices), 1, 1.0};
-    if (msPerSlicePixelShare_ <= 0.0) return quality;  // nothing measured yet: start low
-    // slices x scale^2 x cost = target.
-    double slices = targetMs_ / msPerSlicePixelShare_;
-    if (slices >= minimumSlices) {
-        quality.slices = std::min(fullSlices, static_cast<int>(slices));
+    const TimeModel& time = model();
+    if (!(time.b > 0.0) || !(viewPixels > 0.0)) return quality;  // nothing measured yet: start low
+    // a + b x slices x pixels = target, at full resolution.
+    const int slices = time.slicesFor(targetMs_, viewPixels, fullSlices);
+    if (slices >= quality.slices) {
+        quality.slices = slices;
         return quality;
     }
-    quality.slices = std::min(fullSlices, minimumSlices);
-    double scale = std::sqrt(targetMs_ / (msPerSlicePixelShare_ * quality.slices));
+    // a + b x slices x pixels x scale^2 = target, at the kept slices.
+    const double room = targetMs_ - time.a;
+    const double scale = room > 0.0 ? std::sqrt(room / (time.b * quality.slices * viewPixels)) : 0.0;
     quality.resolutionScale = std::clamp(scale, lowestScale, 1.0);
     if (scale < lowestScale) {
         // Still too slow at the lowest resolution: fewer slices again, down to the floor.
-        double slicesAtLowest = targetMs_ / (msPerSlicePixelShare_ * lowestScale * lowestScale);
-        quality.slices = std::min(fullSlices, std::max(fewestSlices, static_cast<int>(slicesAtLowest)));
+        const int slicesAtLowest = time.slicesFor(targetMs_, viewPixels * lowestScale * lowestScale, fullSlices);
+        quality.slices = std::min(fullSlices, std::max(fewestSlices, slicesAtLowest));
     }
     return quality;
 }
 
-void InteractiveQuality::record(const Quality& quality, double frameMs) {
-    double share = quality.slices * quality.resolutionScale * quality.resolutionScale;
-    if (share <= 0.0 || !(frameMs > 0.0) || !std::isfinite(frameMs)) return;
-    // Multisampling multiplies the shading; a full frame's measure is scaled to one sample.
-    double perShare = frameMs / share / std::max(1, quality.msaa);
-    // Halfway towards the newest frame: steady under noise, quick after a change of scene.
-    msPerSlicePixelShare_ = msPerSlicePixelShare_ > 0.0 ? 0.5 * (msPerSlicePixelShare_ + perShare) : perShare;
+void InteractiveQuality::record(const Quality& quality, double renderedPixels, double frameMs) {
+    if (quality.slices <= 0 || !(renderedPixels > 0.0) || !(frameMs > 0.0) || !std::isfinite(frameMs)) return;
+    if (quality.msaa <= 1) {
+        frames_.add(TimedFrame{double(quality.slices), renderedPixels, frameMs});
+        return;
+    }
+    multisampled_ = TimeModel{0.0, frameMs / (double(quality.slices) * renderedPixels * quality.msaa)};
 }
 
 }  // namespace dovetail

@@ -4,14 +4,22 @@
 // slices and, if that is not enough, fewer pixels, so a frame takes about the
 // target time (GL-free; tests/ui/interactive_quality_test.cpp).
 //
-// A slab frame costs about a fixed part plus a part in proportion to
-// slices x pixels (every slice is a full-screen polygon, and llvmpipe shades
-// per pixel). The controller fits that proportion from the frames it has seen
-// (the last frame's time over its slices x pixel share) and picks the most
-// slices that meet the target at full resolution; below `minimumSlices` it
-// keeps those and lowers the resolution instead (down to `lowestScale` of
-// each side), presented scaled up; at that resolution, slices drop again
-// (down to `fewestSlices`).
+// A slab frame costs a fixed part plus a part in proportion to
+// slices x pixels (every slice is a polygon over the view, and llvmpipe
+// shades per pixel): the time model of render --target-ms, learned from the
+// frames the viewer renders (ui/frame_time_model.h). Dragging, the
+// controller picks the most slices whose modelled time meets the target at
+// full resolution; below `minimumSlices` it keeps those and lowers the
+// resolution instead (down to `lowestScale` of each side), presented scaled
+// up; at that resolution, slices drop again (down to `fewestSlices`).
+//
+// Drag frames are drawn with one sample a pixel, so the model learns from
+// frames at MSAA 1 only: an idle frame with more samples shades them at a
+// cost not in proportion to their count. Before any MSAA 1 frame, the last
+// frame's ms over slices x pixels x samples stands in (proportional).
+#include "render/quality_model.h"
+#include "ui/frame_time_model.h"
+
 namespace dovetail {
 
 struct Quality {
@@ -26,19 +34,26 @@ class InteractiveQuality {
 public:
     explicit InteractiveQuality(double targetMs = 60.0) : targetMs_(targetMs) {}
 
-    // The quality of the next frame. `interacting`: a drag is under way.
-    Quality choose(bool interacting, int fullSlices, int fullMsaa) const;
-    // The time the frame rendered at `quality` took (the renderer's stats).
-    void record(const Quality& quality, double frameMs);
+    // The quality of the next frame. `interacting`: a drag is under way;
+    // `viewPixels`: the view's pixels at full resolution.
+    Quality choose(bool interacting, int fullSlices, int fullMsaa, double viewPixels) const;
+    // The time the frame rendered at `quality` took (the renderer's stats)
+    // on `renderedPixels` (its image's width x height).
+    void record(const Quality& quality, double renderedPixels, double frameMs);
 
     double targetMs() const { return targetMs_; }
+    // The time model drags are chosen by (b = 0: nothing measured yet).
+    const TimeModel& model() const;
+    bool fixedPartLearned() const { return frames_.fixedPartLearned(); }
+
     static constexpr int minimumSlices = 24;   // kept while the resolution can drop instead
     static constexpr double lowestScale = 0.25;
     static constexpr int fewestSlices = 8;     // below the lowest resolution, slices drop to this
 
 private:
     double targetMs_;
-    double msPerSlicePixelShare_ = 0.0;  // 0: no frame seen yet
+    FrameTimeModel frames_;      // frames at MSAA 1
+    TimeModel multisampled_;     // the proportional stand-in from a frame with more samples
 };
 
 }  // namespace dovetail

@@ -1,20 +1,36 @@
 #include "ui/scene_panel.h"
 
+#include <cstdio>
+
 #include <imgui.h>
 
 #include "edit/scene_commands.h"
 
 namespace dovetail {
 
-void ScenePanel::draw(ViewerContext& context, const FrameStats& stats, const Quality& quality, double targetMs,
-                      int imageWidth, int imageHeight) {
+void ScenePanel::draw(ViewerContext& context, const FrameStats& stats, const FrameFigures& last,
+                      const FrameFigures& lastDrag, const InteractiveQuality& interactive, int imageWidth,
+                      int imageHeight) {
     if (!ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::Text("%.1f ms per frame (%d x %d)", stats.frameMs(), imageWidth, imageHeight);
+    const Quality& quality = last.quality;
     if (quality.full)
         ImGui::Text("full quality: %d slices, msaa %d", quality.slices, quality.msaa);
     else
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "interactive: %d slices, %.0f%% resolution (target %.0f ms)",
-                           quality.slices, 100.0 * quality.resolutionScale, targetMs);
+                           quality.slices, 100.0 * quality.resolutionScale, interactive.targetMs());
+    // The error model was fitted at full resolution: a lower one errs more.
+    if (last.estimatedRmse)
+        ImGui::Text("estimated RMSE %.4f%s", *last.estimatedRmse, quality.resolutionScale < 1.0 ? " + resolution" : "");
+    if (quality.full && lastDrag.frameMs > 0.0) {
+        char rmse[32] = "";
+        if (lastDrag.estimatedRmse) std::snprintf(rmse, sizeof(rmse), ", RMSE %.4f", *lastDrag.estimatedRmse);
+        ImGui::TextDisabled("last drag: %.0f ms, %d slices, %.0f%% resolution%s", lastDrag.frameMs,
+                            lastDrag.quality.slices, 100.0 * lastDrag.quality.resolutionScale, rmse);
+    }
+    if (const TimeModel& time = interactive.model(); time.b > 0.0)
+        ImGui::TextDisabled("drag time: %.1f ms + %.3g ms per slice x Mpixel%s", time.a, time.b * 1e6,
+                            interactive.fixedPartLearned() ? "" : " (proportional)");
 
     RenderSettings settings = context.document.scene().render;
     if (ImGui::SliderInt("slices", &settings.slices, 8, 1024))

@@ -129,9 +129,8 @@ private:
     int panelPixels_ = 0;
     bool haveFrame_ = false;                   // the renderer holds a frame of this scene
     int renderedWidth_ = 0, renderedHeight_ = 0, renderedViewWidth_ = 0, renderedViewHeight_ = 0;
-    Quality lastQuality_;
-    Quality lastInteractive_{false, 0, 1, 1.0};  // the last frame drawn while the user dragged
-    double lastInteractiveMs_ = 0.0;
+    FrameFigures lastFrame_;
+    FrameFigures lastInteractive_{{false, 0, 1, 1.0}, 0.0, std::nullopt};  // the last frame drawn while the user dragged
     bool pendingFull_ = false;
     Clock::time_point lastChange_ = Clock::now();
     HandlePart hovered_;
@@ -484,10 +483,7 @@ void ViewerWindow::panel(const FrameInput& input) {
         pathPanel_.draw(context, showSlices_ ? &slices_.cursor() : nullptr);
         clearances_.draw(context);
         volumePanel_.draw(context, input);
-        renderPanel_.draw(context, renderer_->stats(), lastQuality_, quality_.targetMs(), viewWidth_, viewHeight_);
-        if (lastInteractiveMs_ > 0.0)
-            ImGui::TextDisabled("last drag: %.0f ms a frame, %d slices, %.0f%% resolution", lastInteractiveMs_,
-                                lastInteractive_.slices, 100.0 * lastInteractive_.resolutionScale);
+        renderPanel_.draw(context, renderer_->stats(), lastFrame_, lastInteractive_, quality_, viewWidth_, viewHeight_);
         if (!workspace_->sessions.replaying()) workspace_->sessions.draw(messages_);
     }
     ImGui::PopItemWidth();
@@ -539,7 +535,7 @@ void ViewerWindow::renderScene() {
     try {
         syncRenderer();
         const RenderSettings& plan = workspace_->document.scene().render;
-        Quality quality = quality_.choose(lively && haveFrame_, plan.slices, plan.msaa);
+        Quality quality = quality_.choose(lively && haveFrame_, plan.slices, plan.msaa, double(viewWidth_) * viewHeight_);
         renderAt(quality);
         pendingFull_ = !quality.full;
     } catch (const std::exception& error) {
@@ -562,12 +558,11 @@ void ViewerWindow::renderAt(const Quality& quality) {
     if (options_.verbose) std::cerr << "dovetail view: rendered " << display.width << "x" << display.height << std::endl;
     renderedWidth_ = display.width;
     renderedHeight_ = display.height;
-    quality_.record(quality, renderer_->stats().frameMs());
-    lastQuality_ = quality;
-    if (!quality.full) {
-        lastInteractive_ = quality;
-        lastInteractiveMs_ = renderer_->stats().frameMs();
-    }
+    const double frameMs = renderer_->stats().frameMs();
+    quality_.record(quality, double(display.width) * display.height, frameMs);
+    lastFrame_ = FrameFigures{quality, frameMs, std::nullopt};
+    if (options_.errorModel) lastFrame_.estimatedRmse = options_.errorModel->at(quality.slices);
+    if (!quality.full) lastInteractive_ = lastFrame_;
     renderedViewWidth_ = viewWidth_;
     renderedViewHeight_ = viewHeight_;
     haveFrame_ = true;
@@ -594,10 +589,20 @@ void ViewerWindow::writeState() {
     state["warnings"] = messages_.warnings;
     state["window"] = {windowWidth_, windowHeight_};
     state["image"] = {{"x", panelPixels_}, {"y", 0}, {"width", viewWidth_}, {"height", viewHeight_}};
-    state["quality"] = {{"full", lastQuality_.full}, {"slices", lastQuality_.slices}, {"msaa", lastQuality_.msaa},
-                        {"resolution_scale", lastQuality_.resolutionScale}, {"frame_ms", renderer_->stats().frameMs()}};
-    state["last_interactive"] = {{"slices", lastInteractive_.slices}, {"resolution_scale", lastInteractive_.resolutionScale},
-                                 {"frame_ms", lastInteractiveMs_}};
+    auto figuresJson = [](const FrameFigures& figures) {
+        nlohmann::json j = {{"slices", figures.quality.slices}, {"resolution_scale", figures.quality.resolutionScale},
+                            {"frame_ms", figures.frameMs}};
+        if (figures.estimatedRmse) j["estimated_rmse"] = *figures.estimatedRmse;
+        return j;
+    };
+    state["quality"] = figuresJson(lastFrame_);
+    state["quality"]["full"] = lastFrame_.quality.full;
+    state["quality"]["msaa"] = lastFrame_.quality.msaa;
+    state["last_interactive"] = figuresJson(lastInteractive_);
+    const TimeModel& time = quality_.model();
+    state["time_model"] = {{"a_ms", time.a}, {"b_ms_per_slice_pixel", time.b},
+                           {"fixed_part_learned", quality_.fixedPartLearned()}, {"target_ms", quality_.targetMs()}};
+    if (options_.errorModel) state["error_model"] = {{"c", options_.errorModel->c}, {"p", options_.errorModel->p}};
     state["camera"] = cameraJson(scene.camera);
     state["session"] = workspace_->sessions.state(pixelsPerUnit_);
     state["planning"] = planning_.state(context, screenView(), panelPixels_, pixelsPerUnit_);

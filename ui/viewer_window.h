@@ -2,7 +2,10 @@
 // The planning workstation's window: the loop that reads input, lets the
 // panels and handles edit the document, renders at the quality the moment
 // allows, and presents (through render/window_present.h: no GL here).
+#include <optional>
 #include <string>
+
+#include "render/quality_model.h"
 
 namespace dovetail {
 
@@ -12,6 +15,7 @@ struct ViewerOptions {
     int frames = 0;          // > 0: quit after this many frames of the loaded scene
     double targetMs = 60.0;  // the frame time to hold while the user drags
     int idleSlices = 0;      // > 0: the scene's slices replaced (view --max-error, app/quality_budget.h)
+    std::optional<PowerLaw> errorModel;  // view --max-error: the error fitted then, said of each frame
     // For the window tests: F12 writes the viewer's state here as JSON (and
     // the window image to `screenshot` when given), once every pending frame
     // is drawn at full quality.
