@@ -1,7 +1,5 @@
 #include "ui/scene_panel.h"
 
-#include <cstdio>
-
 #include <imgui.h>
 
 #include "edit/scene_commands.h"
@@ -12,25 +10,22 @@ void ScenePanel::draw(ViewerContext& context, const FrameStats& stats, const Fra
                       const FrameFigures& lastDrag, const InteractiveQuality& interactive, int imageWidth,
                       int imageHeight) {
     if (!ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    // Each line short enough for the panel's width (about 44 characters).
     ImGui::Text("%.1f ms per frame (%d x %d)", stats.frameMs(), imageWidth, imageHeight);
     const Quality& quality = last.quality;
     if (quality.full)
         ImGui::Text("full quality: %d slices, msaa %d", quality.slices, quality.msaa);
     else
-        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "interactive: %d slices, %.0f%% resolution (target %.0f ms)",
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "drag: %d slices, %.0f%% size, target %.0f ms",
                            quality.slices, 100.0 * quality.resolutionScale, interactive.targetMs());
     // The error model was fitted at full resolution: a lower one errs more.
     if (last.estimatedRmse)
         ImGui::Text("estimated RMSE %.4f%s", *last.estimatedRmse, quality.resolutionScale < 1.0 ? " + resolution" : "");
-    if (quality.full && lastDrag.frameMs > 0.0) {
-        char rmse[32] = "";
-        if (lastDrag.estimatedRmse) std::snprintf(rmse, sizeof(rmse), ", RMSE %.4f", *lastDrag.estimatedRmse);
-        ImGui::TextDisabled("last drag: %.0f ms, %d slices, %.0f%% resolution%s", lastDrag.frameMs,
-                            lastDrag.quality.slices, 100.0 * lastDrag.quality.resolutionScale, rmse);
-    }
+    if (quality.full && lastDrag.frameMs > 0.0)
+        ImGui::TextDisabled("last drag: %.0f ms, %d slices, %.0f%% size", lastDrag.frameMs, lastDrag.quality.slices,
+                            100.0 * lastDrag.quality.resolutionScale);
     if (const TimeModel& time = interactive.model(); time.b > 0.0)
-        ImGui::TextDisabled("drag time: %.1f ms + %.3g ms per slice x Mpixel%s", time.a, time.b * 1e6,
-                            interactive.fixedPartLearned() ? "" : " (proportional)");
+        ImGui::TextDisabled("drag ms ~ %.1f + %.3g x slices x Mpixels", time.a, time.b * 1e6);
 
     RenderSettings settings = context.document.scene().render;
     if (ImGui::SliderInt("slices", &settings.slices, 8, 1024))
