@@ -109,6 +109,9 @@ int runViewCommand(const std::vector<std::string>& arguments) {
     if (maxError) {
         try {
             Scene scene = loadSceneFile(options.scenePath);
+            // At the view's size: the error (and the model said of each frame) is that image's.
+            if (options.width > 0) scene.render.width = options.width;
+            if (options.height > 0) scene.render.height = options.height;
             std::unique_ptr<GLContext> context = createContext("auto");
             SlabRenderer renderer;
             renderer.setScene(scene);
