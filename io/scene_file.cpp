@@ -218,7 +218,13 @@ struct SceneReader {
                 options.spacing = s;
             }
             std::string file = node.child("file").string();
-            VolumeReadResult read = readVolumeFile(resolve(file), options);
+            VolumeReadResult read;
+            try {
+                read = readVolumeFile(resolve(file), options);
+            } catch (const InputError& error) {
+                // The reader names the data file and its field; the scene's file and path say which object.
+                node.child("file").fail(error.what());
+            }
             for (const std::string& warning : read.warnings)
                 warnings.push_back(node.path() + " (" + file + "): " + warning);
             volume = std::move(read.volume);
@@ -317,7 +323,11 @@ struct SceneReader {
                 else units.fail("unknown unit '" + u + "' (expected mm, cm or m)");
             }
             std::string name = mesh.name;
-            mesh = readMeshFile(resolve(fileName), scale);
+            try {
+                mesh = readMeshFile(resolve(fileName), scale);
+            } catch (const InputError& error) {
+                node.child("file").fail(error.what());
+            }
             mesh.name = name;
             mesh.source.kind = MeshSource::Kind::File;
             mesh.source.file = sourceFile(fileName);

@@ -216,6 +216,35 @@ TEST(SceneFile, MissingFileNamesIt) {
     }
 }
 
+// A data file the scene names that is missing or broken: the message names the
+// scene file and the object's JSON path, then the data file (as resolved from
+// the scene's folder) and what its reader found, so a user knows which line to fix.
+TEST(SceneFile, DataFileErrorsNameTheSceneAndTheObject) {
+    std::filesystem::path folder = std::filesystem::temp_directory_path() / ("dovetail_scene_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "broken.stl") << "solid x\n  facet normal 0 0 1\n";  // cut short
+    const std::string function = R"("transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]})";
+    auto errorIn = [&](const std::string& objects) {
+        try {
+            parseSceneText("{" + kCamera + ", " + objects + "}", "plan.json", folder.string());
+        } catch (const InputError& error) {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    std::string missingMesh =
+        errorIn(R"("meshes": [{"name": "a", "procedural": {"kind": "quad"}}, {"name": "plate", "file": "no_plate.stl"}])");
+    EXPECT_EQ(missingMesh.rfind("plan.json: meshes[1].file: " + (folder / "no_plate.stl").string() + ": ", 0), 0u)
+        << missingMesh;
+    EXPECT_NE(missingMesh.find("no such mesh file"), std::string::npos) << missingMesh;
+    std::string missingVolume = errorIn(R"("volumes": [{"file": "no_ct.nii", )" + function + "}]");
+    EXPECT_EQ(missingVolume.rfind("plan.json: volumes[0].file: " + (folder / "no_ct.nii").string() + ": ", 0), 0u)
+        << missingVolume;
+    // The reader's own field stays in the message after the data file.
+    std::string broken = errorIn(R"("meshes": [{"file": "broken.stl"}])");
+    EXPECT_EQ(broken.rfind("plan.json: meshes[0].file: " + (folder / "broken.stl").string() + ": ", 0), 0u) << broken;
+}
+
 // What a reader found (here: an image stack without spacing, so 1 mm was
 // assumed) stays with the loaded scene, naming the volume, for render and view.
 TEST(SceneFile, ReaderWarningsStayWithTheScene) {
