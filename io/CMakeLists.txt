@@ -19,6 +19,7 @@ add_library(dovetail_io
   rescale.cpp
   raw_volume.cpp
   nifti_volume.cpp
+  nifti_header.cpp
   dicom_volume.cpp
   dicom_orientation.cpp
   slice_grid.cpp

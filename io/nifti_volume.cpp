@@ -2,6 +2,7 @@
 // .nii and .nii.gz, the world affine from the sform, else the qform, else the
 // voxel sizes; turned from NIfTI's RAS to the LPS patient coordinates DICOM
 // uses, so both kinds of study line up.
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <nifti2_io.h>
 
 #include "io/input_error.h"
+#include "io/nifti_header.h"
 #include "io/rescale.h"
 #include "io/volume_file.h"
 
@@ -37,6 +39,7 @@ bool scalarTypeOf(int datatype, ScalarType& type) {
 
 VolumeReadResult readNiftiVolume(const std::string& path) {
     nifti_set_debug_level(0);  // errors are reported here, not printed by the library
+    checkNiftiHeader(path);     // what niftilib would refuse without naming the field
     // The header first: nothing is allocated for the voxels until it is checked.
     std::unique_ptr<nifti_image, ImageDeleter> image(nifti_image_read(path.c_str(), 0));
     if (!image) throw InputError(path, "header", "not a readable NIfTI file (truncated or corrupt header)");
@@ -81,6 +84,15 @@ VolumeReadResult readNiftiVolume(const std::string& path) {
         m.m[3][3] = 1;
         result.warnings.push_back("no sform or qform: voxel sizes only, origin at the first voxel");
     }
+    // niftilib takes the matrices as written: a NaN in the header would place the volume nowhere.
+    for (int row = 0; row < 3; ++row)
+        for (int column = 0; column < 4; ++column)
+            if (!std::isfinite(m.m[row][column]))
+                throw InputError(path,
+                                 image->sform_code > 0   ? std::string("srow_") + "xyz"[row]
+                                 : image->qform_code > 0 ? "quatern_b..d, qoffset_x..z or pixdim"
+                                                         : "pixdim",
+                                 "not a finite number");
     glm::dmat4 affine(1.0);
     for (int row = 0; row < 4; ++row)
         for (int column = 0; column < 4; ++column) affine[column][row] = m.m[row][column];

@@ -61,6 +61,13 @@ bool isMgh(const std::string& bytes) {
     return integer(0) == 1 && integer(4) > 0 && integer(8) > 0 && integer(12) > 0 && integer(16) > 0 &&
            (type == 0 || type == 1 || type == 3 || type == 4);
 }
+bool hasNiftiName(const std::string& path) {
+    std::string name = fs::path(path).filename().string();
+    auto endsWith = [&](const std::string& end) {
+        return name.size() >= end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0;
+    };
+    return endsWith(".nii") || endsWith(".nii.gz");
+}
 bool isTar(const std::string& bytes) { return bytes.size() >= 262 && bytes.compare(257, 5, "ustar") == 0; }
 bool isTiff(const std::string& bytes) {
     return bytes.size() >= 4 && (bytes.compare(0, 4, "II*\0", 4) == 0 || bytes.compare(0, 4, "MM\0*", 4) == 0);
@@ -94,6 +101,8 @@ VolumeReadResult readVolumeFile(const std::string& path, const VolumeReadOptions
     if (isMgh(bytes))
         throw InputError(path, "", "a FreeSurfer MGH volume: not supported (convert it to NIfTI, e.g. with "
                                    "FreeSurfer's mri_convert or nibabel)");
+    // Named as NIfTI but without its magic (or cut short): its header check names the field.
+    if (hasNiftiName(path)) return readNiftiVolume(path);
     size_t start = bytes.find_first_not_of(" \t\r\n");
     if (start != std::string::npos && bytes[start] == '{') return readRawVolume(path);
     throw InputError(path, "", "not a volume format Dovetail reads (DICOM, NIfTI-1 or -2, InVesalius 3, TIFF, "

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -304,4 +305,76 @@ TEST(VolumeFile, UnknownContentIsNamed) {
         EXPECT_NE(std::string(error.what()).find("notes.txt"), std::string::npos);
     }
     EXPECT_THROW(readVolumeFile((folder / "missing.nii").string()), InputError);
+}
+
+namespace {
+// A 2 x 2 x 2 uint8 NIfTI-1 file with an sform (1 mm, code 1), little-endian,
+// each header field at its nifti1.h offset; `damage` edits the header first.
+void writeSmallNifti(const fs::path& path, const std::function<void(std::string&)>& damage) {
+    std::string header(352, '\0');  // 348 bytes and the 4-byte extension flag
+    auto put16 = [&](size_t at, int16_t value) { std::memcpy(&header[at], &value, 2); };
+    auto putFloat = [&](size_t at, float value) { std::memcpy(&header[at], &value, 4); };
+    int32_t size = 348;
+    std::memcpy(&header[0], &size, 4);
+    const int16_t dims[8] = {3, 2, 2, 2, 1, 1, 1, 1};
+    for (int k = 0; k < 8; ++k) put16(40 + 2 * k, dims[k]);
+    put16(70, 2);  // DT_UINT8
+    put16(72, 8);  // bitpix
+    for (int k = 0; k < 8; ++k) putFloat(76 + 4 * k, 1.0f);
+    putFloat(108, 352.0f);  // vox_offset
+    put16(254, 1);          // sform_code
+    for (int row = 0; row < 3; ++row) putFloat(280 + 16 * row + 4 * row, 1.0f);
+    std::memcpy(&header[344], "n+1\0", 4);
+    damage(header);
+    std::ofstream(path, std::ios::binary) << header << std::string(8, '\x07');
+}
+
+std::string niftiError(const fs::path& path) {
+    try {
+        readVolumeFile(path.string());
+    } catch (const InputError& error) {
+        return error.what();
+    }
+    return "";
+}
+}  // namespace
+
+// What niftilib refuses with a bare "corrupt header" (or takes as written,
+// NaN included) is named by its header field.
+TEST(Nifti, BadHeaderFieldsAreNamed) {
+    fs::path folder = scratch("nifti_header");
+    fs::path file = folder / "small.nii";
+    writeSmallNifti(file, [](std::string&) {});
+    ASSERT_EQ(readVolumeFile(file.string()).volume.dims, glm::ivec3(2, 2, 2));  // undamaged, it reads
+    auto put16 = [](size_t at, int16_t value) {
+        return [=](std::string& header) { std::memcpy(&header[at], &value, 2); };
+    };
+    const std::pair<std::function<void(std::string&)>, std::string> cases[] = {
+        {[](std::string& h) { int32_t s = 123; std::memcpy(&h[0], &s, 4); },
+         "sizeof_hdr: is 123, expected 348 (NIfTI-1) or 540 (NIfTI-2)"},
+        {[](std::string& h) { std::memcpy(&h[344], "xyz\0", 4); }, "magic: "},
+        {put16(40, 9), "dim[0]: is 9, expected 1 to 7"},
+        {put16(40, 0), "dim[0]: is 0, expected 1 to 7"},
+        {put16(44, 0), "dim[2]: is 0, expected at least 1"},
+        {put16(46, -3), "dim[3]: is -3, expected at least 1"},
+        {put16(70, 77), "datatype: unknown code 77"},
+        {[](std::string& h) { float nan = std::nanf(""); std::memcpy(&h[296 + 12], &nan, 4); },
+         "srow_y: not a finite number"},
+        // 200 bytes of header and the 8 of data.
+        {[](std::string& h) { h.resize(200); }, "header: truncated: 208 bytes, a NIfTI-1 header is 348"},
+    };
+    for (const auto& [damage, expected] : cases) {
+        writeSmallNifti(file, damage);
+        std::string message = niftiError(file);
+        EXPECT_EQ(message.rfind(file.string() + ": " + expected, 0), 0u) << "expected " << expected << "\ngot " << message;
+    }
+    // A big-endian header is read in its own byte order (nibabel's anatomical.nii is one).
+    REQUIRE_DATA(kNibabel / "anatomical.nii");
+    std::ifstream in(kNibabel / "anatomical.nii", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes[42] = 0, bytes[43] = 0;  // dim[1] = 0, big-endian
+    fs::path bigEndian = folder / "anatomical_damaged.nii";
+    std::ofstream(bigEndian, std::ios::binary) << bytes;
+    std::string message = niftiError(bigEndian);
+    EXPECT_EQ(message.rfind(bigEndian.string() + ": dim[1]: is 0, expected at least 1", 0), 0u) << message;
 }
