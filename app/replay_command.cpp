@@ -24,6 +24,7 @@
 #include "render/gl_context.h"
 #include "render/reference/reference_renderer.h"
 #include "render/renderer_update.h"
+#include "render/sample_positions.h"
 #include "render/slab_renderer.h"
 #include "scene/scene_objects.h"
 
@@ -251,8 +252,12 @@ int replay(const Options& options, Document& document, SessionPlayer& player) {
             video->add(image);
         }
         std::optional<ErrorMetrics> error;
-        if (options.errorVs && frame % options.errorEvery == 0)
+        if (options.errorVs && frame % options.errorEvery == 0) {
+            // With MSAA the reference traces the context's sample positions (as render --error-vs does);
+            // asked per frame, since a session's render event may change the samples.
+            reference.samplePositions = querySamplePattern(document.scene().render.msaa).positions;
             error = compareImages(image, renderReference(document.scene(), reference));
+        }
         csv += csvRow(frame, times[frame], renderer.stats(), error);
         progress.update(frame + 1);
     }

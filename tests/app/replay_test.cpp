@@ -245,6 +245,32 @@ TEST_F(Replay, StatsHaveARowPerFrameAndTheErrorEveryNFrames) {
     EXPECT_EQ(readBytes(plot).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
+// With MSAA the error is measured as `render --error-vs` measures it: the
+// reference at the context's sample positions (it was refused: "the reference
+// needs the GL context's sample positions"). With --fps, frame 0 shows t = 0,
+// before the first event: the scene itself, so both print the same RMSE (both
+// %.6g of the same two images).
+TEST_F(Replay, TheErrorWithMsaaIsRenderErrorVsOfTheSameState) {
+    fs::path s = session(kEvents);
+    fs::path csv = folder_ / "frames.csv";
+    Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string() +
+                           " --fps 10 --msaa 4 --error-vs slab --error-every 4 --stats " + csv.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream in(csv);
+    std::string header, first;
+    std::getline(in, header);
+    std::getline(in, first);
+    const size_t rmseColumn = 13;  // frame, t, ..., fragment_overflow, rmse
+    std::string rmse = first;
+    for (size_t column = 0; column < rmseColumn; ++column) rmse = rmse.substr(rmse.find(',') + 1);
+    rmse = rmse.substr(0, rmse.find(','));
+    ASSERT_FALSE(rmse.empty()) << first;
+    Result render = runDovetail("render " + (folder_ / "scenes" / "scene.json").string() + " -o " +
+                                (folder_ / "scene.png").string() + " --msaa 4 --error-vs slab --json");
+    ASSERT_EQ(render.code, 0) << render.output;
+    EXPECT_NE(render.output.find("\"rmse\": " + rmse + ","), std::string::npos) << rmse << "\n" << render.output;
+}
+
 // The committed sessions name their scenes by the current hash and every event
 // reads against them (run sample_data/sessions/make_sessions.py after editing a
 // scene). Those on the real studies need sample_data/generated (./run test makes it).
