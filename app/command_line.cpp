@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/file_names.h"
+#include "io/input_error.h"
 #include "io/whole_file.h"
 
 namespace dovetail {
@@ -64,7 +65,8 @@ std::optional<std::string> CommandLine::outputPath(const std::string& name,
     }
     if (!known) throw UsageError(shown + "expected a " + expected + " file");
     std::string reason = unwritablePathReason(*path);
-    if (!reason.empty()) throw UsageError(shown + reason);
+    // Not a usage mistake: the message alone, without the usage text after it.
+    if (!reason.empty()) throw InputError(shown.substr(0, shown.size() - 2), "", reason);
     return path;
 }
 

@@ -187,8 +187,12 @@ TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
     fs::path scene = writeScene(folder, "good.json", kGoodScene);
     std::ofstream(folder / "plain.txt") << "not a folder";
     const std::string image = (folder / "first.png").string(), stats = (folder / "first.json").string();
+    // A wrong extension is a usage mistake (the usage follows the message); a
+    // folder that is not there is the file system's: the message alone, not
+    // 25 lines of usage burying it.
     struct Case {
         std::string arguments, message;
+        bool usage = false;
     };
     const std::string missing = (folder / "missing").string();
     const Case cases[] = {
@@ -197,10 +201,11 @@ TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
         {"-o " + image + " --stats " + (folder / "plain.txt/s.json").string(),
          "--stats " + (folder / "plain.txt/s.json").string() + ": " + (folder / "plain.txt").string() + " is not a folder"},
         {"-o " + image + " --stats " + (folder / "s.txt").string(),
-         "--stats " + (folder / "s.txt").string() + ": expected a .json file"},
+         "--stats " + (folder / "s.txt").string() + ": expected a .json file", true},
         {"-o " + missing + "/out.png --stats " + stats, "-o " + missing + "/out.png: the folder " + missing + " does not exist"},
-        {"-o " + folder.string() + "/ --stats " + stats, "-o " + folder.string() + "/: expected a .png or .pfm file"},
-        {"-o " + (folder / "out.jpg").string(), "-o " + (folder / "out.jpg").string() + ": expected a .png or .pfm file"},
+        {"-o " + folder.string() + "/ --stats " + stats, "-o " + folder.string() + "/: expected a .png or .pfm file", true},
+        {"-o " + (folder / "out.jpg").string(), "-o " + (folder / "out.jpg").string() + ": expected a .png or .pfm file",
+         true},
     };
     for (const Case& c : cases) {
         fs::remove(image);
@@ -208,6 +213,7 @@ TEST(Cli, OutputPathsAreCheckedBeforeTheWork) {
         Result r = runDovetail("render " + scene.string() + " " + c.arguments);
         EXPECT_EQ(r.code, 2) << c.arguments << "\n" << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+        EXPECT_EQ(r.output.find("--width W --height H") != std::string::npos, c.usage) << c.arguments << "\n" << r.output;
         EXPECT_FALSE(fs::exists(image)) << c.arguments;
         EXPECT_FALSE(fs::exists(stats)) << c.arguments;
     }
