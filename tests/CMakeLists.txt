@@ -52,10 +52,12 @@ target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
 # Meshes coloured by clearance bands (issue 13, item 3).
 target_sources(gl_tests PRIVATE render/vertex_bands_test.cpp)
 # Early termination and the fragment counts (issue 12, item 4).
-target_sources(gl_tests PRIVATE render/early_termination_test.cpp)
+target_sources(gl_tests PRIVATE render/early_termination_test.cpp render/counted_frame.cpp
+  render/early_termination_placement_test.cpp)
 target_sources(gl_tests PRIVATE render/transfer_capacity_test.cpp)
 # Shaded volumes against closed forms and both references (issue 12, item 5).
-dovetail_test(shading_tests render/gl_test_support.cpp render/volume_shading_test.cpp)
+dovetail_test(shading_tests render/gl_test_support.cpp render/volume_shading_test.cpp
+  render/exact_shading_step_test.cpp)
 target_link_libraries(shading_tests PRIVATE dovetail_render dovetail_edit)
 
 # The viewer's GL-free maths: rays, frames and poses, handles, camera views.

@@ -18,6 +18,7 @@
 #include "render/gl_context.h"
 #include "render/saturation_mask.h"
 #include "render/slab_renderer.h"
+#include "tests/render/counted_frame.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -26,30 +27,6 @@ using namespace dovetail::testing;
 namespace {
 
 constexpr double kBound = SaturationMask::kRemainingTransmittance + 1e-5;
-
-struct Frame {
-    Image image;
-    FrameStats stats;
-};
-
-Frame renderCounted(const Scene& scene) {
-    render(Scene{});  // makes the shared context current
-    SlabRenderer renderer;
-    renderer.setScene(scene);
-    renderer.setCountFragments(true);
-    renderer.render(scene);
-    Frame frame;
-    renderer.readImage(frame.image);
-    frame.stats = renderer.stats();
-    return frame;
-}
-
-double largestDifference(const Image& a, const Image& b) {
-    double largest = 0.0;
-    for (size_t i = 0; i < a.pixels.size(); ++i)
-        for (int c = 0; c < 3; ++c) largest = std::max(largest, double(std::abs(a.pixels[i][c] - b.pixels[i][c])));
-    return largest;
-}
 
 // A dense gel (half opaque per mm) with translucent squares inside and an
 // opaque one behind it, seen in perspective, the slab correction on.
@@ -66,11 +43,11 @@ Scene denseGelScene(int slices) {
 
 // Termination on and off: no channel of any pixel further apart than the
 // bound; returns the frame with it on.
-Frame expectWithinBound(Scene scene, const std::string& what) {
+CountedFrame expectWithinBound(Scene scene, const std::string& what) {
     scene.render.earlyTermination = false;
-    Frame off = renderCounted(scene);
+    CountedFrame off = renderCounted(scene);
     scene.render.earlyTermination = true;
-    Frame on = renderCounted(scene);
+    CountedFrame on = renderCounted(scene);
     EXPECT_LE(largestDifference(on.image, off.image), kBound) << what;
     EXPECT_EQ(off.stats.terminationPasses, 0) << what;
     EXPECT_EQ(off.stats.sliceFragmentsSkipped + off.stats.polygonFragmentsSkipped, 0u) << what;
@@ -92,7 +69,7 @@ TEST(EarlyTermination, MovesNoPixelByMoreThanItsBoundInEveryOrder) {
             scene.render.intraSlabOrder = order;
             scene.render.msaa = msaa;
             std::string what = std::string(intraSlabOrderName(order)) + ", msaa " + std::to_string(msaa);
-            Frame on = expectWithinBound(scene, what);
+            CountedFrame on = expectWithinBound(scene, what);
             // Not vacuous: the gel stops most of the box's pixels.
             EXPECT_GT(on.stats.terminationPasses, 0) << what;
             EXPECT_GT(on.stats.skippedShare(), 0.5) << what;
@@ -111,7 +88,7 @@ TEST(EarlyTermination, CountsFollowTheClosedForm) {
     scene.meshes.push_back(flatSquare(kBoxSize - 0.7, 32.0, {0.2, 0.9, 0.3, 0.5}));  // in front: shaded
     scene.meshes.push_back(flatSquare(10.3, 32.0, {0.9, 0.2, 0.3, 0.5}));            // deep: skipped
     scene.render.earlyTermination = true;
-    Frame on = renderCounted(scene);
+    CountedFrame on = renderCounted(scene);
     EXPECT_EQ(on.stats.sliceFragmentsShaded, 12u * 4096u);
     EXPECT_EQ(on.stats.sliceFragmentsSkipped, 52u * 4096u);
     EXPECT_EQ(on.stats.polygonFragmentsShaded, 32u * 32u);
@@ -126,7 +103,7 @@ TEST(EarlyTermination, CountsFollowTheClosedForm) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], exact[c], kBound) << "channel " << c;
 
     scene.render.earlyTermination = false;
-    Frame off = renderCounted(scene);
+    CountedFrame off = renderCounted(scene);
     EXPECT_EQ(off.stats.sliceFragmentsShaded, 64u * 4096u);
     EXPECT_EQ(off.stats.polygonFragmentsShaded, 2u * 32u * 32u);
     EXPECT_LE(largestDifference(on.image, off.image), kBound);
@@ -138,9 +115,9 @@ TEST(EarlyTermination, ChangesNothingWhereNoPixelSaturates) {
     scene.volumes.push_back(gelBox({0.9, 0.6, 0.3}, 0.02));
     scene.meshes.push_back(flatSquare(30.0, 30.0, {0.1, 0.9, 0.2, 0.6}));
     scene.render.earlyTermination = false;
-    Frame off = renderCounted(scene);
+    CountedFrame off = renderCounted(scene);
     scene.render.earlyTermination = true;
-    Frame on = renderCounted(scene);
+    CountedFrame on = renderCounted(scene);
     EXPECT_TRUE(sameBytes(on.image, off.image));
     EXPECT_EQ(on.stats.sliceFragmentsSkipped, 0u);
     EXPECT_GT(on.stats.terminationPasses, 0);

@@ -1,0 +1,30 @@
+#include "tests/render/counted_frame.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/slab_renderer.h"
+#include "tests/render/gl_test_support.h"
+
+namespace dovetail::testing {
+
+CountedFrame renderCounted(const Scene& scene) {
+    render(Scene{});  // makes the shared context current
+    SlabRenderer renderer;
+    renderer.setScene(scene);
+    renderer.setCountFragments(true);
+    renderer.render(scene);
+    CountedFrame frame;
+    renderer.readImage(frame.image);
+    frame.stats = renderer.stats();
+    return frame;
+}
+
+double largestDifference(const Image& a, const Image& b) {
+    double largest = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) largest = std::max(largest, double(std::abs(a.pixels[i][c] - b.pixels[i][c])));
+    return largest;
+}
+
+}  // namespace dovetail::testing
