@@ -66,7 +66,8 @@ void SaturationMask::mark(const RenderTarget& target, const glm::mat4& projectio
     setUniform(saturation_, static_cast<float>(1.0 - kRemainingTransmittance));
     setUniform(projection_, projection);
     gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    gl::Disable(GL_DEPTH_TEST);
+    // The depth test stays on: a pixel whose opaque surface is nearer than
+    // the next slice is left live (saturation_mask.h).
     gl::Disable(GL_CLIP_DISTANCE0);
     gl::Disable(GL_CLIP_DISTANCE1);
     ++passes_;
@@ -81,7 +82,6 @@ void SaturationMask::mark(const RenderTarget& target, const glm::mat4& projectio
     testLiveAfter(passes_);
     gl::Enable(GL_CLIP_DISTANCE0);
     gl::Enable(GL_CLIP_DISTANCE1);
-    gl::Enable(GL_DEPTH_TEST);
     gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     if (!framebufferFetch_) {
         gl::BindTexture(textureTarget, static_cast<GLuint>(previous));

@@ -15,6 +15,14 @@
 // accumulated so far and S within [0, 1]; the terminated one is C + T bg (the
 // background is still composited). So no channel moves by more than
 // T <= kRemainingTransmittance = 1/1024, a quarter of an 8-bit step.
+// Opaque surfaces are the exception: drawn at the end of the frame, their
+// colour is corrected for the slice in front of them (polygon.frag), by up to
+// 1 / (transmittance of that slice's share behind the surface), so S is not
+// within [0, 1] if that slice was drawn before the cut. The mask is therefore
+// drawn at the plane of the next slice, depth-tested against the opaque
+// depth: a pixel whose opaque surface lies nearer (in a bucket already drawn)
+// is never marked, and loses nothing by it (every later draw there fails the
+// depth test anyway). Tested: tests/render/early_termination_placement_test.cpp.
 //
 // Stencil values: kLive (the clear value) for a pixel still composited;
 // mask pass j (from 1) writes j. A draw after j passes is tested with
@@ -43,10 +51,11 @@ public:
     // Before a frame's composite (the stencil cleared to kLive): the stencil
     // test on when `enabled`, every pixel live.
     void begin(bool enabled);
-    // Marks the saturated pixels of `target` (being drawn into) under the
-    // slice just drawn: `count` vertices from `first` of the bound vertex
-    // array (eye coordinates). Leaves the depth test, colour writes and clip
-    // distances on, as the frame draws, and its own program in use.
+    // Marks the saturated pixels of `target` (being drawn into) where the
+    // next slice lies in front of the opaque depth: `count` vertices from
+    // `first` of the bound vertex array (that slice's polygon, eye
+    // coordinates), depth-tested without writing depth. Leaves colour writes
+    // and clip distances on, as the frame draws, and its own program in use.
     void mark(const RenderTarget& target, const glm::mat4& projection, int first, int count);
     bool enabled() const { return enabled_; }
     int passes() const { return passes_; }

@@ -310,10 +310,11 @@ void SlabRenderer::draw(const Scene& scene) {
         passesBefore_[b] = saturation_.passes();
         if (b < layout.sliceCount) drawSlice(b), ++slicesSincePass;
         drawBucket(b);
-        // Between a bucket and the next slice: what is left is a whole composite (saturation_mask.h).
+        // Between a bucket and the next slice: what is left is a whole composite
+        // (saturation_mask.h); marked at the next slice's plane, behind every drawn bucket.
         if (saturation_.enabled() && b > 0 && slicesSincePass >= interval) {
             gl::BindVertexArray(sliceArray_);
-            saturation_.mark(target_, projection, slices_.polygons().first(b), slices_.polygons().count(b));
+            saturation_.mark(target_, projection, slices_.polygons().first(b - 1), slices_.polygons().count(b - 1));
             slicesSincePass = 0;
             currentProgram_ = 0;
         }
