@@ -11,6 +11,8 @@ add_library(dovetail_edit
   session_player.cpp
   scalpel_depth_command.cpp
   scalpel_path_command.cpp
-  clearance_setups_command.cpp)
+  clearance_setups_command.cpp
+  plan_list_commands.cpp
+  scalpel_blade_command.cpp)
 target_link_libraries(dovetail_edit PUBLIC dovetail_scene dovetail_io nlohmann_json::nlohmann_json
   PRIVATE dovetail_planning)  # the scalpel's pose on its path

@@ -1,6 +1,8 @@
 #include "edit/scene_commands.h"
 
 #include "edit/clearance_setups_command.h"
+#include "edit/plan_list_commands.h"
+#include "edit/scalpel_blade_command.h"
 #include "edit/scalpel_depth_command.h"
 #include "edit/scalpel_path_command.h"
 #include "io/scene_values.h"
@@ -108,7 +110,9 @@ void addSceneCommands(CommandRegistry& registry) {
     addPropertyCommand<CameraProperty>(registry);
     addScalpelDepthCommand(registry);
     addScalpelPathCommand(registry);
+    addScalpelBladeCommand(registry);
     addClearancesCommand(registry);
+    addPlanListCommands(registry);
 }
 
 std::vector<std::unique_ptr<Command>> currentStateCommands(const Scene& scene) {
@@ -126,6 +130,12 @@ std::vector<std::unique_ptr<Command>> currentStateCommands(const Scene& scene) {
         commands.push_back(std::make_unique<SetMeshAppearance>(mesh.id, MeshAppearance{mesh.color, mesh.lit}));
         commands.push_back(std::make_unique<SetMeshVisibility>(mesh.id, mesh.visible));
     }
+    // The planning tools' lists, whole: a plan opened and edited before
+    // recording holds others than its file (a path removed, a pair added).
+    commands.push_back(std::make_unique<SetClearances>(scene.clearances));
+    commands.push_back(std::make_unique<SetScalpelPaths>(scene.scalpelPaths));
+    commands.push_back(std::make_unique<SetLandmarks>(scene.plan.landmarks));
+    commands.push_back(std::make_unique<SetMeasurements>(scene.plan.measurements));
     return commands;
 }
 

@@ -182,7 +182,8 @@ extern template class SetProperty<CameraProperty>;
 void addSceneCommands(CommandRegistry& registry);
 
 // Commands that set every recordable property of `scene` to its current
-// value: a recording's starting state, a replay's reset.
+// value, and its clearances, scalpel paths, landmarks and measurements whole
+// (plan_list_commands.h): a recording's starting state, a replay's reset.
 std::vector<std::unique_ptr<Command>> currentStateCommands(const Scene& scene);
 
 }  // namespace dovetail

@@ -19,10 +19,9 @@ nlohmann::json pointsJson(const std::vector<glm::dvec3>& points) {
     return list;
 }
 
+// `key`: the list's name, for the message about a repeated name.
 template <typename Read>
-void readNamedList(const JsonFields& root, const char* key, Read read) {
-    if (!root.has(key)) return;
-    JsonFields list = root.child(key);
+void readNamedList(const JsonFields& list, const char* key, Read read) {
     std::set<std::string> names;
     for (size_t i = 0; i < list.arraySize(); ++i) {
         JsonFields item = list.element(i);
@@ -33,6 +32,15 @@ void readNamedList(const JsonFields& root, const char* key, Read read) {
         if (!names.insert(name).second) item.child("name").fail("the name '" + name + "' is already used in " + key);
         read(item, name);
     }
+}
+
+using Ordered = nlohmann::ordered_json;
+
+// The name first, as the plan writes objects.
+Ordered named(const std::string& name, const nlohmann::json& form) {
+    Ordered item{{"name", name}};
+    for (const auto& [key, value] : form.items()) item[key] = Ordered(value);
+    return item;
 }
 
 }  // namespace
@@ -86,31 +94,43 @@ std::vector<glm::dvec3> readMeasurementPoints(const JsonFields& points) {
     return read;
 }
 
+std::vector<LandmarkPair> readLandmarks(const JsonFields& list, const Scene& scene) {
+    std::vector<LandmarkPair> pairs;
+    readNamedList(list, "landmarks", [&](const JsonFields& item, const std::string& name) {
+        pairs.push_back(readLandmark(item, scene, name));
+    });
+    return pairs;
+}
+
+nlohmann::ordered_json landmarksJson(const Scene& scene, const std::vector<LandmarkPair>& pairs) {
+    Ordered list = Ordered::array();
+    for (const LandmarkPair& pair : pairs) list.push_back(named(pair.name, landmarkJson(scene, pair)));
+    return list;
+}
+
+std::vector<Measurement> readMeasurements(const JsonFields& list) {
+    std::vector<Measurement> measurements;
+    readNamedList(list, "measurements", [&](const JsonFields& item, const std::string& name) {
+        measurements.push_back(readMeasurement(item, name));
+    });
+    return measurements;
+}
+
+nlohmann::ordered_json measurementsJson(const std::vector<Measurement>& measurements) {
+    Ordered list = Ordered::array();
+    for (const Measurement& measurement : measurements)
+        list.push_back(named(measurement.name, measurementJson(measurement)));
+    return list;
+}
+
 void readPlanObjects(const JsonFields& root, Scene& scene) {
-    readNamedList(root, "landmarks", [&](const JsonFields& item, const std::string& name) {
-        scene.plan.landmarks.push_back(readLandmark(item, scene, name));
-    });
-    readNamedList(root, "measurements", [&](const JsonFields& item, const std::string& name) {
-        scene.plan.measurements.push_back(readMeasurement(item, name));
-    });
+    if (root.has("landmarks")) scene.plan.landmarks = readLandmarks(root.child("landmarks"), scene);
+    if (root.has("measurements")) scene.plan.measurements = readMeasurements(root.child("measurements"));
 }
 
 void writePlanObjects(const Scene& scene, nlohmann::ordered_json& root) {
-    using Ordered = nlohmann::ordered_json;  // the name first, as the plan writes objects
-    auto named = [](const std::string& name, const nlohmann::json& form) {
-        Ordered item{{"name", name}};
-        for (const auto& [key, value] : form.items()) item[key] = Ordered(value);
-        return item;
-    };
-    if (!scene.plan.landmarks.empty()) {
-        Ordered& list = root["landmarks"] = Ordered::array();
-        for (const LandmarkPair& pair : scene.plan.landmarks) list.push_back(named(pair.name, landmarkJson(scene, pair)));
-    }
-    if (!scene.plan.measurements.empty()) {
-        Ordered& list = root["measurements"] = Ordered::array();
-        for (const Measurement& measurement : scene.plan.measurements)
-            list.push_back(named(measurement.name, measurementJson(measurement)));
-    }
+    if (!scene.plan.landmarks.empty()) root["landmarks"] = landmarksJson(scene, scene.plan.landmarks);
+    if (!scene.plan.measurements.empty()) root["measurements"] = measurementsJson(scene.plan.measurements);
 }
 
 }  // namespace dovetail

@@ -26,6 +26,14 @@ std::vector<glm::dvec3> readMeasurementPoints(const JsonFields& points);
 // A point a plan can hold: finite and within the world's float range.
 void readPlanPoint(const JsonFields& node, glm::dvec3& point);
 
+// A "landmarks" or "measurements" list ({"name": ..., and the form above}),
+// names unique in the list, both ways: the plan's lists, and the events that
+// set a list whole (edit/plan_list_commands.h).
+std::vector<LandmarkPair> readLandmarks(const JsonFields& list, const Scene& scene);
+nlohmann::ordered_json landmarksJson(const Scene& scene, const std::vector<LandmarkPair>& pairs);
+std::vector<Measurement> readMeasurements(const JsonFields& list);
+nlohmann::ordered_json measurementsJson(const std::vector<Measurement>& measurements);
+
 // The file's optional "landmarks" and "measurements" lists ({"name": ..., and
 // the form above}), names unique in each list, into scene.plan.
 void readPlanObjects(const JsonFields& root, Scene& scene);

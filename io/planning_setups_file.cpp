@@ -108,6 +108,30 @@ nlohmann::ordered_json scalpelPathJson(const Scene& scene, const ScalpelPath& pa
     return node;
 }
 
+std::vector<ScalpelPath> readScalpelPaths(const JsonFields& list, const Scene& scene) {
+    std::vector<ScalpelPath> paths;
+    for (size_t i = 0; i < list.arraySize(); ++i) {
+        JsonFields node = list.element(i);
+        if (!node.has("mesh")) node.fail("expected 'mesh'");
+        ScalpelPath path = readScalpelPath(node, scene, meshNamed(node.child("mesh"), scene));
+        for (const ScalpelPath& earlier : paths)
+            if (earlier.mesh == path.mesh) node.child("mesh").fail("this mesh already has a path: one path a blade");
+        paths.push_back(path);
+    }
+    return paths;
+}
+
+nlohmann::ordered_json scalpelPathsJson(const Scene& scene, const std::vector<ScalpelPath>& paths) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const ScalpelPath& path : paths) {
+        nlohmann::ordered_json node;
+        node["mesh"] = nameOf(scene, path.mesh);
+        node.update(scalpelPathJson(scene, path));
+        list.push_back(node);
+    }
+    return list;
+}
+
 std::vector<ClearanceSetup> readClearances(const JsonFields& list, const Scene& scene) {
     std::vector<ClearanceSetup> setups;
     for (size_t i = 0; i < list.arraySize(); ++i) {
@@ -142,27 +166,14 @@ void readPlanningSetups(const JsonFields& root, Scene& scene) {
         scene.clearances.insert(scene.clearances.end(), read.begin(), read.end());
     }
     if (root.has("scalpel_paths")) {
-        JsonFields list = root.child("scalpel_paths");
-        for (size_t i = 0; i < list.arraySize(); ++i) {
-            JsonFields node = list.element(i);
-            if (!node.has("mesh")) node.fail("expected 'mesh'");
-            scene.scalpelPaths.push_back(readScalpelPath(node, scene, meshNamed(node.child("mesh"), scene)));
-        }
+        std::vector<ScalpelPath> read = readScalpelPaths(root.child("scalpel_paths"), scene);
+        scene.scalpelPaths.insert(scene.scalpelPaths.end(), read.begin(), read.end());
     }
 }
 
 void writePlanningSetups(const Scene& scene, nlohmann::ordered_json& root) {
     if (!scene.clearances.empty()) root["clearances"] = clearancesJson(scene, scene.clearances);
-    if (!scene.scalpelPaths.empty()) {
-        nlohmann::ordered_json list = nlohmann::ordered_json::array();
-        for (const ScalpelPath& path : scene.scalpelPaths) {
-            nlohmann::ordered_json node;
-            node["mesh"] = nameOf(scene, path.mesh);
-            node.update(scalpelPathJson(scene, path));
-            list.push_back(node);
-        }
-        root["scalpel_paths"] = list;
-    }
+    if (!scene.scalpelPaths.empty()) root["scalpel_paths"] = scalpelPathsJson(scene, scene.scalpelPaths);
 }
 
 }  // namespace dovetail

@@ -30,5 +30,8 @@ double readScalpelDepth(const JsonFields& node, const ScalpelPath& path);
 // holds them; the path edit (edit/scalpel_path_command.h) reads and writes them.
 ScalpelPath readScalpelPath(const JsonFields& node, const Scene& scene, ObjectId mesh);
 nlohmann::ordered_json scalpelPathJson(const Scene& scene, const ScalpelPath& path);
+// A "scalpel_paths" list (each path with its "mesh"; one path a mesh), both ways.
+std::vector<ScalpelPath> readScalpelPaths(const JsonFields& list, const Scene& scene);
+nlohmann::ordered_json scalpelPathsJson(const Scene& scene, const std::vector<ScalpelPath>& paths);
 
 }  // namespace dovetail

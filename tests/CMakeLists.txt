@@ -24,6 +24,8 @@ dovetail_test(edit_tests edit/command_test.cpp edit/document_test.cpp edit/sessi
 target_link_libraries(edit_tests PRIVATE dovetail_edit)
 target_sources(edit_tests PRIVATE edit/scalpel_depth_test.cpp edit/scalpel_path_command_test.cpp)  # issue 13, item 5
 target_sources(edit_tests PRIVATE edit/clearance_setups_command_test.cpp)  # issue 13, item 3
+# Issue 13's leftovers: a path's blade changed; the planning lists set whole (the recorder's starting state).
+target_sources(edit_tests PRIVATE edit/scalpel_blade_command_test.cpp edit/plan_list_commands_test.cpp)
 target_link_libraries(edit_tests PRIVATE dovetail_planning)
 
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
@@ -135,7 +137,7 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   add_dependencies(landmark_window_tests dovetail)
   # The scalpel-path panel: the depth slider, the profile, the view along the path (issue 13, items 4-5).
   dovetail_test(scalpel_path_window_tests ui/scalpel_path_window_test.cpp ui/window_driver.cpp)
-  target_link_libraries(scalpel_path_window_tests PRIVATE nlohmann_json::nlohmann_json PkgConfig::X11)
+  target_link_libraries(scalpel_path_window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(scalpel_path_window_tests dovetail)
   # Clearance bands live while a mesh is dragged (issue 13, item 3).
   dovetail_test(clearance_window_tests ui/clearance_window_test.cpp ui/window_driver.cpp)

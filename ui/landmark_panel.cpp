@@ -15,10 +15,14 @@ ImVec4 lastItemBox() {
     return ImVec4(low.x, low.y, high.x, high.y);
 }
 
+nlohmann::json boxJson(const ImVec4& box) { return {box.x, box.y, box.z, box.w}; }
+
 const ImVec4 kRefusalColour(1.0f, 0.55f, 0.35f, 1.0f);
 
-// One pair: its points as numbers (applied on Enter, each a move of the pair), its residuals, delete.
-void pairRow(ViewerContext& context, const LandmarkRow& row, size_t number) {
+// One pair: its points as numbers (applied on Enter, each a move of the pair),
+// a button to pick each side again in the view, its residuals, delete.
+// `buttons` gets the pick buttons' boxes.
+void pairRow(ViewerContext& context, PickMode& pick, const LandmarkRow& row, size_t number, nlohmann::json& buttons) {
     const LandmarkPair& pair = row.pair;
     ImGui::PushID(pair.name.c_str());
     ImGui::Text("%zu", number);
@@ -31,13 +35,27 @@ void pairRow(ViewerContext& context, const LandmarkRow& row, size_t number) {
     else ImGui::TextDisabled("%.2f mm apart now", row.distanceNow);
     const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsScientific;
     LandmarkPair typed = pair;
+    const std::optional<LandmarkReplacing>& replacing = pick.replacing();
+    auto pickButton = [&](LandmarkSide side, const char* key) {
+        ImGui::SameLine();
+        const bool waiting = replacing && replacing->name == pair.name && replacing->side == side;
+        ImGui::PushID(key);
+        if (ImGui::SmallButton(waiting ? "click..." : "pick")) {
+            if (waiting) pick.escape();
+            else pick.startReplacing(pair, side);
+        }
+        ImGui::PopID();
+        buttons[key] = boxJson(lastItemBox());
+    };
     if (ImGui::InputScalarN("patient (mm)", ImGuiDataType_Double, &typed.fixed.x, 3, nullptr, nullptr, "%.2f", flags) &&
         typed.fixed != pair.fixed)
         context.execute(std::make_unique<EditLandmark>(PlanEdit::Move, typed));
+    pickButton(LandmarkSide::Patient, "patient");
     typed = pair;
     if (ImGui::InputScalarN("mesh (own mm)", ImGuiDataType_Double, &typed.moving.x, 3, nullptr, nullptr, "%.2f", flags) &&
         typed.moving != pair.moving)
         context.execute(std::make_unique<EditLandmark>(PlanEdit::Move, typed));
+    pickButton(LandmarkSide::Mesh, "mesh");
     if (remove) context.execute(std::make_unique<EditLandmark>(PlanEdit::Remove, pair));
     ImGui::PopID();
 }
@@ -72,7 +90,9 @@ void LandmarkPanel::draw(ViewerContext& context, PickMode& pick) {
     kind_ = RegistrationKind(kind);
 
     const LandmarkRegistrationView view = landmarkRegistrationView(scene, mesh->id, kind_);
-    for (size_t i = 0; i < view.rows.size(); ++i) pairRow(context, view.rows[i], i + 1);
+    rowButtons_ = nlohmann::json::object();
+    for (size_t i = 0; i < view.rows.size(); ++i)
+        pairRow(context, pick, view.rows[i], i + 1, rowButtons_[view.rows[i].pair.name]);
     if (view.fit) {
         ImGui::Text("FRE %.3f mm", view.fit->result.fre);
         ImGui::Text("expected TRE at the mesh centre %.3f mm", view.fit->treAtMeshCentre);
@@ -107,6 +127,12 @@ nlohmann::json LandmarkPanel::state(const ViewerContext& context, double pixelsP
     };
     state["pick_button"] = box(pickButton_);
     state["register_button"] = box(registerButton_);
+    // Each pair's buttons that pick its patient side and its mesh side again.
+    state["pick_again_buttons"] = nlohmann::json::object();
+    for (const auto& [name, buttons] : rowButtons_.items())
+        for (const auto& [side, b] : buttons.items())
+            state["pick_again_buttons"][name][side] =
+                box(ImVec4(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>()));
     const LandmarkRegistrationView view = landmarkRegistrationView(context.document.scene(), context.selectedMesh, kind_);
     state["refusal"] = view.refusal;
     state["registered"] = view.registered;

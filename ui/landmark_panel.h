@@ -1,6 +1,7 @@
 #pragma once
 // The landmark panel of the selected mesh (ImGui): its pairs, each point
-// editable as numbers, each pair's residual, deletion; the fit's FRE and the
+// editable as numbers or picked again in the view (one side, one click),
+// each pair's residual, deletion; the fit's FRE and the
 // expected TRE at the mesh's centre, rigid or similarity; Register, one
 // undoable command; the fit's refusal in words. The logic is
 // ui/landmark_registration.h's.
@@ -23,6 +24,7 @@ public:
 private:
     RegistrationKind kind_ = RegistrationKind::Rigid;
     ImVec4 pickButton_{0, 0, 0, 0}, registerButton_{0, 0, 0, 0};
+    nlohmann::json rowButtons_ = nlohmann::json::object();  // pair name -> {"patient": box, "mesh": box}
     bool shown_ = false;
 };
 

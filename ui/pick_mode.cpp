@@ -25,6 +25,12 @@ std::vector<std::string> namesOf(const std::vector<Item>& items) {
     return names;
 }
 
+const LandmarkPair* pairNamed(const Scene& scene, const std::string& name) {
+    for (const LandmarkPair& pair : scene.plan.landmarks)
+        if (pair.name == name) return &pair;
+    return nullptr;
+}
+
 }  // namespace
 
 std::string firstFreeName(const std::string& prefix, const std::vector<std::string>& taken) {
@@ -39,18 +45,57 @@ void PickMode::start(PickTool tool, ObjectId mesh) {
     mesh_ = tool == PickTool::Landmark ? mesh : kNoObjectId;
     pending_.clear();
     message_.clear();
+    replacing_.reset();
 }
 
 void PickMode::escape() {
     message_.clear();
-    if (!pending_.empty()) pending_.clear();
+    if (replacing_) endReplacing();
+    else if (!pending_.empty()) pending_.clear();
     else stop();
+}
+
+void PickMode::startReplacing(const LandmarkPair& pair, LandmarkSide side) {
+    const PickTool before = replacing_ ? replacing_->returnTo : tool_;
+    const ObjectId beforeMesh = replacing_ ? returnMesh_ : mesh_;
+    start(PickTool::Landmark, pair.mesh);
+    replacing_ = LandmarkReplacing{pair.name, side, before};
+    returnMesh_ = beforeMesh;
+}
+
+void PickMode::endReplacing() {
+    const PickTool tool = replacing_->returnTo;
+    start(tool, tool == PickTool::Landmark ? returnMesh_ : kNoObjectId);
+}
+
+PickOutcome PickMode::replace(const Scene& scene, const ScreenView& view, const glm::dvec2& pixel) {
+    PickOutcome outcome;
+    const LandmarkPair* pair = pairNamed(scene, replacing_->name);
+    const Mesh* mesh = pair ? findMesh(scene, pair->mesh) : nullptr;
+    if (!mesh) {  // undone or removed since
+        endReplacing();
+        outcome.message = message_ = "the pair '" + (pair ? pair->name : std::string()) + "' is gone: nothing re-placed";
+        return outcome;
+    }
+    outcome.pick = ScenePicker(scene, options()).pick(view.ray(pixel));
+    const bool patientSide = replacing_->side == LandmarkSide::Patient;
+    if (outcome.pick.kind == PickedKind::Nothing) {
+        outcome.message = message_ = patientSide ? "no volume under the cursor (its opacity stays under the threshold)"
+                                                 : "'" + mesh->name + "' is not under the cursor";
+        return outcome;
+    }
+    LandmarkPair moved = *pair;
+    if (patientSide) moved.fixed = outcome.pick.world;
+    else moved.moving = outcome.pick.local;  // the mesh's own frame, as a pair first placed
+    outcome.command = std::make_unique<EditLandmark>(PlanEdit::Move, moved);
+    endReplacing();
+    return outcome;
 }
 
 PickOptions PickMode::options() const {
     PickOptions options;
     if (tool_ == PickTool::Landmark) {
-        const bool patientSide = pending_.empty();
+        const bool patientSide = replacing_ ? replacing_->side == LandmarkSide::Patient : pending_.empty();
         options.meshes = !patientSide;
         options.volumes = patientSide;
         options.onlyMesh = mesh_;
@@ -64,6 +109,10 @@ std::string PickMode::prompt(const Scene& scene) const {
         case PickTool::Landmark: {
             const Mesh* mesh = findMesh(scene, mesh_);
             if (!mesh) return "select a mesh to place its landmarks";
+            if (replacing_)
+                return replacing_->side == LandmarkSide::Patient
+                           ? "click the new point of '" + replacing_->name + "' on the patient (a volume) (Esc: keep it)"
+                           : "click the new point of '" + replacing_->name + "' on '" + mesh->name + "' (Esc: keep it)";
             if (pending_.empty()) return "click the landmark on the patient (a volume)";
             return "click the same landmark on '" + mesh->name + "' (Esc: drop the first point)";
         }
@@ -80,6 +129,7 @@ std::string PickMode::prompt(const Scene& scene) const {
 PickOutcome PickMode::click(const Scene& scene, const ScreenView& view, const glm::dvec2& pixel) {
     PickOutcome outcome;
     if (!active()) return outcome;
+    if (replacing_) return replace(scene, view, pixel);
     const Mesh* mesh = findMesh(scene, mesh_);
     if (tool_ == PickTool::Landmark && !mesh) {
         outcome.message = message_ = "select a mesh to place its landmarks";

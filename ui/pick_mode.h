@@ -8,6 +8,10 @@
 //     only): AddLandmark;
 //   - a distance (two points) or an angle (three, at the middle one), on
 //     whatever is nearest: AddMeasurement.
+//   - one side of an existing pair placed again (a mis-click mended): one
+//     click, on a volume for the patient's side or on the pair's mesh for
+//     the mesh's, moves that point alone: MoveLandmark, one undo step; the
+//     mode then goes back to the tool it was in.
 // The points placed before the item is complete are pending here, not in the
 // plan: Esc drops them (a second Esc leaves the mode).
 #include <memory>
@@ -22,6 +26,14 @@
 namespace dovetail {
 
 enum class PickTool { Off, Landmark, Distance, Angle };
+enum class LandmarkSide { Patient, Mesh };
+
+// The pair whose one side the next click places again.
+struct LandmarkReplacing {
+    std::string name;
+    LandmarkSide side = LandmarkSide::Patient;
+    PickTool returnTo = PickTool::Off;  // the tool before, taken up again after the click or Esc
+};
 
 // What one click did.
 struct PickOutcome {
@@ -38,8 +50,12 @@ public:
     // belongs to `mesh` (its moving side is picked on it).
     void start(PickTool tool, ObjectId mesh = kNoObjectId);
     void stop() { start(PickTool::Off); }
-    // Esc: drops the pending points, or leaves the mode when there are none.
+    // Esc: drops the pending points, or leaves the mode when there are none;
+    // while re-placing a side, goes back to the tool before.
     void escape();
+    // The next click places `side` of `pair` again (pending points dropped).
+    void startReplacing(const LandmarkPair& pair, LandmarkSide side);
+    const std::optional<LandmarkReplacing>& replacing() const { return replacing_; }
 
     // The pick through `pixel` (image pixels of `view`) and what it places.
     PickOutcome click(const Scene& scene, const ScreenView& view, const glm::dvec2& pixel);
@@ -59,6 +75,11 @@ private:
     ObjectId mesh_ = kNoObjectId;
     std::vector<glm::dvec3> pending_;
     std::string message_;
+    std::optional<LandmarkReplacing> replacing_;
+    ObjectId returnMesh_ = kNoObjectId;  // the landmark tool's mesh before re-placing
+
+    PickOutcome replace(const Scene& scene, const ScreenView& view, const glm::dvec2& pixel);
+    void endReplacing();
 };
 
 // The first of "PREFIX1", "PREFIX2", ... that `taken` does not hold.

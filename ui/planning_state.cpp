@@ -24,6 +24,9 @@ nlohmann::json planningStateJson(const Scene& scene, const ScreenView& view, dou
     nlohmann::json state;
     state["pick"] = {{"tool", pickToolName(pick.tool())}, {"prompt", pick.prompt(scene)}, {"pending", nlohmann::json::array()}};
     for (const glm::dvec3& point : pick.pending()) state["pick"]["pending"].push_back(vectorJson(point));
+    if (const auto& replacing = pick.replacing())
+        state["pick"]["replacing"] = {{"landmark", replacing->name},
+                                      {"side", replacing->side == LandmarkSide::Patient ? "patient" : "mesh"}};
     state["landmarks"] = nlohmann::json::array();
     for (const LandmarkPair& pair : scene.plan.landmarks) {
         const Mesh* mesh = findMesh(scene, pair.mesh);

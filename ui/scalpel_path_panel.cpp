@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "edit/scalpel_blade_command.h"
 #include "edit/scalpel_depth_command.h"
 #include "edit/scalpel_path_command.h"
 #include "edit/scene_commands.h"
+#include "io/scene_values.h"
 #include "planning/path_view.h"
 #include "scene/scene_objects.h"
 
@@ -47,6 +49,11 @@ std::string structureName(const Scene& scene, const ClearanceStructure& structur
 bool pointField(const char* label, glm::dvec3& point) {
     return ImGui::InputScalarN(label, ImGuiDataType_Double, &point.x, 3, nullptr, nullptr, "%.2f",
                                ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsScientific);
+}
+
+ImVec2 itemCentre() {
+    return ImVec2(0.5f * (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x),
+                  0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y));
 }
 
 // Round steps for an axis from 0 to `high`: about four of them.
@@ -120,6 +127,7 @@ void ScalpelPathPanel::editPath(ViewerContext& context, const ScalpelPath& path,
     if (!cursor && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
         ImGui::SetTooltip("the slice views' cursor (View: Slice views, F6)");
 
+    bladeCombo(context, path);
     if (ImGui::BeginCombo("structure", structureName(scene, path.structure).c_str())) {
         ScalpelPath changed = path;
         bool chosen = false;
@@ -168,10 +176,32 @@ void ScalpelPathPanel::editPath(ViewerContext& context, const ScalpelPath& path,
         context.execute(std::make_unique<SetCamera>(
             cameraAlongPath(path, scene.camera, patient ? patient->transform : glm::dmat4(1.0))));
     }
-    lookButton_ = ImVec2(0.5f * (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x),
-                         0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y));
+    lookButton_ = itemCentre();
     ImGui::SameLine();
     if (ImGui::Button("remove path")) context.execute(EditScalpelPath::remove(path.mesh));
+}
+
+// Another mesh for the path's blade: one without a path of its own, and not
+// the structure the path is measured to.
+void ScalpelPathPanel::bladeCombo(ViewerContext& context, const ScalpelPath& path) {
+    const Scene& scene = context.document.scene();
+    bladeChoices_ = nlohmann::json::object();
+    const bool open = ImGui::BeginCombo("blade", meshName(scene, path.mesh).c_str());
+    bladeCombo_ = itemCentre();
+    if (!open) return;
+    ObjectId chosen = kNoObjectId;
+    for (const Mesh& mesh : scene.meshes) {
+        if (mesh.id == path.mesh || pathOf(scene, mesh.id)) continue;
+        if (!path.structure.isVolume() && path.structure.object == mesh.id) continue;
+        ImGui::PushID(int(mesh.id));
+        if (ImGui::Selectable(mesh.name.c_str())) chosen = mesh.id;
+        const ImVec2 centre = itemCentre();
+        bladeChoices_[mesh.name] = {centre.x, centre.y};
+        ImGui::PopID();
+    }
+    ImGui::EndCombo();
+    if (chosen != kNoObjectId && context.execute(std::make_unique<ChangeScalpelBlade>(path.mesh, chosen)))
+        mesh_ = chosen;
 }
 
 void ScalpelPathPanel::depthSlider(ViewerContext& context, const ScalpelPath& path) {
@@ -269,6 +299,7 @@ nlohmann::json ScalpelPathPanel::stateJson(const Scene& scene, double pixelsPerU
     const ScalpelPath* path = shownPath(scene);
     if (!path) return state;
     state["mesh"] = meshName(scene, path->mesh);
+    if (const Mesh* blade = findMesh(scene, path->mesh)) state["blade_transform"] = transformJson(blade->transform);
     state["entry"] = {path->entry.x, path->entry.y, path->entry.z};
     state["target"] = {path->target.x, path->target.y, path->target.z};
     state["depth"] = path->depth;
@@ -290,6 +321,12 @@ nlohmann::json ScalpelPathPanel::stateJson(const Scene& scene, double pixelsPerU
         state["slider"] = {{"zero", {zero * pixelsPerUnit, middle * pixelsPerUnit}},
                            {"full", {full * pixelsPerUnit, middle * pixelsPerUnit}}};
         state["look_along_button"] = {lookButton_.x * pixelsPerUnit, lookButton_.y * pixelsPerUnit};
+        state["blade_combo"] = {bladeCombo_.x * pixelsPerUnit, bladeCombo_.y * pixelsPerUnit};
+        // The open combo's choices, each at its centre.
+        nlohmann::json choices = nlohmann::json::object();
+        for (const auto& [name, at] : bladeChoices_.items())
+            choices[name] = {at[0].get<double>() * pixelsPerUnit, at[1].get<double>() * pixelsPerUnit};
+        state["blade_choices"] = choices;
     }
     return state;
 }

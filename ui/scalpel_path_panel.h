@@ -7,7 +7,8 @@
 // margin, the first depth under it and the depth now; and the 3D camera
 // looking along the path. Every edit is a document command
 // (edit/scalpel_path_command.h, edit/scalpel_depth_command.h); the profile is
-// computed off the UI thread (ui/scalpel_path_editing.h).
+// computed off the UI thread (ui/scalpel_path_editing.h). The blade combo
+// hands the path to another mesh (edit/scalpel_blade_command.h).
 #include <optional>
 
 #include <imgui.h>
@@ -34,6 +35,7 @@ public:
 private:
     void choosePath(ViewerContext& context);
     void editPath(ViewerContext& context, const ScalpelPath& path, const glm::dvec3* cursor);
+    void bladeCombo(ViewerContext& context, const ScalpelPath& path);
     void depthSlider(ViewerContext& context, const ScalpelPath& path);
     void plot(const ScalpelPath& path);
 
@@ -42,6 +44,8 @@ private:
     ImVec2 sliderMin_{0, 0}, sliderMax_{0, 0};  // the slider's frame, ImGui units
     float grabSize_ = 0.0f;
     ImVec2 lookButton_{0, 0};  // the "look along path" button's centre
+    ImVec2 bladeCombo_{0, 0};  // the blade combo's centre
+    nlohmann::json bladeChoices_ = nlohmann::json::object();  // while it is open: each mesh's centre
     bool drawn_ = false;
 };
 

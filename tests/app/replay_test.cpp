@@ -17,7 +17,11 @@
 #include "tests/app/run_dovetail.h"
 #include <opencv2/videoio.hpp>
 
+#include "edit/clearance_setups_command.h"
 #include "edit/document.h"
+#include "edit/plan_commands.h"
+#include "edit/scalpel_depth_command.h"
+#include "edit/scalpel_path_command.h"
 #include "edit/scene_commands.h"
 #include "edit/session_recorder.h"
 #include "io/plan_file.h"
@@ -307,6 +311,72 @@ TEST_F(Replay, ARecordedInteractionReplaysToTheFramesOfTheEditedScene) {
     EXPECT_TRUE(readBytes(frames.back()) == readBytes(folder_ / "edited.png"));
     // The undo shows: frame 5 has the pin back at its start, frame 4 has it dragged.
     EXPECT_FALSE(readBytes(frames[5]) == readBytes(frames[4]));
+}
+
+// A plan with a scalpel path, a clearance set-up and landmarks, opened and
+// edited before Record (the viewer's panel records the document's state
+// first): `dovetail replay` of the session, from the plan file, ends on the
+// live plan (every saved field) and its frame. The path's edit moves the
+// blade (frames), the lists are in the saved plan, and the events after
+// Record name a pair added before it.
+TEST_F(Replay, ASessionRecordedAfterAPlanWasOpenedAndEditedReplaysFromItsOwnState) {
+    nlohmann::json planJson = nlohmann::json::parse(kScene);
+    planJson["scalpel_paths"] = nlohmann::json::parse(R"([{"mesh": "pin", "entry": [8, 8, 20], "target": [8, 8, -4],
+        "depth": 6, "margin": 2, "volume": "gel", "threshold": 0.5, "profile_samples": 8}])");
+    planJson["clearances"] = nlohmann::json::parse(
+        R"([{"mesh": "plate", "volume": "gel", "threshold": 0.5, "bands": {"red_below": 2, "amber_below": 5}}])");
+    planJson["landmarks"] = nlohmann::json::parse(R"([{"name": "L1", "mesh": "plate", "fixed": [1, 2, 8], "moving": [1, 2, 8]},
+        {"name": "L2", "mesh": "plate", "fixed": [12, 2, 8], "moving": [12, 2, 8]}])");
+    const fs::path planPath = folder_ / "scenes" / "plan.json";
+    writeText(planPath, planJson.dump(2));
+    const fs::path sessionPath = folder_ / "sessions" / "after_plan.jsonl";
+    dovetail::Document document(dovetail::loadSceneFile(planPath.string()));
+    const dovetail::Scene& scene = document.scene();
+    const dovetail::ObjectId pin = scene.meshes[1].id;
+    // Before Record: the path turned (the pin with it), a pair removed and one added, the bands edited.
+    dovetail::ScalpelPath path = scene.scalpelPaths[0];
+    path.target = {14, 3, -4};
+    path.depth = 9;
+    document.execute(dovetail::EditScalpelPath::set(path));
+    document.execute(std::make_unique<dovetail::EditLandmark>(dovetail::PlanEdit::Remove, scene.plan.landmarks[0]));
+    document.execute(std::make_unique<dovetail::EditLandmark>(
+        dovetail::PlanEdit::Add, dovetail::LandmarkPair{"L3", pin, {8, 8, 14}, {0, 0, 1}}));
+    std::vector<dovetail::ClearanceSetup> setups = scene.clearances;
+    setups[0].bands = {1.0, 3.0};
+    document.execute(std::make_unique<dovetail::SetClearances>(setups));
+    double now = 0.0;
+    {
+        dovetail::SessionRecorder recorder(document, sessionPath.string(), planPath.string(), [&now] { return now; },
+                                           true);
+        now = 0.25;
+        document.execute(std::make_unique<dovetail::SetScalpelDepth>(pin, 14.0));
+        now = 0.5;
+        dovetail::LandmarkPair moved = scene.plan.landmarks.back();
+        moved.fixed = {8, 7.5, 14.25};
+        document.execute(std::make_unique<dovetail::EditLandmark>(dovetail::PlanEdit::Move, moved));
+        now = 0.75;
+        setups[0].bands.amberBelow = 4.0;
+        document.execute(std::make_unique<dovetail::SetClearances>(setups));
+        now = 1.0;
+        document.undo();  // the bands back to 1 and 3
+    }
+    ASSERT_EQ(scene.plan.landmarks.size(), 2u);
+    ASSERT_EQ(scene.plan.landmarks.back().name, "L3");
+    const fs::path live = folder_ / "live.json", replayPlan = folder_ / "replayed.json";
+    dovetail::savePlanFile(scene, live.string());
+    Result replayed = runDovetail("replay " + sessionPath.string() + " -o " + (folder_ / "out").string() +
+                                  " --every-event --save-plan " + replayPlan.string());
+    ASSERT_EQ(replayed.code, 0) << replayed.output;
+    EXPECT_EQ(readBytes(replayPlan), readBytes(live));
+    Result render = runDovetail("render " + live.string() + " -o " + (folder_ / "live.png").string());
+    ASSERT_EQ(render.code, 0) << render.output;
+    std::vector<fs::path> frames = framesIn(folder_ / "out");
+    ASSERT_FALSE(frames.empty());
+    EXPECT_TRUE(readBytes(frames.back()) == readBytes(folder_ / "live.png"));
+    // The file's own plan renders otherwise: the pin is elsewhere, so the frame tests the path.
+    Result original = runDovetail("render " + planPath.string() + " -o " + (folder_ / "file.png").string());
+    ASSERT_EQ(original.code, 0) << original.output;
+    EXPECT_FALSE(readBytes(folder_ / "file.png") == readBytes(folder_ / "live.png"));
 }
 
 }  // namespace

@@ -333,8 +333,9 @@ TEST(CommandJson, ErrorsNameTheSourceAndTheKey) {
               "events.jsonl: line 7: opacity_scale: unknown key (expected one of: 'transform', 'color', 'lit', 'visible', "
               "'registration')");
     EXPECT_EQ(errorOf(R"({"transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})"),
-              "events.jsonl: line 7: transform: unknown key (expected one of: 'render', 'camera', 'clearances', or an object: "
-              "'landmark', 'measurement', 'mesh', 'scalpel', 'scalpel_path', 'volume')");
+              "events.jsonl: line 7: transform: unknown key (expected one of: 'render', 'camera', 'clearances', 'landmarks', "
+              "'measurements', 'scalpel_paths', or an object: 'landmark', 'measurement', 'mesh', 'scalpel', 'scalpel_path', "
+              "'volume')");
     EXPECT_EQ(errorOf(R"({"mesh": "plate"})"),
               "events.jsonl: line 7: (top level): expected a change: one of 'transform', 'color', 'lit', 'visible', "
               "'registration'");

@@ -41,6 +41,10 @@ inline std::string sceneDifference(const Scene& a, const Scene& b) {
     if (!(a.camera == b.camera)) return "camera";
     if (a.background != b.background) return "background";
     if (!(a.render == b.render)) return "render";
+    if (a.clearances != b.clearances) return "clearances";
+    if (a.scalpelPaths != b.scalpelPaths) return "scalpelPaths";
+    if (a.plan.landmarks != b.plan.landmarks) return "plan.landmarks";
+    if (a.plan.measurements != b.plan.measurements) return "plan.measurements";
     return "a field sceneDifference does not name";
 }
 

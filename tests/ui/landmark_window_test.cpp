@@ -86,6 +86,32 @@ protected:
         return state;
     }
 
+    // Scrolls the panel until the pick-again button of `pair`'s `side` is inside the window.
+    nlohmann::json pickAgainShown(ViewerProcess& viewer, nlohmann::json state, const std::string& pair,
+                                  const std::string& side) {
+        auto box = [&](const nlohmann::json& s) -> const nlohmann::json* {
+            const nlohmann::json& buttons = s["planning"]["landmark_panel"]["pick_again_buttons"];
+            if (!buttons.contains(pair) || !buttons[pair].contains(side)) return nullptr;
+            return &buttons[pair][side];
+        };
+        auto shown = [&](const nlohmann::json& s) {
+            const nlohmann::json* b = box(s);
+            return b && (*b)[1].get<double>() >= 0.0 && (*b)[3].get<double>() <= s["window"][1].get<double>() - 2.0;
+        };
+        for (int i = 0; i < 30 && !shown(state); ++i) {
+            viewer.moveTo(100, 200);
+            viewer.xdotool("click 5");
+            state = viewer.state();
+        }
+        EXPECT_TRUE(shown(state)) << state["planning"].dump();
+        return state;
+    }
+    glm::dvec2 pickAgainButton(const nlohmann::json& state, const std::string& pair, const std::string& side) const {
+        const nlohmann::json& b = state["planning"]["landmark_panel"]["pick_again_buttons"][pair][side];
+        return {std::round(0.5 * (b[0].get<double>() + b[2].get<double>())),
+                std::round(0.5 * (b[1].get<double>() + b[3].get<double>()))};
+    }
+
     VirtualDisplay display;
     std::string folder, scenePath;
     Camera camera;
@@ -212,6 +238,91 @@ TEST_F(LandmarkWindowTest, PairsClickedRegisteredUndoneRedoneAndSavedWithTheMeas
     EXPECT_LT(largestDifference(plan.meshes[0].transform, test::registeredPose()), kExact);
     ASSERT_EQ(plan.plan.measurements.size(), 1u);
     EXPECT_EQ(plan.plan.measurements[0].points.size(), 2u);
+}
+
+// A mis-clicked side mended by picking it again (issue 13's leftover): two
+// pairs of four mis-clicked, one on the patient (4 mm off), one on the
+// implant; each pair's "pick" button beside the side, then one click in the
+// view: the side moves alone, one undo step each, and the panel's FRE
+// follows to that of exact pairs (rounding); undo brings the mis-click and
+// its FRE back; the saved plan holds the mended points.
+TEST_F(LandmarkWindowTest, AMisclickedSideIsPickedAgainAndTheFitFollows) {
+    const std::string shot = folder + "/pick_again.png";
+    ViewerProcess viewer(scenePath, folder + "/state.json", shot);
+    ASSERT_FALSE(viewer.window().empty()) << viewer.log();
+    nlohmann::json opened = viewer.state();
+    ASSERT_TRUE(opened["loaded"]) << opened.dump(2);
+    const double left = opened["image"]["x"].get<double>();
+    viewer.moveTo(left + 200, 390);
+    viewer.key("l");
+    const glm::dvec2 pairs[] = {{10, 10}, {50, 12}, {30, 55}, {12, 40}};
+    for (size_t i = 0; i < 4; ++i) {
+        const glm::dvec2 patient = i == 3 ? glm::dvec2(16, 40) : pairs[i];  // L4 mis-clicked on the patient
+        const glm::dvec2 implant = i == 1 ? glm::dvec2(46, 12) : pairs[i];  // L2 on the implant
+        click(viewer, windowPixel(test::patientPoint(patient.x, patient.y), left));
+        click(viewer, windowPixel(test::implantPoint(implant.x, implant.y), left));
+    }
+    nlohmann::json placed = viewer.state();
+    ASSERT_EQ(placed["planning"]["landmarks"].size(), 4u) << placed["planning"].dump(2);
+    const double misclicked = placed["planning"]["landmark_panel"]["fre"].get<double>();
+    EXPECT_GT(misclicked, 0.1) << "two pairs 4 mm off cannot be fitted away";
+    const int steps = placed["undo_count"].get<int>();
+
+    // The patient's side of L4: its button, then the point in the view.
+    nlohmann::json ready = pickAgainShown(viewer, placed, "L4", "patient");
+    click(viewer, pickAgainButton(ready, "L4", "patient"));
+    nlohmann::json waiting = viewer.state();
+    ASSERT_TRUE(waiting["planning"]["pick"].contains("replacing")) << waiting["planning"]["pick"].dump();
+    EXPECT_EQ(waiting["planning"]["pick"]["replacing"]["landmark"], "L4");
+    EXPECT_EQ(waiting["planning"]["pick"]["replacing"]["side"], "patient");
+    EXPECT_NE(waiting["planning"]["pick"]["prompt"].get<std::string>().find("'L4'"), std::string::npos);
+    click(viewer, windowPixel(test::patientPoint(12, 40), left));
+    nlohmann::json mended = viewer.state();
+    const nlohmann::json& l4 = mended["planning"]["landmarks"][3];
+    EXPECT_LT(glm::length(vectorOf(l4["fixed"]) - test::patientPoint(12, 40)), kExact);
+    EXPECT_LT(glm::length(vectorOf(l4["moving"]) - test::implantLocal(12, 40)), kExact) << "the other side stays";
+    EXPECT_EQ(mended["undo_count"], steps + 1) << "one undo step";
+    EXPECT_FALSE(mended["planning"]["pick"].contains("replacing"));
+    EXPECT_EQ(mended["planning"]["pick"]["tool"], "landmark") << "back to placing pairs";
+    EXPECT_EQ(mended["planning"]["landmarks"].size(), 4u);
+    const double oneLeft = mended["planning"]["landmark_panel"]["fre"].get<double>();
+    EXPECT_LT(oneLeft, misclicked);
+    EXPECT_GT(oneLeft, 0.1) << "L2 is still off";
+
+    // The implant's side of L2, picked on the implant in its own frame.
+    ready = pickAgainShown(viewer, mended, "L2", "mesh");
+    click(viewer, pickAgainButton(ready, "L2", "mesh"));
+    EXPECT_EQ(viewer.state()["planning"]["pick"]["replacing"]["side"], "mesh");
+    click(viewer, windowPixel(test::implantPoint(50, 12), left));
+    nlohmann::json both = viewer.state();
+    const nlohmann::json& l2 = both["planning"]["landmarks"][1];
+    EXPECT_LT(glm::length(vectorOf(l2["moving"]) - test::implantLocal(50, 12)), kExact);
+    EXPECT_LT(glm::length(vectorOf(l2["fixed"]) - test::patientPoint(50, 12)), kExact);
+    EXPECT_EQ(both["undo_count"], steps + 2);
+    // Exact pairs again: the FRE and the residuals are rounding only.
+    EXPECT_LT(both["planning"]["landmark_panel"]["fre"].get<double>(), kExact);
+    for (const nlohmann::json& residual : both["planning"]["landmark_panel"]["residuals"])
+        EXPECT_LT(residual.get<double>(), kExact);
+
+    // Undo: L2's mis-click and the FRE with it; redo mends it again.
+    viewer.moveTo(left + 200, 390);
+    viewer.key("ctrl+z");
+    nlohmann::json undone = viewer.state();
+    EXPECT_LT(glm::length(vectorOf(undone["planning"]["landmarks"][1]["moving"]) - test::implantLocal(46, 12)), kExact);
+    EXPECT_NEAR(undone["planning"]["landmark_panel"]["fre"].get<double>(), oneLeft, 1e-9);
+    viewer.key("ctrl+shift+z");
+    EXPECT_LT(viewer.state()["planning"]["landmark_panel"]["fre"].get<double>(), kExact);
+
+    viewer.key("ctrl+s");
+    EXPECT_FALSE(viewer.state()["modified"]);
+    viewer.key("ctrl+q");
+    EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
+    const Scene plan = loadSceneFile(scenePath);
+    ASSERT_EQ(plan.plan.landmarks.size(), 4u);
+    for (size_t i = 0; i < 4; ++i) {
+        EXPECT_LT(glm::length(plan.plan.landmarks[i].fixed - test::patientPoint(pairs[i].x, pairs[i].y)), kExact);
+        EXPECT_LT(glm::length(plan.plan.landmarks[i].moving - test::implantLocal(pairs[i].x, pairs[i].y)), kExact);
+    }
 }
 
 }  // namespace

@@ -269,5 +269,90 @@ TEST(FirstFreeName, TakesTheLowestFreeNumber) {
     EXPECT_EQ(firstFreeName("angle ", {"angle 1", "angle 2"}), "angle 3");
 }
 
+// A mis-clicked side mended by picking it again: one click, one undo step
+// that moves that side alone; the fit's FRE and residuals follow (exact
+// pairs again: rounding only). The patient's side is picked on the volume,
+// the mesh's on the pair's mesh, in its own frame; Esc keeps the point.
+TEST_F(PickModeTest, OneSideOfAPairPickedAgainIsOneMoveAndTheFitFollows) {
+    pick.start(PickTool::Landmark, implant());
+    placePair(10, 10);
+    placePair(50, 12);
+    placePair(30, 55);
+    // The fourth pair mis-clicked on the patient: (16, 40) for (12, 40).
+    ASSERT_FALSE(click(patientPoint(16, 40)).command);
+    click(implantPoint(12, 40));
+    ASSERT_TRUE(executed);
+    auto fre = [&] {
+        LandmarkRegistrationView view = landmarkRegistrationView(document.scene(), implant(), RegistrationKind::Rigid);
+        EXPECT_TRUE(view.fit) << view.refusal;
+        return view.fit ? view.fit->result.fre : -1.0;
+    };
+    const double misclicked = fre();
+    EXPECT_GT(misclicked, 0.1) << "4 mm off on one of four pairs cannot be fitted away";
+    const LandmarkPair before = document.scene().plan.landmarks.at(3);
+    const size_t steps = document.undoCount();
+
+    pick.startReplacing(before, LandmarkSide::Patient);
+    ASSERT_TRUE(pick.replacing());
+    EXPECT_EQ(pick.tool(), PickTool::Landmark);
+    EXPECT_TRUE(pick.options().volumes);
+    EXPECT_FALSE(pick.options().meshes) << "the patient's side looks through the implant";
+    EXPECT_NE(pick.prompt(document.scene()).find("'L4'"), std::string::npos) << pick.prompt(document.scene());
+    // A miss says why and keeps waiting.
+    click(glm::dvec3(-10, 32, 64));  // left of the patient, in the image
+    EXPECT_FALSE(executed);
+    EXPECT_TRUE(pick.replacing());
+    EXPECT_FALSE(pick.message().empty());
+    // The click: the patient's point moves, the mesh's stays, one step.
+    click(patientPoint(12, 40));
+    ASSERT_TRUE(executed) << pick.message();
+    EXPECT_FALSE(pick.replacing());
+    EXPECT_EQ(pick.tool(), PickTool::Landmark) << "back to the tool it was in";
+    EXPECT_TRUE(pick.pending().empty());
+    EXPECT_EQ(document.undoCount(), steps + 1);
+    const LandmarkPair& mended = document.scene().plan.landmarks.at(3);
+    EXPECT_EQ(mended.name, "L4");
+    EXPECT_EQ(document.scene().plan.landmarks.size(), 4u);
+    EXPECT_NEAR(glm::length(mended.fixed - patientPoint(12, 40)), 0.0, kPickTolerance);
+    EXPECT_EQ(mended.moving, before.moving);
+    EXPECT_LT(fre(), 1e-9);
+    // Undo: the mis-click back, and its FRE.
+    document.undo();
+    EXPECT_EQ(document.scene().plan.landmarks.at(3), before);
+    EXPECT_EQ(fre(), misclicked);
+    document.redo();
+
+    // The mesh's side, from the mode off: picked on the implant only, in its
+    // own frame; the mode off again after.
+    pick.stop();
+    LandmarkPair moved = document.scene().plan.landmarks.at(1);
+    moved.moving = implantLocal(46, 12);
+    ASSERT_TRUE(document.execute(std::make_unique<EditLandmark>(PlanEdit::Move, moved)));
+    EXPECT_GT(fre(), 0.1);
+    pick.startReplacing(moved, LandmarkSide::Mesh);
+    EXPECT_TRUE(pick.options().meshes);
+    EXPECT_FALSE(pick.options().volumes);
+    EXPECT_EQ(pick.options().onlyMesh, implant());
+    // Esc keeps the point and leaves re-placing.
+    pick.escape();
+    EXPECT_FALSE(pick.replacing());
+    EXPECT_EQ(pick.tool(), PickTool::Off);
+    pick.startReplacing(moved, LandmarkSide::Mesh);
+    click(implantPoint(50, 12));
+    ASSERT_TRUE(executed) << pick.message();
+    EXPECT_NEAR(glm::length(document.scene().plan.landmarks.at(1).moving - implantLocal(50, 12)), 0.0, kPickTolerance);
+    EXPECT_EQ(document.scene().plan.landmarks.at(1).fixed, moved.fixed);
+    EXPECT_LT(fre(), 1e-9);
+    EXPECT_EQ(pick.tool(), PickTool::Off);
+
+    // A pair gone before the click (undone): nothing placed, said why.
+    pick.startReplacing(document.scene().plan.landmarks.at(3), LandmarkSide::Patient);
+    while (document.scene().plan.landmarks.size() > 3) document.undo();
+    click(patientPoint(12, 40));
+    EXPECT_FALSE(executed);
+    EXPECT_NE(pick.message().find("gone"), std::string::npos) << pick.message();
+    EXPECT_FALSE(pick.replacing());
+}
+
 }  // namespace
 }  // namespace dovetail

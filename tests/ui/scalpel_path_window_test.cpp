@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "io/scene_file.h"
 #include "tests/app/run_dovetail.h"
 #include "tests/ui/window_driver.h"
 
@@ -151,6 +152,85 @@ TEST_F(ScalpelPathWindowTest, DepthSliderAdvancesTheBladeAndTheProfileMatchesPla
     EXPECT_NEAR(glm::length(centre - kTarget), 0.0, 1e-9);
     EXPECT_NEAR(glm::length(glm::normalize(centre - eye) - along), 0.0, 1e-9);
     EXPECT_NEAR(glm::dot(vec3(looking["camera"]["up"]), along), 0.0, 1e-9);
+}
+
+// A light scene for the blade combo: a path for "scalpel" measured to
+// "plate", and a "knife" that may take it (the plate may not: it is the
+// structure).
+const char* const kBladeScene = R"({
+  "volumes": [{"name": "patient", "procedural": {"kind": "box", "dims": [8, 8, 8], "spacing": [4, 4, 4], "value": 1},
+               "transfer_function": {"points": [[0, 0.8, 0.75, 0.6, 0.05], [1, 0.8, 0.75, 0.6, 0.05]]}}],
+  "meshes": [{"name": "scalpel", "procedural": {"kind": "box", "size": [20, 2, 2]}, "color": [0.9, 0.9, 0.9, 1]},
+             {"name": "knife", "procedural": {"kind": "box", "size": [24, 4, 4]}, "color": [1, 0.3, 0.2, 1],
+              "transform": {"translate": [60, 0, 10]}},
+             {"name": "plate", "procedural": {"kind": "box", "size": [10, 10, 2]}, "color": [0.3, 0.6, 1, 0.6],
+              "transform": {"translate": [16, 16, 0]}}],
+  "scalpel_paths": [{"mesh": "scalpel", "entry": [16, 16, 60], "target": [16, 16, 4], "depth": 10, "margin": 2,
+                     "to_mesh": "plate", "profile_samples": 8}],
+  "camera": {"eye": [110, -90, 90], "center": [16, 16, 30], "up": [0, 0, 1], "fov_deg": 40},
+  "render": {"width": 480, "height": 980, "slices": 16, "msaa": 1}
+})";
+
+// Changing the blade in the path panel: the combo opened and the knife
+// chosen with the mouse hands the path to it, the knife onto the path at its
+// depth (tip 10 mm below the entry), one undo step; the plate, the path's
+// structure, is not offered; undo and redo; the saved plan has the knife's path.
+TEST_F(ScalpelPathWindowTest, TheBladeComboHandsThePathToAnotherMesh) {
+    const std::string scene = folder + "/blade.json", shot = folder + "/blade.png";
+    std::ofstream(scene) << kBladeScene;
+    ViewerProcess viewer(scene, folder + "/state.json", shot);
+    ASSERT_FALSE(viewer.window().empty()) << viewer.log();
+    nlohmann::json state = viewer.state();
+    ASSERT_FALSE(state.empty()) << viewer.log();
+    auto comboShown = [](const nlohmann::json& s) {
+        const nlohmann::json& combo = s["scalpel_path"]["blade_combo"];
+        return combo.is_array() && combo[1].get<double>() > 10.0 &&
+               combo[1].get<double>() < s["window"][1].get<double>() - 200.0;  // room for its list below
+    };
+    for (int i = 0; i < 30 && !comboShown(state); ++i) {
+        viewer.moveTo(100, 300);
+        viewer.xdotool("click 5");
+        state = viewer.state();
+    }
+    ASSERT_TRUE(comboShown(state)) << state["scalpel_path"].dump(2);
+    EXPECT_EQ(state["scalpel_path"]["mesh"], "scalpel");
+    const int steps = state["undo_count"].get<int>();
+    auto press = [&](const nlohmann::json& at) {
+        viewer.moveTo(std::round(at[0].get<double>()), std::round(at[1].get<double>()));
+        // ImGui sees the pointer over the item a frame before the press: a pause between.
+        viewer.xdotool("sleep 0.2 mousedown 1 sleep 0.1 mouseup 1");
+    };
+    press(state["scalpel_path"]["blade_combo"]);
+    nlohmann::json open = viewer.state();
+    const nlohmann::json& choices = open["scalpel_path"]["blade_choices"];
+    ASSERT_TRUE(choices.contains("knife")) << open["scalpel_path"].dump(2);
+    EXPECT_FALSE(choices.contains("plate")) << "the path's structure is offered as its blade";
+    EXPECT_FALSE(choices.contains("scalpel")) << "the blade itself is offered";
+    press(choices["knife"]);
+    nlohmann::json changed = viewer.state();
+    ASSERT_EQ(changed["scalpel_path"]["mesh"], "knife") << changed["scalpel_path"].dump(2);
+    // The knife's tip (its origin) 10 mm down the path from the entry.
+    const glm::dvec3 tip = tipOf(changed["scalpel_path"]["blade_transform"]);
+    EXPECT_NEAR(glm::length(tip - glm::dvec3(16, 16, 50)), 0.0, 1e-9);
+    EXPECT_EQ(changed["scalpel_path"]["depth"].get<double>(), 10.0);
+    EXPECT_EQ(changed["undo_count"].get<int>(), steps + 1) << "one undo step";
+
+    viewer.moveTo(600, 500);  // over the image
+    viewer.key("ctrl+z");
+    nlohmann::json undone = viewer.state();
+    EXPECT_EQ(undone["scalpel_path"]["mesh"], "scalpel");
+    EXPECT_EQ(undone["undo_count"].get<int>(), steps);
+    viewer.key("ctrl+shift+z");
+    EXPECT_EQ(viewer.state()["scalpel_path"]["mesh"], "knife");
+    viewer.key("ctrl+s");
+    EXPECT_FALSE(viewer.state()["modified"]);
+    viewer.key("ctrl+q");
+    EXPECT_EQ(viewer.waitForExit(), 0) << viewer.log();
+    const Scene plan = loadSceneFile(scene);
+    ASSERT_EQ(plan.scalpelPaths.size(), 1u);
+    EXPECT_EQ(plan.scalpelPaths[0].mesh, plan.meshes[1].id);
+    EXPECT_NEAR(glm::length(glm::dvec3(plan.meshes[1].transform[3]) - glm::dvec3(16, 16, 50)), 0.0, 1e-9);
+    EXPECT_NEAR(glm::length(glm::dvec3(plan.meshes[0].transform[3])), 0.0, 1e-12) << "the scalpel stays where it was";
 }
 
 }  // namespace
