@@ -35,27 +35,27 @@ void pairRow(ViewerContext& context, PickMode& pick, const LandmarkRow& row, siz
     else ImGui::TextDisabled("%.2f mm apart now", row.distanceNow);
     const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsScientific;
     LandmarkPair typed = pair;
+    // "pick again": one side placed again by a click in the view (a mis-click mended).
     const std::optional<LandmarkReplacing>& replacing = pick.replacing();
-    auto pickButton = [&](LandmarkSide side, const char* key) {
+    ImGui::TextDisabled("pick again:");
+    for (const auto& [side, key] : {std::pair{LandmarkSide::Patient, "patient"}, std::pair{LandmarkSide::Mesh, "mesh"}}) {
         ImGui::SameLine();
         const bool waiting = replacing && replacing->name == pair.name && replacing->side == side;
         ImGui::PushID(key);
-        if (ImGui::SmallButton(waiting ? "click..." : "pick")) {
+        if (ImGui::SmallButton(waiting ? "click in the view..." : key)) {
             if (waiting) pick.escape();
             else pick.startReplacing(pair, side);
         }
         ImGui::PopID();
         buttons[key] = boxJson(lastItemBox());
-    };
+    }
     if (ImGui::InputScalarN("patient (mm)", ImGuiDataType_Double, &typed.fixed.x, 3, nullptr, nullptr, "%.2f", flags) &&
         typed.fixed != pair.fixed)
         context.execute(std::make_unique<EditLandmark>(PlanEdit::Move, typed));
-    pickButton(LandmarkSide::Patient, "patient");
     typed = pair;
     if (ImGui::InputScalarN("mesh (own mm)", ImGuiDataType_Double, &typed.moving.x, 3, nullptr, nullptr, "%.2f", flags) &&
         typed.moving != pair.moving)
         context.execute(std::make_unique<EditLandmark>(PlanEdit::Move, typed));
-    pickButton(LandmarkSide::Mesh, "mesh");
     if (remove) context.execute(std::make_unique<EditLandmark>(PlanEdit::Remove, pair));
     ImGui::PopID();
 }

@@ -272,7 +272,7 @@ TEST_F(LandmarkWindowTest, AMisclickedSideIsPickedAgainAndTheFitFollows) {
     nlohmann::json ready = pickAgainShown(viewer, placed, "L4", "patient");
     click(viewer, pickAgainButton(ready, "L4", "patient"));
     nlohmann::json waiting = viewer.state();
-    ASSERT_TRUE(waiting["planning"]["pick"].contains("replacing")) << waiting["planning"]["pick"].dump();
+    ASSERT_TRUE(waiting["planning"]["pick"].contains("replacing")) << waiting["planning"]["pick"].dump() << ready["planning"]["landmark_panel"].dump();
     EXPECT_EQ(waiting["planning"]["pick"]["replacing"]["landmark"], "L4");
     EXPECT_EQ(waiting["planning"]["pick"]["replacing"]["side"], "patient");
     EXPECT_NE(waiting["planning"]["pick"]["prompt"].get<std::string>().find("'L4'"), std::string::npos);
