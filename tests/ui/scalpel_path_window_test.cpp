@@ -144,8 +144,13 @@ TEST_F(ScalpelPathWindowTest, DepthSliderAdvancesTheBladeAndTheProfileMatchesPla
     // "look along path": the 3D camera on the line, looking at the target.
     const nlohmann::json& button = sliced["scalpel_path"]["look_along_button"];
     viewer.moveTo(std::round(button[0].get<double>()), std::round(button[1].get<double>()));
-    // ImGui sees the pointer over the button a frame before the press: a pause between.
-    viewer.xdotool("sleep 0.2 mousedown 1 sleep 0.1 mouseup 1");
+    // ImGui must see the pointer over the button in a frame before the press,
+    // and the press in a frame before the release: a state read between each
+    // waits for those frames (a fixed pause was too short under load).
+    ASSERT_FALSE(viewer.state().empty()) << viewer.log();
+    viewer.xdotool("mousedown 1");
+    ASSERT_FALSE(viewer.state().empty()) << viewer.log();
+    viewer.xdotool("mouseup 1");
     nlohmann::json looking = viewer.state();
     ASSERT_FALSE(looking.empty()) << viewer.log();
     const glm::dvec3 eye = vec3(looking["camera"]["eye"]), centre = vec3(looking["camera"]["center"]);

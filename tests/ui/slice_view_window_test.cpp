@@ -67,6 +67,14 @@ TEST_F(SliceViewWindowTest, ClickInTheAxialViewMovesTheLinkedCursor) {
     viewer.key("F6");
     nlohmann::json opened = viewer.state();
     ASSERT_FALSE(opened.empty()) << viewer.log();
+    // The window grows for the slice column; until the X server's resize
+    // reaches the viewer (late under load) a frame may lay the views out in
+    // the old size: read again until the column has room (a few frames).
+    for (int read = 0; read < 20 && opened.contains("slices") &&
+                       rectOf(opened["slices"]["views"]["axial"]).width <= 60.0; ++read) {
+        opened = viewer.state();
+        ASSERT_FALSE(opened.empty()) << viewer.log();
+    }
     // The 3D view keeps the plan's size; the slices open in a column right of it.
     EXPECT_EQ(opened["image"]["width"], 400);
     const nlohmann::json& views = opened["slices"]["views"];
