@@ -46,3 +46,8 @@ add_executable(pick_click_benchmark pick_click_benchmark.cpp)
 target_link_libraries(pick_click_benchmark PRIVATE dovetail_planning dovetail_io benchmark::benchmark)
 target_include_directories(pick_click_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pick_click_benchmark PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Issue 13's leftover: the bsp pieces' band values re-sent whole when the pieces change.
+add_executable(piece_values_benchmark piece_values_benchmark.cpp)
+target_link_libraries(piece_values_benchmark PRIVATE dovetail_render benchmark::benchmark)
+target_include_directories(piece_values_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

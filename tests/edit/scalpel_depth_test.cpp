@@ -127,4 +127,8 @@ TEST(ScalpelDepth, BadSetUpsNameTheirJsonPath) {
     EXPECT_NE(error(R"("clearances": [{"mesh": "scalpel", "to_mesh": "scalpel", "threshold": 1}])")
                   .find("bad.json: clearances[0].threshold: only a 'volume' has a threshold"),
               std::string::npos);
+    // A mesh is the blade of one path: the edits name a path by its blade.
+    const std::string twice = error(R"("scalpel_paths": [{"mesh": "scalpel", "entry": [0, 0, 1], "target": [0, 0, 0]},
+                                                          {"mesh": "scalpel", "entry": [0, 0, 2], "target": [0, 0, 0]}])");
+    EXPECT_NE(twice.find("bad.json: scalpel_paths[1].mesh: this mesh already has a path"), std::string::npos) << twice;
 }
