@@ -34,6 +34,9 @@ const char* const kSweepUsage =
     "  --msaa 1,4             samples per pixel (default: the scene's)\n"
     "  --order none,bsp,adaptive,per-pixel  intra-slab orders (default: the scene's; per-pixel at MSAA 1 only)\n"
     "  --attenuation-correction on,off      the per-fragment slab correction (default: on)\n"
+    "  --preintegration off,on  pre-integrated slabs, render.preintegration (default: the scene's)\n"
+    "  --substeps 2,4,8       ramps per share with pre-integration, render.preintegration_substeps\n"
+    "                         (1 to 64; default: the scene's; needs --preintegration on or the scene's)\n"
     "  --frames N             timed frames per setting (default 20)\n"
     "  --warmup N             untimed frames before them (default 3, as render --bench)\n"
     "  --reference exact|slab the error's reference (default exact: once per size; slab: per size and slices)\n"
@@ -54,7 +57,9 @@ const char* const kSweepUsage =
     "error at MSAA above 1 includes the difference of edge pixels' averages to their centres.\n"
     "pareto: 1 where no setting of the same size is no slower and no worse, and better in one.\n"
     "More columns: attenuation_correction, reference, reference_s (its tracing time; 0 when given),\n"
-    "bucketing_ms and drawing_ms (medians), drawn_ratio; the JSON adds frame_ms, every timed frame.\n";
+    "bucketing_ms and drawing_ms (medians), drawn_ratio, preintegration (on/off), substeps (0 when off),\n"
+    "method (order, MSAA, correction and pre-integration: a curve of the plot); the JSON adds frame_ms,\n"
+    "every timed frame.\n";
 
 namespace {
 
@@ -90,7 +95,8 @@ struct SweepOptions {
 SweepOptions parseOptions(const std::vector<std::string>& arguments, Scene& scene) {
     CommandLine line = CommandLine::parse(
         arguments,
-        {"--size", "--slices", "--msaa", "--order", "--attenuation-correction", "--frames", "--warmup",
+        {"--size", "--slices", "--msaa", "--order", "--attenuation-correction", "--preintegration", "--substeps",
+         "--frames", "--warmup",
          "--reference", "--reference-msaa", "--reference-image", "--step-fraction", "--threads", "--csv", "--json",
          "--plot", "--images", "--backend"},
         {});
@@ -170,7 +176,9 @@ public:
         // The exact reference's step is a fraction of the finest swept spacing.
         const int slices = exact ? options_.plan.largestSliceCount() : setting.slices;
         const int samples = options_.referenceMatchesMsaa ? setting.msaa : 1;
-        auto key = std::make_tuple(setting.size.width, setting.size.height, slices, samples);
+        // The slab reference models pre-integration (its ramps too); the exact one has neither.
+        const int ramps = !exact && setting.preintegration ? setting.substeps : 0;
+        auto key = std::make_tuple(setting.size.width, setting.size.height, slices, samples, ramps);
         auto found = images_.find(key);
         if (found != images_.end()) return found->second;
         if (exact && options_.givenReference && options_.givenReference->width == setting.size.width &&
@@ -183,6 +191,8 @@ public:
         scene_.render.height = setting.size.height;
         scene_.render.slices = slices;
         scene_.render.msaa = samples;
+        scene_.render.preintegration = ramps > 0;
+        if (ramps > 0) scene_.render.preintegrationSubsteps = ramps;
         auto start = std::chrono::steady_clock::now();
         Image image = renderReference(scene_, options_.reference);
         scene_.render = kept;
@@ -191,13 +201,15 @@ public:
             std::printf("reference exact %s, MSAA %d: %.2f s (step %g of the spacing at %d slices)\n",
                         sizeName(setting.size).c_str(), samples, seconds, options_.reference.stepFraction, slices);
         else
-            std::printf("reference slab %s, %d slices, MSAA %d: %.2f s\n", sizeName(setting.size).c_str(), slices,
-                        samples, seconds);
+            std::printf("reference slab %s, %d slices, MSAA %d%s: %.2f s\n", sizeName(setting.size).c_str(), slices,
+                        samples, ramps ? (", pre-integrated, " + std::to_string(ramps) + " ramps").c_str() : "",
+                        seconds);
         std::fflush(stdout);
         if (!options_.images.empty()) {
             std::string name = "reference_" + std::string(exact ? "exact" : "slab") + "_" + sizeName(setting.size) +
                                (exact ? "" : "_s" + std::to_string(slices)) +
-                               (samples > 1 ? "_msaa" + std::to_string(samples) : "") + ".pfm";
+                               (samples > 1 ? "_msaa" + std::to_string(samples) : "") +
+                               (ramps ? "_preintegrated" + std::to_string(ramps) : "") + ".pfm";
             writeImage(image, (fs::path(options_.images) / name).string());
         }
         return images_[key] = {std::move(image), seconds};
@@ -206,12 +218,13 @@ public:
 private:
     Scene& scene_;
     const SweepOptions& options_;
-    std::map<std::tuple<int, int, int, int>, Traced> images_;
+    std::map<std::tuple<int, int, int, int, int>, Traced> images_;
 };
 
 std::string imageName(const SweepSetting& s) {
     return sizeName(s.size) + "_s" + std::to_string(s.slices) + "_msaa" + std::to_string(s.msaa) + "_" +
-           intraSlabOrderName(s.order) + (s.attenuationCorrection ? "" : "_uncorrected") + ".pfm";
+           intraSlabOrderName(s.order) + (s.attenuationCorrection ? "" : "_uncorrected") +
+           (s.preintegration ? "_preintegrated" + std::to_string(s.substeps) : "") + ".pfm";
 }
 
 // One setting on the renderer that has the scene: warm-up, timed frames, the
@@ -225,6 +238,8 @@ SweepRow measure(SlabRenderer& renderer, Scene& scene, const SweepSetting& setti
     settings.msaa = setting.msaa;
     settings.intraSlabOrder = setting.order;
     settings.attenuationCorrection = setting.attenuationCorrection;
+    settings.preintegration = setting.preintegration;
+    if (setting.preintegration) settings.preintegrationSubsteps = setting.substeps;
     for (int i = 0; i < options.warmup; ++i) renderer.render(scene);
     std::vector<double> total, bucketing, drawing;
     for (int i = 0; i < options.frames; ++i) {
@@ -322,9 +337,12 @@ int runSweepCommand(const std::vector<std::string>& arguments) {
             // Progress on a terminal: a long sweep shows it is alive; scripts get the table alone.
             const SweepRow& row = rows.back();
             if (showProgress)
-                std::fprintf(stderr, "[%zu/%zu] %s, %d slices, MSAA %d, %s%s: %.2f ms, RMSE %.3g\n", rows.size(),
+                std::fprintf(stderr, "[%zu/%zu] %s, %d slices, MSAA %d, %s%s%s: %.2f ms, RMSE %.3g\n", rows.size(),
                              settings.size(), sizeName(setting.size).c_str(), setting.slices, setting.msaa,
                              intraSlabOrderName(setting.order), setting.attenuationCorrection ? "" : ", correction off",
+                             setting.preintegration
+                                 ? (", pre-integrated, " + std::to_string(setting.substeps) + " ramps").c_str()
+                                 : "",
                              row.time.median, row.error.rmse);
         }
         markParetoFront(rows);

@@ -80,6 +80,8 @@ SweepPlan SweepPlan::parse(const CommandLine& line, const RenderSettings& scene)
     plan.msaa = {scene.msaa};
     plan.orders = {scene.intraSlabOrder};
     plan.corrections = {scene.attenuationCorrection};
+    plan.preintegrations = {scene.preintegration};
+    plan.substeps = {scene.preintegrationSubsteps};
     if (auto text = line.value("--size")) plan.sizes = parseSizeList("--size", *text);
     if (auto text = line.value("--slices")) plan.slices = parseIntegerList("--slices", *text, 1, kLargestSliceCount);
     if (auto text = line.value("--msaa")) {
@@ -111,6 +113,22 @@ SweepPlan SweepPlan::parse(const CommandLine& line, const RenderSettings& scene)
         }
         refuseRepeats("--attenuation-correction", plan.corrections, words);
     }
+    if (auto text = line.value("--preintegration")) {
+        std::vector<std::string> words = splitList(*text);
+        plan.preintegrations.clear();
+        for (const std::string& word : words) {
+            if (word != "on" && word != "off")
+                throw UsageError("--preintegration: expected on or off separated by commas, got '" + word + "'");
+            plan.preintegrations.push_back(word == "on");
+        }
+        refuseRepeats("--preintegration", plan.preintegrations, words);
+    }
+    if (auto text = line.value("--substeps")) {
+        plan.substeps = parseIntegerList("--substeps", *text, 1, kMaxPreintegrationSubsteps);
+        // Without pre-integration the ramps are never drawn: a sweep over them would repeat one image.
+        if (std::find(plan.preintegrations.begin(), plan.preintegrations.end(), true) == plan.preintegrations.end())
+            throw UsageError("--substeps: pre-integration is off in every setting (add --preintegration on)");
+    }
     return plan;
 }
 
@@ -127,7 +145,13 @@ std::vector<SweepSetting> SweepPlan::settings(std::vector<std::string>& skipped)
                     continue;
                 }
                 for (bool correction : corrections)
-                    for (int count : slices) all.push_back({size, count, samples, order, correction});
+                    for (bool preintegrated : preintegrations) {
+                        // Off: one row per slice count, whatever the substeps.
+                        std::vector<int> ramps = preintegrated ? substeps : std::vector<int>{0};
+                        for (int ramp : ramps)
+                            for (int count : slices)
+                                all.push_back({size, count, samples, order, correction, preintegrated, ramp});
+                    }
             }
     return all;
 }

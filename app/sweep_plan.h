@@ -21,6 +21,8 @@ struct SweepSetting {
     int msaa = 1;
     IntraSlabOrder order = IntraSlabOrder::None;
     bool attenuationCorrection = true;
+    bool preintegration = false;
+    int substeps = 0;  // ramps per share with pre-integration (render.preintegration_substeps); 0 without
 };
 
 struct SweepPlan {
@@ -28,11 +30,14 @@ struct SweepPlan {
     std::vector<int> slices, msaa;
     std::vector<IntraSlabOrder> orders;
     std::vector<bool> corrections;
+    std::vector<bool> preintegrations;
+    std::vector<int> substeps;  // used by the settings with pre-integration on
 
     // Each list from its option, or the scene's own value when the option is
     // absent. Throws UsageError naming the option for a bad or repeated item.
     static SweepPlan parse(const CommandLine& line, const RenderSettings& scene);
-    // Size outermost, then MSAA, order, correction and slice count. The
+    // Size outermost, then MSAA, order, correction, pre-integration (off, then
+    // on with each substep count) and slice count. The
     // per-pixel order with MSAA above 1 is left out (the renderer refuses
     // it: its lists are per pixel); `skipped` says which were.
     std::vector<SweepSetting> settings(std::vector<std::string>& skipped) const;

@@ -16,7 +16,8 @@ const char* const kColumns[] = {
     "scene",     "width",        "height",       "slices", "msaa",   "order",
     "frames",    "median_ms",    "min_ms",       "max_ms", "stddev_ms", "rmse",
     "max_error", "share_over_1", "share_over_4", "pareto", "attenuation_correction",
-    "reference", "reference_s",  "bucketing_ms", "drawing_ms", "drawn_ratio"};
+    "reference", "reference_s",  "bucketing_ms", "drawing_ms", "drawn_ratio", "preintegration",
+    "substeps",  "method"};
 
 // RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
 std::string csvField(const std::string& text) {
@@ -40,6 +41,13 @@ bool dominates(const SweepRow& a, const SweepRow& b) {
 }
 
 }  // namespace
+
+std::string sweepMethod(const SweepSetting& s) {
+    std::string name = std::string(intraSlabOrderName(s.order)) + " / MSAA " + std::to_string(s.msaa);
+    if (!s.attenuationCorrection) name += " / correction off";
+    if (s.preintegration) name += " / pre-integration " + std::to_string(s.substeps);
+    return name;
+}
 
 FrameTimes summarizeFrameTimes(std::vector<double> milliseconds) {
     FrameTimes times;
@@ -94,7 +102,10 @@ std::string sweepCsv(const std::string& scene, const std::string& reference, con
                                            number(row.referenceSeconds),
                                            number(row.bucketingMs),
                                            number(row.drawingMs),
-                                           number(row.drawnRatio)};
+                                           number(row.drawnRatio),
+                                           s.preintegration ? "on" : "off",
+                                           std::to_string(s.substeps),
+                                           csvField(sweepMethod(s))};
         for (size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + fields[i];
         text += "\n";
     }
@@ -127,22 +138,26 @@ std::string sweepJson(const std::string& scene, const std::string& reference, co
                          {"bucketing_ms", row.bucketingMs},
                          {"drawing_ms", row.drawingMs},
                          {"drawn_ratio", row.drawnRatio},
+                         {"preintegration", s.preintegration ? "on" : "off"},
+                         {"substeps", s.substeps},
+                         {"method", sweepMethod(s)},
                          {"frame_ms", row.frameMs}});
     }
     return array.dump(2) + "\n";
 }
 
 std::string sweepTable(const std::vector<SweepRow>& rows) {
-    std::string text = "size       slices msaa order      corr  median ms   min ms   max ms  sd ms      rmse  max/255"
+    std::string text = "size       slices msaa order      corr  pre  median ms   min ms   max ms  sd ms      rmse  max/255"
                        "  >1/255  >4/255  front\n";
     for (const SweepRow& row : rows) {
         const SweepSetting& s = row.setting;
         char line[256];
         std::string size = std::to_string(s.size.width) + "x" + std::to_string(s.size.height);
         std::snprintf(line, sizeof(line),
-                      "%-10s %6d %4d %-10s %-4s %10.2f %8.2f %8.2f %6.2f %9.3g %8.2f %6.2f%% %6.2f%%  %s\n",
+                      "%-10s %6d %4d %-10s %-4s %-4s %10.2f %8.2f %8.2f %6.2f %9.3g %8.2f %6.2f%% %6.2f%%  %s\n",
                       size.c_str(), s.slices, s.msaa, intraSlabOrderName(s.order),
-                      s.attenuationCorrection ? "on" : "off", row.time.median, row.time.min, row.time.max,
+                      s.attenuationCorrection ? "on" : "off",
+                      s.preintegration ? ("x" + std::to_string(s.substeps)).c_str() : "off", row.time.median, row.time.min, row.time.max,
                       row.time.stddev, row.error.rmse, row.error.maxAbs * 255.0, row.error.shareOver1 * 100.0,
                       row.error.shareOver4 * 100.0, row.pareto ? "*" : "");
         text += line;

@@ -38,8 +38,13 @@ struct SweepRow {
 // far off (RMSE), and better in one of the two.
 void markParetoFront(std::vector<SweepRow>& rows);
 
+// A setting's curve in the plot: everything but its size and slice count,
+// e.g. "none / MSAA 1 / pre-integration 8" (no commas: a plain CSV field).
+std::string sweepMethod(const SweepSetting& setting);
+
 // The spec's columns first (scene .. pareto), then: attenuation_correction,
-// reference, reference_s, bucketing_ms, drawing_ms, drawn_ratio.
+// reference, reference_s, bucketing_ms, drawing_ms, drawn_ratio,
+// preintegration (on/off), substeps (ramps per share; 0 when off), method.
 std::string sweepCsv(const std::string& scene, const std::string& reference, const std::vector<SweepRow>& rows);
 // The same fields, one object per row, in a JSON array, and frame_ms: every
 // timed frame's time.

@@ -4,7 +4,8 @@
 usage: plot_sweep.py SWEEP.csv OUT.png [--title TITLE]
 
 One panel per image size (each has its own reference), one curve per method
-(intra-slab order, MSAA, slab correction) through its slice counts, each point
+(the CSV's method column: intra-slab order, MSAA, slab correction,
+pre-integration and its substeps) through its slice counts, each point
 labelled with its slice count, the whiskers the fastest and slowest frame, the
 Pareto front ringed. Dotted lines: an RMSE of 1/255 and 4/255.
 """
@@ -39,6 +40,8 @@ def read_rows(path):
 
 
 def method_name(row, corrections_vary):
+    if row.get("method"):  # the sweep names each combination itself
+        return row["method"]
     name = f"{row['order']}, MSAA {row['msaa']}"
     if corrections_vary:
         name += f", correction {row.get('attenuation_correction', 'on')}"

@@ -18,7 +18,8 @@ import json
 import statistics
 import sys
 
-SETTING = ("scene", "width", "height", "slices", "msaa", "order", "attenuation_correction")
+SETTING = ("scene", "width", "height", "slices", "msaa", "order", "attenuation_correction", "preintegration",
+           "substeps")
 
 
 def load(paths):
@@ -30,7 +31,7 @@ def load(paths):
 
 
 def key(row):
-    return tuple(row[field] for field in SETTING)
+    return tuple(row.get(field) for field in SETTING)  # files from before pre-integration lack its two
 
 
 def grouped(rows):

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
+#include <tuple>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -296,6 +298,87 @@ TEST_F(Sweep, SizeMsaaAndCorrectionReachTheRenderer) {
     EXPECT_FALSE(swept == readFile(images / "24x16_s5_msaa4_none.pfm"));
 }
 
+// The ball scene with render.preintegration on and `substeps` ramps, written
+// beside it: what `render` needs to draw a pre-integrated setting alone.
+fs::path preintegratedCopy(const fs::path& folder, int substeps) {
+    nlohmann::json scene = nlohmann::json::parse(kBallScene);
+    scene["render"]["preintegration"] = true;
+    scene["render"]["preintegration_substeps"] = substeps;
+    fs::path path = folder / ("ball_preintegrated" + std::to_string(substeps) + ".json");
+    std::ofstream(path) << scene.dump();
+    return path;
+}
+
+// --preintegration off,on with --substeps 2,8: one row per slice count off
+// (the ramps are not drawn there) and one per slice count and substep count
+// on, each with its columns and its own method; each image what `render`
+// gives for that scene setting, bit for bit; against the slab reference, each
+// row's reference is the slab reference of the same setting (it models the
+// ramps), so the rows with pre-integration are compared with a pre-integrated
+// reference, not the plain one.
+TEST_F(Sweep, PreintegrationAndSubstepsAreSweptWithTheirColumns) {
+    ASSERT_EQ(result_->code, 0) << result_->output;
+    fs::path images = folder_ / "preintegrated";
+    fs::path csv = folder_ / "preintegrated.csv", json = folder_ / "preintegrated.json";
+    Result r = runDovetail("sweep " + scene().string() + " --slices 4,16 --order none --preintegration off,on " +
+                           "--substeps 2,8 --reference slab --frames 1 --warmup 0 --csv " + csv.string() +
+                           " --json " + json.string() + " --images " + images.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::vector<std::string> header;
+    std::vector<Row> rows = parseCsv(readFile(csv), header);
+    for (const char* column : {"preintegration", "substeps", "method"})
+        EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
+    ASSERT_EQ(rows.size(), 6u);
+    // Off first, then on with each substep count; slice count innermost.
+    const std::vector<std::tuple<std::string, int, int>> expected = {
+        {"off", 0, 4}, {"off", 0, 16}, {"on", 2, 4}, {"on", 2, 16}, {"on", 8, 4}, {"on", 8, 16}};
+    std::set<std::string> methods;
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const auto& [preintegration, substeps, slices] = expected[i];
+        EXPECT_EQ(rows[i].at("preintegration"), preintegration) << i;
+        EXPECT_EQ(rows[i].at("substeps"), std::to_string(substeps)) << i;
+        EXPECT_EQ(rows[i].at("slices"), std::to_string(slices)) << i;
+        const std::string method = rows[i].at("method");
+        EXPECT_EQ(method, substeps ? "none / MSAA 1 / pre-integration " + std::to_string(substeps) : "none / MSAA 1");
+        methods.insert(method);
+    }
+    EXPECT_EQ(methods.size(), 3u);  // a curve per combination, the slice counts along it
+    expectParetoColumnMatches(rows);
+    nlohmann::json objects = nlohmann::json::parse(readFile(json));
+    ASSERT_EQ(objects.size(), rows.size());
+    for (size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(objects[i]["preintegration"], rows[i].at("preintegration"));
+        EXPECT_EQ(objects[i]["substeps"].get<int>(), std::stoi(rows[i].at("substeps")));
+        EXPECT_EQ(objects[i]["method"], rows[i].at("method"));
+    }
+
+    const std::string plain = readFile(images / "32x32_s4_msaa1_none.pfm");
+    for (int substeps : {2, 8}) {
+        fs::path copy = preintegratedCopy(folder_, substeps);
+        const std::string tag = "_preintegrated" + std::to_string(substeps);
+        for (int slices : {4, 16}) {
+            fs::path alone = folder_ / ("alone" + tag + "_s" + std::to_string(slices) + ".pfm");
+            Result drawn = runDovetail("render " + copy.string() + " --slices " + std::to_string(slices) +
+                                       " --order none -o " + alone.string());
+            ASSERT_EQ(drawn.code, 0) << drawn.output;
+            std::string swept = readFile(images / ("32x32_s" + std::to_string(slices) + "_msaa1_none" + tag + ".pfm"));
+            ASSERT_FALSE(swept.empty()) << tag << ", " << slices << " slices";
+            EXPECT_TRUE(swept == readFile(alone)) << tag << ", " << slices << " slices";
+            fs::path traced = folder_ / ("alone_slab" + tag + "_s" + std::to_string(slices) + ".pfm");
+            Result reference = runDovetail("render " + copy.string() + " --slices " + std::to_string(slices) +
+                                           " --reference slab -o " + traced.string());
+            ASSERT_EQ(reference.code, 0) << reference.output;
+            EXPECT_TRUE(readFile(images / ("reference_slab_32x32_s" + std::to_string(slices) + tag + ".pfm")) ==
+                        readFile(traced))
+                << tag << ", " << slices << " slices";
+        }
+        // The premise: pre-integration changes the image.
+        EXPECT_FALSE(readFile(images / ("32x32_s4_msaa1_none" + tag + ".pfm")) == plain) << tag;
+    }
+    EXPECT_FALSE(readFile(images / "32x32_s4_msaa1_none_preintegrated2.pfm") ==
+                 readFile(images / "32x32_s4_msaa1_none_preintegrated8.pfm"));
+}
+
 TEST_F(Sweep, BadInputExitsWith2NamingTheOptionAndWritesNothing) {
     fs::path csv = folder_ / "bad.csv";
     const std::string tail = " --frames 1 --warmup 0 --csv " + csv.string();
@@ -311,6 +394,14 @@ TEST_F(Sweep, BadInputExitsWith2NamingTheOptionAndWritesNothing) {
         {"--size 0", "", "--size"},
         {"--size 32x", "", "--size"},
         {"--attenuation-correction maybe", "", "--attenuation-correction"},
+        {"--preintegration yes", "", "--preintegration: expected on or off"},
+        {"--preintegration on,on", "", "--preintegration: 'on' is given twice"},
+        {"--preintegration on --substeps 0", "", "--substeps"},
+        {"--preintegration on --substeps 65", "", "--substeps"},
+        {"--preintegration on --substeps 2,x", "", "--substeps"},
+        {"--preintegration on --substeps 8,8", "", "--substeps: '8' is given twice"},
+        {"--substeps 4", "", "--substeps: pre-integration is off in every setting"},
+        {"--preintegration off --substeps 4", "", "--substeps: pre-integration is off in every setting"},
         {"--frames 0", "", "--frames"},
         {"--reference approximate", "", "--reference"},
         {"--plot " + (folder_ / "plot.txt").string(), "", "--plot"},
@@ -336,7 +427,7 @@ TEST_F(Sweep, BadInputExitsWith2NamingTheOptionAndWritesNothing) {
 TEST(SweepHelp, NamesTheOptionsAndTheUnits) {
     Result r = runDovetail("sweep --help");
     EXPECT_EQ(r.code, 0);
-    for (const char* word : {"--slices", "--order", "--csv", "--plot", "--reference-image", "0..1"})
+    for (const char* word : {"--slices", "--order", "--preintegration", "--substeps", "--csv", "--plot", "--reference-image", "0..1"})
         EXPECT_NE(r.output.find(word), std::string::npos) << word;
 }
 
