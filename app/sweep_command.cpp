@@ -43,7 +43,7 @@ const char* const kSweepUsage =
     "  --reference-image R.pfm  a precomputed exact reference, used for the size it has\n"
     "  --reference-msaa 1|same  the references' samples per pixel: 1 (pixel centres, the default) or the\n"
     "                         setting's MSAA (the reference's own sample pattern, reference_renderer.h)\n"
-    "  --step-fraction F      exact reference step, a fraction of the spacing at the largest slice count (0.125)\n"
+    "  --step-fraction F      exact reference step, a fraction of the smallest voxel (0.125)\n"
     "  --threads N            reference threads (default: one per core)\n"
     "  --csv OUT.csv          the rows as CSV\n"
     "  --json OUT.json        the rows as a JSON array\n"
@@ -173,7 +173,7 @@ public:
 
     const Traced& referenceFor(const SweepSetting& setting) {
         const bool exact = options_.reference.mode == ReferenceMode::Exact;
-        // The exact reference's step is a fraction of the finest swept spacing.
+        // One exact reference per size (its step is a fraction of the smallest voxel, whatever the slices).
         const int slices = exact ? options_.plan.largestSliceCount() : setting.slices;
         const int samples = options_.referenceMatchesMsaa ? setting.msaa : 1;
         // The slab reference models pre-integration (its ramps too); the exact one has neither.
@@ -198,8 +198,8 @@ public:
         scene_.render = kept;
         const double seconds = secondsSince(start);
         if (exact)
-            std::printf("reference exact %s, MSAA %d: %.2f s (step %g of the spacing at %d slices)\n",
-                        sizeName(setting.size).c_str(), samples, seconds, options_.reference.stepFraction, slices);
+            std::printf("reference exact %s, MSAA %d: %.2f s (step %g of the smallest voxel)\n",
+                        sizeName(setting.size).c_str(), samples, seconds, options_.reference.stepFraction);
         else
             std::printf("reference slab %s, %d slices, MSAA %d%s: %.2f s\n", sizeName(setting.size).c_str(), slices,
                         samples, ramps ? (", pre-integrated, " + std::to_string(ramps) + " ramps").c_str() : "",

@@ -5,10 +5,23 @@ Renders a Dovetail scene (one volume from an InVesalius .inv3 project, STL
 meshes) with VTK 9's vtkOpenGLGPUVolumeRayCastMapper and dual depth peeling
 for volumes, at several sample distances, and measures each image against
 Dovetail's exact reference; runs `dovetail sweep` on the same scene for our
-rows (and the references, which the sweep writes with --images). Writes one
-CSV (both renderers' rows, the sweep's columns), a plot (median frame time
-against RMSE, log axes, one curve per renderer and size) and, per size, VTK's
-finest image beside Dovetail's exact reference (vtk_vs_exact_WxH.png).
+rows (slice counts, with and without pre-integration and its substeps; the
+first sweep of a size writes the exact reference with --images, the later
+ones reuse it with --reference-image). Per size the two sides alternate,
+`--rounds` times (ours, VTK, ours, VTK), and each setting's time is the
+median of its frames pooled over the rounds; the load average is sampled
+throughout and quoted per side.
+
+Writes, in --out:
+- peer.csv: every row of both renderers (the sweep's error columns, each
+  round's median, the Pareto front of each renderer per size);
+- peer_ratios.csv and peer_ratios.md: at each VTK row's RMSE, Dovetail's time
+  on its Pareto front (log-log interpolation, bench/peer_ratios.py) and the
+  ratio VTK ms / Dovetail ms; the converse for each of our rows; a summary
+  against --target (3x);
+- peer.png: time against RMSE, a curve per method; peer_images_WxH.png: VTK's
+  finest image, the exact reference and ours pre-integrated at
+  --preview-slices, with the errors times 8.
 
 OPTIONAL dependency: Debian's python3-vtk9 (and python3-matplotlib, numpy).
 Without vtk the script says so and exits with 0. VTK on Debian draws through
@@ -36,6 +49,8 @@ Conventions matched (docs/scene-format.md):
 - Images: both linear RGB (no gamma). VTK's framebuffer has 8 bits a channel
   (rounding alone gives an RMSE of about 1/255/sqrt(12) = 0.0011), ours are
   compared as floats, as `dovetail sweep` does.
+- The exact reference: the sweep's (steps of 1/8 of the smallest voxel,
+  refined where the transfer function is steep), independent of the slices.
 
 Usage (from the repository root, after ./run build and the samples):
   /usr/bin/python3 bench/vtk_peer.py sample_data/scenes/prosthesis_fit.json --out out/peer
@@ -43,7 +58,6 @@ Usage (from the repository root, after ./run build and the samples):
 import argparse
 import csv
 import json
-import math
 import os
 import plistlib
 import shutil
@@ -51,6 +65,7 @@ import statistics
 import subprocess
 import sys
 import tarfile
+import threading
 import time
 
 import numpy as np
@@ -75,6 +90,9 @@ except ImportError as error:
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+from peer_figures import plot, side_by_side  # noqa: E402
+from peer_ratios import at_equal_error, frame_rate_ratio, markdown, summary  # noqa: E402
 
 
 def fail(message):
@@ -283,51 +301,6 @@ def error_metrics(image, reference):
             "share_over_4": float(np.mean(per_pixel > 4.0 / 255.0))}
 
 
-def write_side_by_side(left, right, path, labels):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    figure, axes = plt.subplots(1, 3, figsize=(15, 5.4))
-    difference = np.abs(left - right).max(axis=2)
-    for axis, picture, label in zip(axes, [left, right, None], labels + ["|VTK - exact| (x8)"]):
-        shown = np.clip(difference * 8, 0, 1) if picture is None else np.clip(picture, 0, 1)
-        axis.imshow(shown[::-1], cmap="gray" if picture is None else None, interpolation="nearest")
-        axis.set_title(label)
-        axis.axis("off")
-    figure.tight_layout()
-    figure.savefig(path, dpi=80)
-    plt.close(figure)
-
-
-def plot(rows, path, title):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    sizes = sorted({(int(r["width"]), int(r["height"])) for r in rows}, key=lambda s: s[0] * s[1])
-    figure, axes = plt.subplots(1, len(sizes), figsize=(6.4 * len(sizes), 5.2), squeeze=False)
-    for axis, size in zip(axes[0], sizes):
-        for renderer, marker in (("vtk", "s"), ("dovetail", "o")):
-            points = sorted((float(r["median_ms"]), float(r["rmse"]), r["setting"]) for r in rows
-                            if r["renderer"] == renderer and (int(r["width"]), int(r["height"])) == size)
-            if not points:
-                continue
-            axis.plot([p[0] for p in points], [p[1] for p in points], marker=marker,
-                      label="VTK GPU ray caster + dual depth peeling" if renderer == "vtk" else "Dovetail (slab)")
-            for ms, rmse, setting in points:
-                axis.annotate(setting, (ms, rmse), textcoords="offset points", xytext=(4, 4), fontsize=7)
-        axis.set_xscale("log")
-        axis.set_yscale("log")
-        axis.set_xlabel("median frame time (ms)")
-        axis.set_ylabel("RMSE against the exact reference (linear RGB, 0..1)")
-        axis.set_title(f"{size[0]}x{size[1]}")
-        axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=8)
-    figure.suptitle(title)
-    figure.tight_layout()
-    figure.savefig(path, dpi=100)
-    plt.close(figure)
-
-
 # --- the run -----------------------------------------------------------------
 
 def start_display():
@@ -352,64 +325,204 @@ def parse_list(text, kind):
     return [kind(item) for item in text.split(",") if item]
 
 
+class LoadSampler:
+    """The 1-minute load average every few seconds while the run lasts, marked
+    by phase, so each side's load can be quoted."""
+
+    def __init__(self, every_s=5.0):
+        self.samples = []  # (phase, load)
+        self.phase = "start"
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, args=(every_s,), daemon=True)
+        self.sample()
+        self._thread.start()
+
+    def sample(self):
+        self.samples.append((self.phase, os.getloadavg()[0]))
+
+    def _run(self, every_s):
+        while not self._stop.wait(every_s):
+            self.sample()
+
+    def enter(self, phase):
+        self.phase = phase
+        self.sample()
+
+    def stop(self):
+        self._stop.set()
+        self._thread.join()
+        self.sample()
+
+    def text(self, phase=None):
+        loads = sorted(load for p, load in self.samples if phase is None or p == phase)
+        if not loads:
+            return "not sampled"
+        return f"{loads[0]:.1f} to {loads[-1]:.1f} (median {statistics.median(loads):.1f}, {len(loads)} samples)"
+
+
+def our_setting(row):
+    label = f"{row['slices']} slices"
+    return label + (f", pre-int. x{row['substeps']}" if row.get("preintegration") == "on" else "")
+
+
+def run_sweep(arguments, side, first_round, images, json_path):
+    """One `dovetail sweep` of our settings at one size: the first round traces
+    the exact reference and writes the images, the later ones reuse it."""
+    command = [arguments.dovetail, "sweep", arguments.scene, "--size", str(side), "--msaa", "1",
+               "--slices", arguments.slices, "--preintegration", arguments.preintegration,
+               "--frames", str(arguments.frames), "--warmup", str(arguments.warmup),
+               "--json", json_path]
+    if "on" in arguments.preintegration.split(","):
+        command += ["--substeps", arguments.substeps]
+    if first_round:
+        command += ["--images", images]
+    else:
+        command += ["--reference-image", os.path.join(images, f"reference_exact_{side}x{side}.pfm")]
+    print("vtk_peer.py: " + " ".join(command), flush=True)
+    done = subprocess.run(command, capture_output=True, text=True)
+    print(done.stdout, end="", flush=True)
+    if done.returncode != 0:
+        fail(f"dovetail sweep exited with {done.returncode}:\n{done.stderr}")
+    with open(json_path) as handle:
+        rows = json.load(handle)
+    found = [line.split("GL_RENDERER", 1)[1].strip() for line in done.stdout.splitlines() if "GL_RENDERER" in line]
+    return rows, found[0] if found else "unknown"
+
+
+def run_vtk(scene, side, distances, arguments, reference):
+    """VTK at every sample distance: {distance: (frame times, image, metrics)}."""
+    scene.set_size(side, side)
+    measured = {}
+    for distance in distances:
+        for _ in range(arguments.warmup):
+            scene.render(distance)
+        times = [scene.render(distance) for _ in range(arguments.frames)]
+        image = scene.image()
+        metrics = error_metrics(image, reference)
+        measured[distance] = (times, image, metrics)
+        print(f"vtk {side}x{side}, sample distance {distance:g} mm: {statistics.median(times):.1f} ms, "
+              f"RMSE {metrics['rmse']:.4g}, max {255 * metrics['max_error']:.1f}/255, "
+              f"> 4/255 {100 * metrics['share_over_4']:.1f}%", flush=True)
+    return measured
+
+
+def pooled_row(renderer, method, setting, label, side, rounds, metrics):
+    """One setting over every round: the median of all timed frames pooled,
+    and each round's median (how much the load moved between rounds)."""
+    frames = [t for times in rounds for t in times]
+    return {"renderer": renderer, "method": method, "setting": setting, "label": label, "width": side,
+            "height": side, "rounds": len(rounds), "frames": len(frames), "median_ms": statistics.median(frames),
+            "min_ms": min(frames), "max_ms": max(frames),
+            "round_medians_ms": " ".join(f"{statistics.median(times):.1f}" for times in rounds), **metrics}
+
+
+def mark_fronts(rows):
+    for row in rows:
+        row["pareto"] = not any(
+            o["renderer"] == row["renderer"] and o["width"] == row["width"] and o["median_ms"] <= row["median_ms"]
+            and o["rmse"] <= row["rmse"] and (o["median_ms"] < row["median_ms"] or o["rmse"] < row["rmse"])
+            for o in rows)
+
+
+def preview_image(images, side, slices, substeps):
+    """Our image at `slices` (pre-integrated with `substeps` ramps, or plain
+    with None) from the sweep's images, whatever the scene's order."""
+    tag = f"_preintegrated{substeps}" if substeps else ""
+    names = [n for n in os.listdir(images) if n.startswith(f"{side}x{side}_s{slices}_msaa1_")
+             and n.endswith(f"{tag}.pfm") and (substeps or "_preintegrated" not in n)]
+    return read_pfm(os.path.join(images, sorted(names)[0])) if names else None
+
+
+def write_csv(path, rows, columns):
+    with open(path, "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=columns, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def machine_text():
+    model = "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as handle:
+            model = next(line.split(":", 1)[1].strip() for line in handle if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return f"{model}, {os.cpu_count()} cores"
+
+
 def main():
+    started = time.perf_counter()
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("scene")
-    parser.add_argument("--out", required=True, help="folder for the CSV, the plot and the side-by-side images")
+    parser.add_argument("--out", required=True, help="folder for the CSVs, the tables, the plot and the images")
     parser.add_argument("--sizes", default="300,512", help="square image sides")
     parser.add_argument("--distances", default="4,2,1,0.5,0.25", help="VTK sample distances in mm")
-    parser.add_argument("--slices", default="32,64,128,256,512", help="Dovetail slice counts")
-    parser.add_argument("--frames", type=int, default=10, help="timed frames per setting (median)")
-    parser.add_argument("--warmup", type=int, default=3)
+    parser.add_argument("--slices", default="16,32,64,128,256", help="Dovetail slice counts")
+    parser.add_argument("--preintegration", default="off,on", help="Dovetail with and without pre-integration")
+    parser.add_argument("--substeps", default="2,8", help="ramps per share with pre-integration")
+    parser.add_argument("--frames", type=int, default=4, help="timed frames per setting and round")
+    parser.add_argument("--warmup", type=int, default=1, help="untimed frames before them, each round")
+    parser.add_argument("--rounds", type=int, default=2,
+                        help="each side measured this many times per size, alternately (ours, VTK, ours, VTK)")
+    parser.add_argument("--preview-slices", type=int, default=32, help="our slice count shown beside VTK's")
+    parser.add_argument("--target", type=float, default=3.0, help="the frame-rate ratio the summary counts")
     parser.add_argument("--box", choices=["faces", "centres"], default="faces",
                         help="VTK's volume ends at the outer voxel centres (its own) or at our box's faces")
     parser.add_argument("--dovetail", default=os.path.join(ROOT, "build", "app", "dovetail"))
     arguments = parser.parse_args()
     sizes = parse_list(arguments.sizes, int)
     distances = parse_list(arguments.distances, float)
+    slices = parse_list(arguments.slices, int)
+    if not sizes or not distances or not slices or arguments.frames < 1 or arguments.rounds < 1:
+        fail("--sizes, --distances and --slices need an item each, --frames and --rounds at least 1")
     if not os.access(arguments.dovetail, os.X_OK):
         fail(f"{arguments.dovetail}: no dovetail executable (./run build)")
     os.makedirs(arguments.out, exist_ok=True)
     images = os.path.join(arguments.out, "images")
-    sweep_csv = os.path.join(arguments.out, "dovetail_sweep.csv")
-
-    # Ours first: the sweep's rows and, with --images, the exact references (MSAA 1).
-    size_list = ",".join(str(s) for s in sizes)
-    command = [arguments.dovetail, "sweep", arguments.scene, "--size", size_list, "--slices", arguments.slices,
-               "--msaa", "1", "--frames", str(arguments.frames), "--warmup", str(arguments.warmup),
-               "--csv", sweep_csv, "--images", images]
-    print("vtk_peer.py: " + " ".join(command), flush=True)
-    subprocess.run(command, check=True)
-    with open(sweep_csv, newline="") as handle:
-        ours = list(csv.DictReader(handle))
+    load = LoadSampler()
 
     server = start_display()
     scene = None
+    rows, previews, renderers = [], {}, {}
     try:
         scene = VtkScene(arguments.scene, arguments.dovetail, arguments.box)
         scene.window.Render()
-        print("vtk_peer.py: VTK " + scene.window.ReportCapabilities().split("\n")[1].strip(), flush=True)
-        rows = []
+        capabilities = scene.window.ReportCapabilities().split("\n")
+        renderers["vtk"] = next((line.split(":", 1)[1].strip() for line in capabilities
+                                 if "OpenGL renderer string" in line), "unknown")
+        print("vtk_peer.py: VTK " + renderers["vtk"], flush=True)
         for side in sizes:
-            reference = read_pfm(os.path.join(images, f"reference_exact_{side}x{side}.pfm"))
-            scene.set_size(side, side)
-            finest = None
+            ours, theirs = [], []  # per round
+            for round_index in range(arguments.rounds):
+                load.enter("dovetail")
+                json_path = os.path.join(arguments.out, f"dovetail_{side}_round{round_index + 1}.json")
+                swept, renderers["dovetail"] = run_sweep(arguments, side, round_index == 0, images, json_path)
+                ours.append(swept)
+                load.enter("vtk")
+                if round_index == 0:
+                    reference = read_pfm(os.path.join(images, f"reference_exact_{side}x{side}.pfm"))
+                theirs.append(run_vtk(scene, side, distances, arguments, reference))
+            load.enter("between")
             for distance in distances:
-                for _ in range(arguments.warmup):
-                    scene.render(distance)
-                times = [scene.render(distance) for _ in range(arguments.frames)]
-                image = scene.image()
-                metrics = error_metrics(image, reference)
-                rows.append({"renderer": "vtk", "setting": f"{distance:g} mm", "width": side, "height": side,
-                             "frames": arguments.frames, "median_ms": statistics.median(times),
-                             "min_ms": min(times), "max_ms": max(times), **metrics})
-                print(f"vtk {side}x{side}, sample distance {distance:g} mm: {statistics.median(times):.1f} ms, "
-                      f"RMSE {metrics['rmse']:.4g}, max {255 * metrics['max_error']:.1f}/255, "
-                      f"> 4/255 {100 * metrics['share_over_4']:.1f}%", flush=True)
-                if finest is None or distance < finest[0]:
-                    finest = (distance, image)
-            write_side_by_side(finest[1], reference, os.path.join(arguments.out, f"vtk_vs_exact_{side}x{side}.png"),
-                               [f"VTK, {finest[0]:g} mm", "Dovetail exact reference"])
+                metrics = theirs[0][distance][2]
+                for later in theirs[1:]:  # the same image each round, or the rounds drew different things
+                    if abs(later[distance][2]["rmse"] - metrics["rmse"]) > 1e-9:
+                        print(f"vtk_peer.py: warning: VTK's RMSE at {distance:g} mm differs between rounds", flush=True)
+                rows.append(pooled_row("vtk", "VTK", f"{distance:g} mm", f"{distance:g} mm", side,
+                                       [measured[distance][0] for measured in theirs],
+                                       {k: metrics[k] for k in ("rmse", "max_error", "share_over_1", "share_over_4")}))
+            for index, first in enumerate(ours[0]):
+                same = [swept[index] for swept in ours]
+                if any(s["method"] != first["method"] or s["slices"] != first["slices"] for s in same):
+                    fail("the sweep's rounds list different settings")
+                rows.append(pooled_row("dovetail", first["method"], our_setting(first), str(first["slices"]), side,
+                                       [s["frame_ms"] for s in same],
+                                       {k: first[k] for k in ("rmse", "max_error", "share_over_1", "share_over_4")}))
+            finest = min(distances)
+            substeps = max(parse_list(arguments.substeps, int)) if "on" in arguments.preintegration else None
+            previews[side] = (theirs[0][finest][1], finest, reference,
+                              preview_image(images, side, arguments.preview_slices, None),
+                              preview_image(images, side, arguments.preview_slices, substeps), substeps)
     finally:
         if scene:  # the window goes before its X server does
             scene.window.Finalize()
@@ -417,39 +530,49 @@ def main():
         if server:
             server.terminate()
             server.wait()
+        load.stop()
 
-    for row in ours:
-        rows.append({"renderer": "dovetail", "setting": f"{row['slices']} slices", "width": int(row["width"]),
-                     "height": int(row["height"]), "frames": int(row["frames"]), "median_ms": float(row["median_ms"]),
-                     "min_ms": float(row["min_ms"]), "max_ms": float(row["max_ms"]), "rmse": float(row["rmse"]),
-                     "max_error": float(row["max_error"]), "share_over_1": float(row["share_over_1"]),
-                     "share_over_4": float(row["share_over_4"])})
-    columns = ["renderer", "setting", "width", "height", "frames", "median_ms", "min_ms", "max_ms", "rmse",
-               "max_error", "share_over_1", "share_over_4"]
-    with open(os.path.join(arguments.out, "peer.csv"), "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=columns)
-        writer.writeheader()
-        writer.writerows(rows)
+    mark_fronts(rows)
+    columns = ["renderer", "method", "setting", "width", "height", "rounds", "frames", "median_ms", "min_ms",
+               "max_ms", "round_medians_ms", "rmse", "max_error", "share_over_1", "share_over_4", "pareto"]
+    write_csv(os.path.join(arguments.out, "peer.csv"), rows, columns)
     plot(rows, os.path.join(arguments.out, "peer.png"),
          f"{os.path.basename(arguments.scene)}: frame time against RMSE (exact reference)")
-    # At equal RMSE: our time interpolated (log-log) on our curve at each VTK row's RMSE.
-    print("\nat VTK's RMSE, Dovetail's time by log-log interpolation on its curve:")
-    for side in sizes:
-        curve = sorted((r["rmse"], r["median_ms"]) for r in rows if r["renderer"] == "dovetail" and r["width"] == side)
-        for row in (r for r in rows if r["renderer"] == "vtk" and r["width"] == side):
-            ours_ms = interpolate(curve, row["rmse"])
-            ratio = "outside our range" if ours_ms is None else f"Dovetail {ours_ms:.1f} ms: {row['median_ms'] / ours_ms:.2f}x VTK's frame rate"
-            print(f"  {side}x{side} VTK {row['setting']}: RMSE {row['rmse']:.4g} in {row['median_ms']:.1f} ms; {ratio}")
-    print(f"vtk_peer.py: {os.path.join(arguments.out, 'peer.csv')}, peer.png, vtk_vs_exact_*.png")
+    for side, (vtk_image, finest, reference, plain, preintegrated, substeps) in previews.items():
+        pictures, errors = [(f"VTK, {finest:g} mm", vtk_image), ("Dovetail exact reference", reference)], \
+            [("VTK", vtk_image)]
+        if plain is not None:
+            errors.append((f"Dovetail {arguments.preview_slices} slices", plain))
+        if preintegrated is not None:
+            label = f"Dovetail {arguments.preview_slices} slices, pre-int. x{substeps}"
+            pictures.append((label, preintegrated))
+            errors.append((label, preintegrated))
+        side_by_side(pictures, errors, reference, os.path.join(arguments.out, f"peer_images_{side}x{side}.png"))
 
-
-def interpolate(curve, rmse):
-    """Time at `rmse` on a curve of (rmse, ms) points, log-log, or None outside it."""
-    for (e0, t0), (e1, t1) in zip(curve, curve[1:]):
-        if e0 <= rmse <= e1 and e0 > 0 and e1 > e0:
-            w = (math.log(rmse) - math.log(e0)) / (math.log(e1) - math.log(e0))
-            return math.exp(math.log(t0) + w * (math.log(t1) - math.log(t0)))
-    return None
+    at_vtk = at_equal_error(rows, "vtk", "dovetail")
+    at_ours = at_equal_error(rows, "dovetail", "vtk")
+    for entry in at_vtk + at_ours:
+        entry["frame_rate_ratio"], entry["ratio_bound"] = frame_rate_ratio(entry)
+    write_csv(os.path.join(arguments.out, "peer_ratios.csv"), at_vtk + at_ours,
+              ["renderer", "setting", "width", "height", "median_ms", "rmse", "other", "other_kind", "other_ms",
+               "other_between", "frame_rate_ratio", "ratio_bound"])
+    minutes = (time.perf_counter() - started) / 60.0
+    preamble = [
+        f"`{' '.join(['/usr/bin/python3', os.path.relpath(sys.argv[0])] + sys.argv[1:])}`, "
+        f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {minutes:.1f} minutes.",
+        f"Machine: {machine_text()}; Dovetail on {renderers.get('dovetail')}, VTK on {renderers.get('vtk')}.",
+        f"{arguments.rounds} rounds per size, alternately (Dovetail's sweep, then VTK's distances); "
+        f"{arguments.warmup} warm-up and {arguments.frames} timed frames per setting and round; "
+        f"times are medians of the {arguments.rounds * arguments.frames} frames pooled.",
+        f"Load average (1 min): during Dovetail's sweeps {load.text('dovetail')}; during VTK's {load.text('vtk')}.",
+    ]
+    with open(os.path.join(arguments.out, "peer_ratios.md"), "w") as handle:
+        handle.write(markdown(at_vtk, at_ours, preamble, arguments.target))
+    print()
+    for line in summary(at_vtk, arguments.target):
+        print("vtk_peer.py: " + line)
+    print(f"vtk_peer.py: {minutes:.1f} minutes; load {load.text()}; in {arguments.out}: peer.csv, peer_ratios.csv, "
+          "peer_ratios.md, peer.png, peer_images_*.png", flush=True)
 
 
 if __name__ == "__main__":

@@ -163,3 +163,9 @@ dovetail_test(quality_budget_tests app/quality_budget_test.cpp ${PROJECT_SOURCE_
   ${PROJECT_SOURCE_DIR}/app/command_line.cpp)
 target_link_libraries(quality_budget_tests PRIVATE dovetail_render dovetail_io nlohmann_json::nlohmann_json)
 add_dependencies(quality_budget_tests dovetail)
+
+# bench/peer_ratios.py (the ratios bench/vtk_peer.py reports): plain python, no VTK.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME PeerRatios.Python COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/peer_ratios_test.py)
+endif()
