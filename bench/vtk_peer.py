@@ -456,7 +456,8 @@ def main():
     parser.add_argument("scene")
     parser.add_argument("--out", required=True, help="folder for the CSVs, the tables, the plot and the images")
     parser.add_argument("--sizes", default="300,512", help="square image sides")
-    parser.add_argument("--distances", default="4,2,1,0.5,0.25", help="VTK sample distances in mm")
+    parser.add_argument("--distances", default="8,4,2,1,0.5,0.25",
+                        help="VTK sample distances in mm (8: a VTK row at our coarse end too)")
     parser.add_argument("--slices", default="16,32,64,128,256", help="Dovetail slice counts")
     parser.add_argument("--preintegration", default="off,on", help="Dovetail with and without pre-integration")
     parser.add_argument("--substeps", default="2,8", help="ramps per share with pre-integration")
