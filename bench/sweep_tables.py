@@ -42,10 +42,14 @@ def grouped(rows):
     return groups
 
 
+def preintegration(row):
+    return f", pre-integrated x{row['substeps']}" if row.get("preintegration") == "on" else ""
+
+
 def label(row):
     correction = "" if row["attenuation_correction"] == "on" else ", correction off"
     msaa = "MSAA off" if row["msaa"] == 1 else f"MSAA {row['msaa']}"
-    return f"{row['width']}x{row['height']}, {row['slices']} slices, {msaa}, {row['order']}{correction}"
+    return f"{row['width']}x{row['height']}, {row['slices']} slices, {msaa}, {row['order']}{correction}{preintegration(row)}"
 
 
 def frames_table(rows):
@@ -75,7 +79,7 @@ def front_table(rows):
           "| > 1/255 | > 4/255 | on the front |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for row in rows:
-        print(f"| {row['width']}x{row['height']} | {row['slices']} | {row['msaa']} | {row['order']} "
+        print(f"| {row['width']}x{row['height']} | {row['slices']} | {row['msaa']} | {row['order']}{preintegration(row)} "
               f"| {row['median_ms']:.2f} | {row['min_ms']:.2f} to {row['max_ms']:.2f} | {row['rmse']:.2g} "
               f"| {255 * row['max_error']:.2f} | {100 * row['share_over_1']:.2f}% | {100 * row['share_over_4']:.2f}% "
               f"| {'yes' if row['pareto'] else ''} |")
