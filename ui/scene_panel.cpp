@@ -21,7 +21,8 @@ void ScenePanel::draw(ViewerContext& context, const FrameStats& stats, const Fra
     // The error model was fitted at full resolution: a lower one errs more.
     if (last.estimatedRmse)
         ImGui::Text("estimated RMSE %.4f%s", *last.estimatedRmse, quality.resolutionScale < 1.0 ? " + resolution" : "");
-    if (quality.full && lastDrag.frameMs > 0.0)
+    // Once there was a drag, always shown: the panel's lines stay where they are.
+    if (lastDrag.frameMs > 0.0)
         ImGui::TextDisabled("last drag: %.0f ms, %d slices, %.0f%% size", lastDrag.frameMs, lastDrag.quality.slices,
                             100.0 * lastDrag.quality.resolutionScale);
     if (const TimeModel& time = interactive.model(); time.b > 0.0)
