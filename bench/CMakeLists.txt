@@ -46,3 +46,11 @@ add_executable(pick_click_benchmark pick_click_benchmark.cpp)
 target_link_libraries(pick_click_benchmark PRIVATE dovetail_planning dovetail_io benchmark::benchmark)
 target_include_directories(pick_click_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pick_click_benchmark PRIVATE DOVETAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A drag's frames against the viewer's target: the learned time model against
+# the proportional estimate it replaced (issue 12, item 2).
+if(TARGET dovetail_ui_math)
+  add_executable(drag_quality_benchmark drag_quality_benchmark.cpp)
+  target_link_libraries(drag_quality_benchmark PRIVATE dovetail_ui_math dovetail_render dovetail_io)
+  target_include_directories(drag_quality_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
