@@ -67,6 +67,7 @@ struct Frame {
     double ms = 0.0;
     int slices = 0;
     double scale = 1.0;
+    int ofDrag = 0;  // 0: the drag's first frame
 };
 
 double percentile(std::vector<double> values, double share) {
@@ -83,9 +84,15 @@ void report(const char* name, const std::vector<Frame>& frames, double targetMs)
         scales.push_back(frame.scale);
         over += frame.ms > 1.25 * targetMs;
     }
-    std::printf("%-14s frames %3zu  ms median %7.1f  p90 %7.1f  over 1.25 x target %5.1f%%  slices median %4.0f  scale median %.2f\n",
+    // The drags' first frames: where a model carried over from the last drag
+    // differs most from an estimate made from the idle frame.
+    std::vector<double> first;
+    for (const Frame& frame : frames)
+        if (frame.ofDrag < 3) first.push_back(frame.ms);
+    std::printf("%-14s frames %3zu  ms median %7.1f  p90 %7.1f  over 1.25 x target %5.1f%%  slices median %4.0f  "
+                "scale median %.2f  first 3 of each drag: median %7.1f max %7.1f ms\n",
                 name, frames.size(), percentile(ms, 0.5), percentile(ms, 0.9), 100.0 * over / frames.size(),
-                percentile(slices, 0.5), percentile(scales, 0.5));
+                percentile(slices, 0.5), percentile(scales, 0.5), percentile(first, 0.5), percentile(first, 1.0));
 }
 
 }  // namespace
@@ -129,12 +136,17 @@ int main(int argc, char** argv) {
         scene.camera.eye = scene.camera.center + glm::dvec3(turn * glm::dvec4(scene.camera.eye - scene.camera.center, 0.0));
     };
     renderAt(Quality{true, plan.slices, plan.msaa, 1.0});  // uploads and shaders, untimed
+    // Render targets at the drag's smaller sizes are made on first use: one
+    // untimed pass over the sizes a drag visits, so neither controller pays them.
+    for (double scale = 1.0; scale >= InteractiveQuality::lowestScale - 1e-9; scale -= 0.01)
+        renderAt(Quality{false, InteractiveQuality::fewestSlices, 1, scale});
 
     InteractiveQuality learned(targetMs);
     ProportionalQuality proportional(targetMs);
     std::vector<Frame> learnedFrames, proportionalFrames;
     for (int round = 0; round < rounds; ++round)
-        for (int which = 0; which < 2; ++which) {
+        for (int turn = 0; turn < 2; ++turn) {
+            const int which = (turn + round) % 2;  // each goes first in every other round
             const Quality full{true, plan.slices, plan.msaa, 1.0};
             auto [idleMs, idlePixels] = renderAt(full);
             if (which == 0) learned.record(full, idlePixels, idleMs);
@@ -146,7 +158,11 @@ int main(int argc, char** argv) {
                 auto [ms, pixels] = renderAt(quality);
                 if (which == 0) learned.record(quality, pixels, ms);
                 else proportional.record(quality, ms);
-                (which == 0 ? learnedFrames : proportionalFrames).push_back({ms, quality.slices, quality.resolutionScale});
+                (which == 0 ? learnedFrames : proportionalFrames).push_back({ms, quality.slices, quality.resolutionScale, frame});
+                if (frame < 3)
+                    std::printf("round %d %-12s frame %d: %3d slices at %.2f, %6.1f ms\n", round,
+                                which == 0 ? "time model" : "proportional", frame, quality.slices,
+                                quality.resolutionScale, ms);
             }
         }
     std::printf("%s, %dx%d, plan %d slices msaa %d, target %.0f ms, %d rounds of %d drag frames each\n", argv[1],

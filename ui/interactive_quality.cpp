@@ -36,7 +36,10 @@ void InteractiveQuality::record(const Quality& quality, double renderedPixels, d
         frames_.add(TimedFrame{double(quality.slices), renderedPixels, frameMs});
         return;
     }
-    multisampled_ = TimeModel{0.0, frameMs / (double(quality.slices) * renderedPixels * quality.msaa)};
+    // Taken as the cost of one sample: llvmpipe shades once a pixel, so more
+    // samples cost far less than in proportion (ui/interactive_quality.h);
+    // the first drag frame errs towards fewer slices, not a multiple of the target.
+    multisampled_ = TimeModel{0.0, frameMs / (double(quality.slices) * renderedPixels)};
 }
 
 }  // namespace dovetail

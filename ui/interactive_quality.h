@@ -14,9 +14,13 @@
 // up; at that resolution, slices drop again (down to `fewestSlices`).
 //
 // Drag frames are drawn with one sample a pixel, so the model learns from
-// frames at MSAA 1 only: an idle frame with more samples shades them at a
-// cost not in proportion to their count. Before any MSAA 1 frame, the last
-// frame's ms over slices x pixels x samples stands in (proportional).
+// frames at MSAA 1 only: an idle frame with more samples costs other than in
+// proportion to their count (on llvmpipe, which shades once a pixel, a
+// 4-sample frame of the head CT at 512 x 512 took 18.4 ms a slice against
+// 14.5 at one sample, under load). Before any MSAA 1 frame, the last frame's
+// ms over its slices x pixels stands in (proportional, the samples taken as
+// free: the first drag frame errs towards fewer slices; divided by the
+// samples, as before, it took about 4 times the target).
 #include "render/quality_model.h"
 #include "ui/frame_time_model.h"
 

@@ -50,17 +50,27 @@ TEST(InteractiveQuality, NothingMeasuredStartsLow) {
 
 TEST(InteractiveQuality, FewerSlicesMeetTheTargetAfterOneFullFrame) {
     // Before any frame at one sample, the multisampled frame's ms over its
-    // slices x pixels x samples (proportional): 0.5 ms a slice and sample.
+    // slices x pixels (proportional, its samples taken as free). Whether
+    // samples cost in proportion (0.5 ms a slice and sample: 640 ms at 4) or
+    // not at all (0.5 ms a slice: 160 ms), the first drag frame meets the
+    // target: 60 / 2 = 30 slices take 15 ms, 60 / 0.5 = 120 slices 60 ms.
+    MadeUpRenderer proportionalSamples{0.0, 0.5 / 160000.0};
     InteractiveQuality quality(60.0);
-    MadeUpRenderer renderer{0.0, 0.5 / 160000.0};
-    renderer.render(quality, Quality{true, 320, 4, 1.0});  // 640 ms
-    Quality dragging = quality.choose(true, 320, 4, renderer.viewPixels());
+    proportionalSamples.render(quality, Quality{true, 320, 4, 1.0});
+    Quality dragging = quality.choose(true, 320, 4, proportionalSamples.viewPixels());
     EXPECT_FALSE(dragging.full);
     EXPECT_EQ(dragging.msaa, 1);
     EXPECT_EQ(dragging.resolutionScale, 1.0);
-    EXPECT_EQ(dragging.slices, 120);  // 60 ms / 0.5 ms
+    EXPECT_EQ(dragging.slices, 30);
+    EXPECT_LE(proportionalSamples.ms(dragging), 60.0);
+
+    InteractiveQuality freeSamples(60.0);
+    freeSamples.record(Quality{true, 320, 4, 1.0}, 160000.0, 0.5 * 320);
+    dragging = freeSamples.choose(true, 320, 4, 160000.0);
+    EXPECT_EQ(dragging.slices, 120);
+    EXPECT_LE(0.5 * dragging.slices, 60.0);
     // Never more than the plan's slices.
-    EXPECT_EQ(quality.choose(true, 64, 4, renderer.viewPixels()).slices, 64);
+    EXPECT_EQ(quality.choose(true, 24, 4, proportionalSamples.viewPixels()).slices, 24);
 }
 
 TEST(InteractiveQuality, TheFixedPartIsLearnedFromFramesAtTwoSliceCounts) {
