@@ -51,3 +51,11 @@ target_compile_definitions(pick_click_benchmark PRIVATE DOVETAIL_SOURCE_DIR="${P
 add_executable(piece_values_benchmark piece_values_benchmark.cpp)
 target_link_libraries(piece_values_benchmark PRIVATE dovetail_render benchmark::benchmark)
 target_include_directories(piece_values_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+
+# A drag's frames against the viewer's target: the learned time model against
+# the proportional estimate it replaced (issue 12, item 2).
+if(TARGET dovetail_ui_math)
+  add_executable(drag_quality_benchmark drag_quality_benchmark.cpp)
+  target_link_libraries(drag_quality_benchmark PRIVATE dovetail_ui_math dovetail_render dovetail_io)
+  target_include_directories(drag_quality_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
