@@ -39,7 +39,7 @@ target_sources(geometry_tests PRIVATE scene/sample_meshes_test.cpp)  # the sampl
 dovetail_test(gl_tests render/gl_test_support.cpp render/compositing_test.cpp
   render/slab_rule_test.cpp render/volume_test.cpp render/reference_test.cpp render/hard_case_test.cpp
   io/plan_render_test.cpp render/sample_positions_test.cpp render/volume_limit_test.cpp
-  render/exact_reference_test.cpp render/preintegration_test.cpp)
+  render/exact_reference_test.cpp render/preintegration_test.cpp render/reference_comparison.cpp)
 add_dependencies(gl_tests dovetail)
 target_link_libraries(gl_tests PRIVATE dovetail_render dovetail_io dovetail_edit dovetail_paper_assignments)
 # Precision and correctness of the GL path (issue 9).
@@ -54,6 +54,8 @@ target_sources(gl_tests PRIVATE render/vertex_bands_test.cpp)
 # Early termination and the fragment counts (issue 12, item 4).
 target_sources(gl_tests PRIVATE render/early_termination_test.cpp render/counted_frame.cpp
   render/early_termination_placement_test.cpp)
+# The second hunt for hard cases: every order against both references.
+target_sources(gl_tests PRIVATE render/hard_case_exact_test.cpp)
 target_sources(gl_tests PRIVATE render/transfer_capacity_test.cpp)
 # Shaded volumes against closed forms and both references (issue 12, item 5).
 dovetail_test(shading_tests render/gl_test_support.cpp render/volume_shading_test.cpp
