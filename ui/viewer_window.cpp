@@ -145,6 +145,11 @@ private:
     int statesWritten_ = 0;
     int framesOfScene_ = 0;
     bool done_ = false;
+    // A popup (a dialog, a combo's list) opened in a frame is measured, hidden, in the next and drawn in the
+    // one after: these frames are drawn without waiting for input (a failed load's dialog stayed unseen).
+    bool popupWasOpen_ = false;
+    int popupFramesLeft_ = 0;
+    void countPopupFrames();
     bool recordingStarted_ = false;
     bool replayStarted_ = false;
     int exitCode_ = 0;
@@ -252,7 +257,7 @@ int ViewerWindow::run() {
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
         const bool busy = loading_.running() || clearances_.pending() || interacting() || pendingFull_ ||
-                          stateRequested_ || options_.frames > 0 ||
+                          stateRequested_ || options_.frames > 0 || popupFramesLeft_ > 0 ||
                           (workspace_ && (workspace_->sessions.playing() || pathPanel_.computing()));
         if (busy) {
             glfwPollEvents();
@@ -266,11 +271,22 @@ int ViewerWindow::run() {
         }
         if (auto loaded = loading_.take()) finishLoading(std::move(*loaded));
         frame();
+        countPopupFrames();
         // ImGui settles hover and focus on the frame after an event: draw a second one (no scene render).
-        if (!busy && !done_) frame();
+        if (!busy && !done_) {
+            frame();
+            countPopupFrames();
+        }
         if (files_.quitting()) done_ = true;
     }
     return exitCode_;
+}
+
+void ViewerWindow::countPopupFrames() {
+    const bool open = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+    if (open && !popupWasOpen_) popupFramesLeft_ = 2;
+    else if (popupFramesLeft_ > 0) --popupFramesLeft_;
+    popupWasOpen_ = open;
 }
 
 void ViewerWindow::frame() {
