@@ -119,6 +119,7 @@ if(TARGET dovetail_ui AND XVFB AND XDOTOOL)
   target_sources(window_tests PRIVATE ui/context_limits_window_test.cpp)  # issue 10: the context's limits
   target_sources(window_tests PRIVATE ui/acceptance_window_test.cpp)  # issue 10: done when
   target_sources(window_tests PRIVATE ui/load_error_window_test.cpp)  # a failed load's dialog, drawn without input
+  target_sources(window_tests PRIVATE ui/save_as_window_test.cpp)  # Save as from the keyboard
   pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
   target_link_libraries(window_tests PRIVATE dovetail_io nlohmann_json::nlohmann_json PkgConfig::X11)
   add_dependencies(window_tests dovetail)

@@ -40,7 +40,7 @@ void FileActions::menus(Document* document, ViewerMessages& messages) {
             askOpen_ = true;
         }
         if (ImGui::MenuItem("Save", "Ctrl+S", false, document != nullptr)) save(*document, messages);
-        if (ImGui::MenuItem("Save as...", nullptr, false, document != nullptr)) {
+        if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, document != nullptr)) {
             typedPath_ = path_;
             askSaveAs_ = true;
         }
@@ -65,6 +65,10 @@ void FileActions::keys(Document* document, ViewerMessages& messages, const Frame
     // A drag in progress owns the history until it ends.
     if (document->gestureOpen()) return;
     if (input.pressed(GLFW_KEY_S, ctrl)) save(*document, messages);
+    if (input.pressed(GLFW_KEY_S, ctrlShift)) {
+        typedPath_ = path_;
+        askSaveAs_ = true;
+    }
     for (int i = input.presses(GLFW_KEY_Z, ctrl); i > 0; --i) document->undo();
     for (int i = input.presses(GLFW_KEY_Z, ctrlShift) + input.presses(GLFW_KEY_Y, ctrl); i > 0; --i) document->redo();
 }
@@ -107,7 +111,9 @@ void FileActions::modals(Document* document, ViewerMessages& messages, const Fra
         ImGui::Text(saving ? "Write the plan to (a .json path):" : "Open a scene or plan (.json):");
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         ImGui::SetNextItemWidth(420);
-        bool entered = ImGui::InputText("##path", &typedPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+        // Enter from the queue too: ImGui 1.86 misses a key pressed and released within one frame.
+        bool entered = ImGui::InputText("##path", &typedPath_, ImGuiInputTextFlags_EnterReturnsTrue) ||
+                       input.pressed(GLFW_KEY_ENTER) || input.pressed(GLFW_KEY_KP_ENTER);
         if (ImGui::Button(saving ? "Save" : "Open", ImVec2(90, 0)) || entered) {
             ImGui::CloseCurrentPopup();
             if (saving && document) {
