@@ -1,5 +1,6 @@
 #include "app/plan_check_clearance.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace dovetail {
@@ -36,7 +37,8 @@ std::string clearanceReportText(const ClearanceReport& report) {
     text += "  vertices: red (< " + number(report.bands.redBelow) + " mm) " + std::to_string(r.bandCounts[0]) +
             ", amber (< " + number(report.bands.amberBelow) + " mm) " + std::to_string(r.bandCounts[1]) +
             ", green " + std::to_string(r.bandCounts[2]) + "\n";
-    text += "  bounds: the surface's minimum is at least " + number(r.minimum - r.samplingBound) +
+    // A distance is never negative: where the samples touch the structure the bound is 0, not 0 less a radius.
+    text += "  bounds: the surface's minimum is at least " + number(std::max(0.0, r.minimum - r.samplingBound)) +
             " mm (sampling); distances exceed the true ones by at most " + number(r.structureBound) + " mm\n";
     return text;
 }

@@ -85,6 +85,16 @@ TEST(ClearanceCommand, MeshToMeshGivesTheGapAndBandsAsAsked) {
     EXPECT_NE(out.text.find("red (< 3.0000 mm)"), std::string::npos) << out.text;
 }
 
+// Touching (threshold 0: every voxel of the grid is structure, the probe's
+// lower half inside it): the minimum is 0, and so is its lower bound, which
+// read "at least -0.5518 mm" (0 less the covering radius).
+TEST(ClearanceCommand, TouchingGivesZeroAndANonNegativeBound) {
+    Output out = runCommand("clearance " + sceneFile().string() + " --mesh probe --volume bone --threshold 0");
+    ASSERT_EQ(out.code, 0) << out.text;
+    EXPECT_NE(out.text.find("minimum 0.0000 mm"), std::string::npos) << out.text;
+    EXPECT_NE(out.text.find("the surface's minimum is at least 0.0000 mm (sampling)"), std::string::npos) << out.text;
+}
+
 TEST(ClearanceCommand, BadInputExitsWithTwoNamingTheFileAndTheField) {
     std::string scene = sceneFile().string();
     Output out = runCommand("clearance " + scene + " --mesh nothing --to-mesh other");
