@@ -81,7 +81,7 @@ double positiveNumber(const CommandLine& line, const std::string& name, bool zer
 void expectFolderFor(const std::string& option, const std::string& path, const std::string& extension) {
     fs::path target(path);
     fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    if (!fs::is_directory(folder)) throw UsageError(option + " " + path + ": the folder " + folder.string() + " does not exist");
+    if (!fs::is_directory(folder)) throw InputError(option + " " + path, "", "the folder " + folder.string() + " does not exist");
     if (!extension.empty() && target.extension() != extension)
         throw UsageError(option + " " + path + ": expected a " + extension + " file");
 }
@@ -118,9 +118,10 @@ Options parseOptions(const CommandLine& line) {
     options.force = line.has("--force");
     fs::path output(options.output);
     fs::path parent = output.parent_path().empty() ? fs::path(".") : output.parent_path();
-    if (!fs::is_directory(parent)) throw UsageError("-o " + options.output + ": the folder " + parent.string() + " does not exist");
+    // The file system's answers, not usage mistakes: the message alone, without the usage after it.
+    if (!fs::is_directory(parent)) throw InputError("-o " + options.output, "", "the folder " + parent.string() + " does not exist");
     if (fs::exists(output) && !(fs::is_directory(output) && fs::is_empty(output)))
-        throw UsageError("-o " + options.output + ": already exists (give a new or an empty folder)");
+        throw InputError("-o " + options.output, "", "already exists (give a new or an empty folder)");
     return options;
 }
 
@@ -297,6 +298,9 @@ int runReplayCommand(const std::vector<std::string>& arguments) {
         options = parseOptions(line);
     } catch (const UsageError& error) {
         std::cerr << "dovetail replay: " << error.what() << "\n\n" << kReplayUsage;
+        return 2;
+    } catch (const InputError& error) {
+        std::cerr << "dovetail replay: " << error.what() << "\n";
         return 2;
     }
     try {

@@ -203,6 +203,19 @@ TEST_F(Replay, AnExistingOutputFolderWithFilesIsRefused) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.output.find("already exists"), std::string::npos) << r.output;
     EXPECT_EQ(readBytes(folder_ / "out" / "keep.txt"), "mine");
+    // The folder's problem alone, not buried under the usage; a missing folder for -o or --stats likewise.
+    EXPECT_EQ(r.output.find("--every-event"), std::string::npos) << r.output;
+    for (const std::string& outputs : {" -o " + (folder_ / "missing" / "out").string(),
+                                       " -o " + (folder_ / "out2").string() + " --stats " +
+                                           (folder_ / "missing" / "frames.csv").string()}) {
+        Result missing = runDovetail("replay " + s.string() + outputs);
+        EXPECT_EQ(missing.code, 2) << missing.output;
+        EXPECT_NE(missing.output.find("the folder " + (folder_ / "missing").string() + " does not exist"),
+                  std::string::npos)
+            << missing.output;
+        EXPECT_EQ(missing.output.find("--every-event"), std::string::npos) << missing.output;
+        EXPECT_FALSE(fs::exists(folder_ / "out2"));
+    }
 }
 
 TEST_F(Replay, WritesAVideoOpenCvReadsBackWithEveryFrame) {
