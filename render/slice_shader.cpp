@@ -38,33 +38,57 @@ float opticalDepth(float a) {
 )glsl";
     if (preintegrated) return text + preintegratedMediumCode(static_cast<int>(pointCounts.size()), forSlices);
     text += shadingDeclarations(shaded);
-    std::string calls;
+    // Per volume: sample<i> the scalar, the transfer points' weights and the
+    // extinction sigma<i>; color<i> the colour from the same weights. Apart,
+    // so that the slice shader of one volume takes its colour as it is rather
+    // than as emission over extinction (sigma rgb / sigma: one division and
+    // three products less per fragment, the same value within float rounding).
+    std::string calls, sampleCalls, extinctionSum, colorSum;
     for (size_t i = 0; i < pointCounts.size(); ++i) {
         std::string v = std::to_string(i);
         const bool shadedSlot = i < shaded.size() && shaded[i];
         if (shadedSlot) text += shadingFunction(static_cast<int>(i));
         int base = static_cast<int>(i) * points;
-        text += "void accumulate" + v + "(vec3 coordinate, inout float extinction, inout vec3 emission) {\n"
+        std::string weights, opacity = "transferDelta[" + std::to_string(base) + "].a",
+                             color = "transferDelta[" + std::to_string(base) + "].rgb";
+        for (int j = 1; j < pointCounts[i]; ++j) {
+            std::string k = std::to_string(base + j), w = "weight" + v + "_" + std::to_string(j);
+            text += "float " + w + ";\n";
+            weights += "    " + w + " = clamp((scalar - transferSegment[" + k + "].x) * transferSegment[" + k +
+                       "].y, 0.0, 1.0);\n";
+            opacity += " + transferDelta[" + k + "].a * " + w;
+            color += " + transferDelta[" + k + "].rgb * " + w;
+        }
+        text += "float sigma" + v + ";\n"
+                "void sample" + v + "(vec3 coordinate) {\n"
                 "    float inside = float(all(greaterThanEqual(coordinate, vec3(0.0))) &&\n"
                 "                         all(lessThanEqual(coordinate, vec3(1.0))));\n"
                 "    // An explicit level of detail spares llvmpipe derivatives (no mipmaps).\n"
                 "    float scalar = textureLod(voxels[" + v + "], coordinate, 0.0).r * valueToScalar[" + v +
-                "].x + valueToScalar[" + v + "].y;\n"
-                "    vec4 rgba = transferDelta[" + std::to_string(base) + "];\n";
-        for (int j = 1; j < pointCounts[i]; ++j) {
-            std::string k = std::to_string(base + j);
-            text += "    rgba += transferDelta[" + k + "] * clamp((scalar - transferSegment[" + k +
-                    "].x) * transferSegment[" + k + "].y, 0.0, 1.0);\n";
-        }
-        text += "    float sigma = inside * opticalDepth(rgba.a) / unitDistance[" + v + "] * extinctionScale[" + v + "];\n"
-                + std::string(shadedSlot ? "    if (sigma > 0.0) rgba.rgb = shade" + v + "(coordinate, rgba.rgb);\n" : "") +
-                "    extinction += sigma;\n"
-                "    emission += sigma * rgba.rgb;\n}\n";
-        calls += forSlices ? " accumulate" + v + "(textureCoordinate[" + v + "], extinction, emission);"
-                           : " accumulate" + v + "((textureFromEye[" + v + "] * vec4(point, 1.0)).xyz, extinction, emission);";
+                "].x + valueToScalar[" + v + "].y;\n" + weights +
+                "    sigma" + v + " = inside * opticalDepth(" + opacity + ") / unitDistance[" + v + "] * extinctionScale[" + v + "];\n"
+                "}\n"
+                "vec3 color" + v + "(vec3 coordinate) {\n"
+                "    vec3 rgb = " + color + ";\n" +
+                std::string(shadedSlot ? "    if (sigma" + v + " > 0.0) rgb = shade" + v + "(coordinate, rgb);\n" : "") +
+                "    return rgb;\n}\n"
+                "void accumulate" + v + "(vec3 coordinate, inout float extinction, inout vec3 emission) {\n"
+                "    sample" + v + "(coordinate);\n"
+                "    extinction += sigma" + v + ";\n"
+                "    emission += sigma" + v + " * color" + v + "(coordinate);\n}\n";
+        std::string coordinate = "textureCoordinate[" + v + "]";
+        sampleCalls += " sample" + v + "(" + coordinate + ");";
+        extinctionSum += (i ? " + sigma" : "sigma") + v;
+        colorSum += (i ? " + sigma" : "sigma") + v + " * color" + v + "(" + coordinate + ")";
+        calls += " accumulate" + v + "((textureFromEye[" + v + "] * vec4(point, 1.0)).xyz, extinction, emission);";
     }
     if (forSlices) {
-        text += "#define ACCUMULATE_VOLUMES" + calls + "\n";
+        // One volume: its emission over its extinction is its colour.
+        if (pointCounts.empty()) sampleCalls = "", extinctionSum = "0.0", colorSum = "vec3(0.0)";
+        else if (pointCounts.size() == 1) colorSum = "color0(textureCoordinate[0])";
+        else colorSum = "(" + colorSum + ") / extinction";
+        text += "#define SAMPLE_VOLUMES" + sampleCalls + "\n#define VOLUME_EXTINCTION (" + extinctionSum +
+                ")\n#define VOLUME_COLOR (" + colorSum + ")\n";
     } else {
         text += "#define HAS_VOLUMES " + std::to_string(pointCounts.empty() ? 0 : 1) + "\n"
                 "void mediumAt(vec3 point, out float extinction, out vec3 emission) {\n"

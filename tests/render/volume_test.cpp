@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "scene/procedural.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -56,4 +58,38 @@ TEST(Volumes, FarFromTheOriginNothingIsLost) {
     for (size_t i = 0; i < near.pixels.size(); ++i)
         worst = std::max(worst, double(glm::length(near.pixels[i] - far.pixels[i])));
     EXPECT_LT(worst, 1.0 / 255);
+}
+
+// The slice shader of one volume takes the transfer colour as it is; with more
+// volumes it mixes sum(sigma_i c_i) / sum(sigma_i) (slice_shader.cpp). The same
+// noise volume once, and twice at half its opacity scale (the extinctions add
+// to the same sigma, the halving is exact), so the two paths must give the same
+// image up to float rounding: a few ulps (6e-8 each) of each slice's colour,
+// carried through 96 blended slices, stays under 1e-5. Perspective, so the
+// ray length through a slab varies over the image.
+TEST(Volumes, OneVolumeColourAsMixingTwoHalves) {
+    Scene scene = headOnScene(48, 96, false);
+    Volume noise;
+    ProceduralVolume d;
+    d.shape = VolumeShape::Noise;
+    d.dims = glm::ivec3(32);
+    d.spacing = glm::dvec3(kBoxSize / 32.0);
+    d.featureSize = 6.0;
+    generateVolume(d, noise);
+    noise.transfer.points = {{0.0, glm::dvec4(0.2, 0.3, 0.9, 0.0)},
+                             {0.4, glm::dvec4(0.9, 0.5, 0.2, 0.01)},
+                             {1.0, glm::dvec4(1.0, 1.0, 0.6, 0.08)}};
+    scene.volumes = {noise};
+    Image one = render(scene);
+    noise.opacityScale = 0.5;
+    scene.volumes = {noise, noise};
+    Image two = render(scene);
+    double largest = 0.0, brightest = 0.0;
+    for (size_t i = 0; i < one.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            largest = std::max(largest, std::abs(double(one.pixels[i][c]) - double(two.pixels[i][c])));
+            brightest = std::max(brightest, double(one.pixels[i][c]));
+        }
+    EXPECT_GT(brightest, 0.05);  // the volume is seen
+    EXPECT_LT(largest, 1e-5);
 }
