@@ -25,6 +25,13 @@ double milliseconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double, std::milli>(d).count();
 }
 
+// The meshes drawOpaqueMeshes draws.
+bool opaqueMeshDrawn(const Scene& scene, const MeshBuffers& meshes) {
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+        if (!scene.meshes[m].translucent() && drawn(scene.meshes[m]) && meshes.triangleCount(m)) return true;
+    return false;
+}
+
 }  // namespace
 
 SlabRenderer::SlabRenderer() {
@@ -302,6 +309,12 @@ void SlabRenderer::draw(const Scene& scene) {
     setUniform(polygon.clipToSlab, layout.sliceCount > 0 ? 1 : 0);
     setUniform(polygon.opaquePass, 0);
     currentProgram_ = 0;
+    // With no opaque depth every fragment passes the test (the depth is the
+    // far plane's): llvmpipe spares its per-fragment depth read (1.7% of the
+    // bench frame). The stencil test, when on, runs without it; the mask and
+    // list passes turn it back on after theirs, which is as exact.
+    const bool opaqueDepth = opaqueMeshDrawn(scene, meshes_);
+    if (!opaqueDepth) gl::Disable(GL_DEPTH_TEST);
     saturation_.begin(settings.earlyTermination);
     passesBefore_.assign(static_cast<size_t>(layout.bucketCount()), 0);
     const int interval = SaturationMask::sliceInterval(layout.sliceCount);
@@ -327,6 +340,7 @@ void SlabRenderer::draw(const Scene& scene) {
     setUniform(polygon.useEntries, 0);
     setUniform(polygon.clipToSlab, 0);
     setUniform(polygon.opaquePass, 1);
+    if (!opaqueDepth) gl::Enable(GL_DEPTH_TEST);
     gl::DepthFunc(GL_EQUAL);
     drawOpaqueMeshes(scene);
     gl::DepthFunc(GL_GREATER);

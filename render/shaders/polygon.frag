@@ -125,13 +125,12 @@ vec4 correctForSlab(vec4 color, float depth, vec2 slab) {
 }
 
 void main() {
-    float depth = 0.0;
-    if (clipToSlab) {
-        depth = sampleDepth();
-        // Pieces the CPU cut to this slab meet edge to edge on the cuts; the
-        // test against their own (rounded) planes would drop samples there.
-        if (!piecesClippedOnCpu && !(depth >= slabRange.x && depth < slabRange.y)) discard;
-    }
+    // Once for every use: llvmpipe runs both sides of a branch (with lane
+    // masks), even on a uniform, so two calls would cost two.
+    float depth = sampleDepth();
+    // Pieces the CPU cut to this slab meet edge to edge on the cuts; the
+    // test against their own (rounded) planes would drop samples there.
+    if (clipToSlab && !piecesClippedOnCpu && !(depth >= slabRange.x && depth < slabRange.y)) discard;
     vec3 color = meshColor.rgb;
     if (bandLimits.z > 0.5)
         color = bandValue < bandLimits.x ? bandRed : (bandValue < bandLimits.y ? bandAmber : bandGreen);
@@ -146,16 +145,12 @@ void main() {
     float alpha = opaquePass ? 1.0 : meshColor.a;
     fragmentColor = vec4(color * alpha, alpha);
 #ifdef FRAGMENT_LISTS
-    float listDepth = clipToSlab ? depth : sampleDepth();
+    float listDepth = depth;
 #endif
-    if (correctAttenuation) {
-        if (opaquePass) {
-            depth = sampleDepth();  // per sample: the interpolated eyePosition is off by up to 0.5% under MSAA on llvmpipe
-            fragmentColor = correctForSlab(fragmentColor, depth, slabOf(depth));
-        } else {
-            fragmentColor = correctForSlab(fragmentColor, depth, slabRange);
-        }
-    }
+    // Opaque fragments are not bucketed: their slab from their depth (per
+    // sample: the interpolated eyePosition is off by up to 0.5% under MSAA on
+    // llvmpipe). One call for both kinds, for the reason above.
+    if (correctAttenuation) fragmentColor = correctForSlab(fragmentColor, depth, opaquePass ? slabOf(depth) : slabRange);
 #ifdef FRAGMENT_LISTS
     if (!opaquePass) {
         uint index = atomicAdd(nodeCount, 1u);
