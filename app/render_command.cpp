@@ -38,6 +38,8 @@ const char* const kRenderUsage =
     "  --attenuation-correction on|off  the per-fragment slab correction (default on)\n"
     "  --early-termination on|off  stop a pixel once its transmittance is under 1/1024 (overrides\n"
     "                         render.early_termination; moves no channel by more than 1/1024)\n"
+    "  --empty-space-skipping on|off  slices only over the visible bricks (overrides\n"
+    "                         render.empty_space_skipping, default on; the same image)\n"
     "  --slab-assignment buckets|naive|active-list|cpu-clip  how triangles reach slabs (the paper's alternatives)\n"
     "  --stats FILE.json      frame time split, slice and triangle counts, fragments shaded and skipped\n"
     "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"
@@ -75,6 +77,10 @@ void applyOverrides(const CommandLine& line, RenderSettings& settings) {
     if (auto termination = line.value("--early-termination")) {
         if (*termination != "on" && *termination != "off") throw UsageError("--early-termination: expected on or off");
         settings.earlyTermination = *termination == "on";
+    }
+    if (auto skipping = line.value("--empty-space-skipping")) {
+        if (*skipping != "on" && *skipping != "off") throw UsageError("--empty-space-skipping: expected on or off");
+        settings.emptySpaceSkipping = *skipping == "on";
     }
     if (auto assignment = line.value("--slab-assignment"))
         if (!parseSlabAssignment(*assignment, settings.slabAssignment))
@@ -126,6 +132,8 @@ void runBench(SlabRenderer& renderer, const Scene& scene, int frames) {
                 median(upload), median(drawing));
     std::printf("early termination: %s, %d mask passes\n", scene.render.earlyTermination ? "on" : "off",
                 s.terminationPasses);
+    std::printf("empty-space skipping: %s, %d proxy boxes, %zu slice triangles\n",
+                scene.render.emptySpaceSkipping ? "on" : "off", s.proxyBoxes, s.sliceTriangles);
     if (s.translucentTriangles)
         std::printf("bucketing per 10k triangles: %.3f ms\n",
                     median(bucketing) * 10000.0 / s.translucentTriangles);
@@ -180,6 +188,7 @@ int runRenderCommand(const std::vector<std::string>& arguments) {
     try {
         line = CommandLine::parse(arguments,
                                   {"--output", "--width", "--height", "--slices", "--max-error", "--target-ms", "--msaa", "--order", "--attenuation-correction", "--early-termination",
+                                   "--empty-space-skipping",
                                    "--slab-assignment", "--stats", "--bench", "--backend", "--reference", "--error-vs",
                                    "--step-fraction", "--threads"},
                                   {"--verbose", "--json"});

@@ -34,12 +34,18 @@ std::string statsJson(const FrameStats& stats) {
     j["largest_unsorted_bound"] = stats.largestUnsortedBound;
     // Early termination, and what the frame shaded and skipped (counted by a second drawing).
     j["early_termination_passes"] = stats.terminationPasses;
+    j["proxy_boxes"] = stats.proxyBoxes;
+    j["slice_triangles"] = stats.sliceTriangles;
     if (stats.fragmentsCounted) {
         j["slice_fragments_shaded"] = stats.sliceFragmentsShaded;
         j["slice_fragments_skipped"] = stats.sliceFragmentsSkipped;
         j["polygon_fragments_shaded"] = stats.polygonFragmentsShaded;
         j["polygon_fragments_skipped"] = stats.polygonFragmentsSkipped;
         j["fragments_skipped_share"] = stats.skippedShare();
+        // Empty-space skipping: the slices' fragments in the bound, and those it spared.
+        j["slice_fragments_in_bound"] = stats.sliceFragmentsInBound;
+        j["slice_fragments_empty_skipped"] = stats.sliceFragmentsOutsideProxy;
+        j["empty_space_skipped_share"] = stats.emptySpaceSkippedShare();
     }
     j["gl_renderer"] = stats.renderer;
     return j.dump(2) + "\n";

@@ -427,7 +427,7 @@ struct SceneReader {
     RenderSettings render(const JsonFields& node, RenderSettings settings = {}) const {
         node.expectObject({"width", "height", "slices", "msaa", "intra_slab_order", "attenuation_correction",
                            "adaptive_tolerance", "slab_assignment", "fragment_budget", "preintegration",
-                           "preintegration_substeps", "early_termination"});
+                           "preintegration_substeps", "early_termination", "empty_space_skipping"});
         if (node.has("slab_assignment")) {
             JsonFields field = node.child("slab_assignment");
             if (!parseSlabAssignment(field.string(), settings.slabAssignment))
@@ -452,6 +452,8 @@ struct SceneReader {
         if (node.has("preintegration_substeps"))
             settings.preintegrationSubsteps = node.child("preintegration_substeps").integer(1, kMaxPreintegrationSubsteps);
         if (node.has("early_termination")) settings.earlyTermination = node.child("early_termination").boolean();
+        if (node.has("empty_space_skipping"))
+            settings.emptySpaceSkipping = node.child("empty_space_skipping").boolean();
         if (node.has("intra_slab_order")) {
             JsonFields order = node.child("intra_slab_order");
             if (!parseIntraSlabOrder(order.string(), settings.intraSlabOrder))

@@ -100,6 +100,7 @@ nlohmann::json renderSettingsJson(const RenderSettings& settings) {
             {"preintegration", settings.preintegration},
             {"preintegration_substeps", settings.preintegrationSubsteps},
             {"early_termination", settings.earlyTermination},
+            {"empty_space_skipping", settings.emptySpaceSkipping},
             {"adaptive_tolerance", settings.adaptiveTolerance},
             {"slab_assignment", slabAssignmentName(settings.slabAssignment)},
             {"fragment_budget", settings.fragmentBudget}};

@@ -28,6 +28,8 @@ add_library(dovetail_render
   bsp_tree.cpp
   bsp_forest.cpp
   brick_occupancy.cpp
+  brick_boxes.cpp
+  proxy_coverage.cpp
   slice_polygons.cpp
   slice_shader.cpp
   volume_shading.cpp

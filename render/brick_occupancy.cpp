@@ -34,6 +34,10 @@ void BrickOccupancy::classify(const TransferFunction& function) {
         if (function.maxOpacity(ranges_[i].x, ranges_[i].y) > 0.0) occupied_.push_back(static_cast<uint32_t>(i));
 }
 
+void BrickOccupancy::markVisible(BrickGrid& grid) const {
+    for (uint32_t cell : occupied_) grid.occupied[cell] = 1;
+}
+
 bool BrickOccupancy::visibleBounds(const glm::ivec3& dims, glm::dvec3& low, glm::dvec3& high) const {
     glm::ivec3 first(std::numeric_limits<int>::max()), last(-1);
     for (uint32_t cell : occupied_) {

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "render/brick_boxes.h"
 #include "scene/volume.h"
 
 namespace dovetail {
@@ -22,6 +23,11 @@ public:
     // Which bricks the transfer function leaves visible.
     void classify(const TransferFunction& function);
 
+    // Bricks along each axis.
+    const glm::ivec3& brickCounts() const { return bricks_; }
+    // Marks the visible bricks in `grid` (of this occupancy's counts), keeping
+    // those it marks already: the union over volumes on one grid.
+    void markVisible(BrickGrid& grid) const;
     // The voxel-index box around every visible brick; false when none is.
     bool visibleBounds(const glm::ivec3& dims, glm::dvec3& low, glm::dvec3& high) const;
     // The voxel-index coordinate of brick boundary g along an axis (bounds included).

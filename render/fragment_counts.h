@@ -11,7 +11,8 @@ namespace dovetail {
 
 class FragmentQueries {
 public:
-    enum Kind { SlicesShaded, SlicesInAll, PolygonsShaded, PolygonsInAll, kKinds };
+    // ProxyCovered, BoundCovered: the slices drawn and the bound's, without a shader (frame_slices.h).
+    enum Kind { SlicesShaded, SlicesInAll, PolygonsShaded, PolygonsInAll, ProxyCovered, BoundCovered, kKinds };
 
     FragmentQueries();
     ~FragmentQueries();

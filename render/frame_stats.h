@@ -44,6 +44,10 @@ struct FrameStats {
     // Early termination (render.early_termination, saturation_mask.h): the
     // mask passes of this frame.
     int terminationPasses = 0;
+    // Empty-space skipping (render.empty_space_skipping, frame_slices.h): the
+    // boxes the slices were cut from (1: the bound alone) and their triangles.
+    int proxyBoxes = 0;
+    size_t sliceTriangles = 0;
     // Fragments (samples, with MSAA) the slices' and the polygons' programs
     // composited (kept: slices discard where the medium is empty), and those
     // early termination skipped. Counted only when asked
@@ -55,6 +59,14 @@ struct FrameStats {
     bool fragmentsCounted = false;
     uint64_t sliceFragmentsShaded = 0, sliceFragmentsSkipped = 0;
     uint64_t polygonFragmentsShaded = 0, polygonFragmentsSkipped = 0;
+    // The slices' fragments (samples) in front of the opaque depth that the
+    // bound's slices cover (what is drawn without skipping) and those that
+    // the slices drawn leave out, which never run the slice program: counted
+    // without a shader, the empty medium's included.
+    uint64_t sliceFragmentsInBound = 0, sliceFragmentsOutsideProxy = 0;
+    double emptySpaceSkippedShare() const {
+        return sliceFragmentsInBound ? double(sliceFragmentsOutsideProxy) / double(sliceFragmentsInBound) : 0.0;
+    }
     double skippedShare() const {
         uint64_t skipped = sliceFragmentsSkipped + polygonFragmentsSkipped;
         uint64_t all = skipped + sliceFragmentsShaded + polygonFragmentsShaded;

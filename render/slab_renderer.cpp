@@ -180,7 +180,9 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     view_ = makeFrameView(scene, settings.width, settings.height);
     programs_ = &programCache_.forScene(scene, volumes_, settings.preintegration);
     stats_.mediumProgramsBuilt = programCache_.built();
-    slices_.build(scene, view_, settings.slices, settings.preintegration);
+    slices_.build(scene, view_, settings.slices, settings.preintegration, settings.emptySpaceSkipping);
+    stats_.proxyBoxes = slices_.boxCount();
+    stats_.sliceTriangles = slices_.polygons().vertices().size() / 3;
     SlabOrdering& ordering = this->ordering(settings);
     frameOrdering_ = &ordering;
     const SlabLayout& layout = slices_.layout();
@@ -215,12 +217,21 @@ void SlabRenderer::renderOnce(const Scene& scene) {
 void SlabRenderer::uploadSlices() {
     const std::vector<glm::vec3>& sliceVertices = slices_.polygons().vertices();
     size_t sliceBytes = sliceVertices.size() * sizeof(glm::vec3);
+    // Skipping: the bound's slices after the boxes' (early termination marks under them).
+    const std::vector<glm::vec3>& boundVertices = slices_.boundPolygons().vertices();
+    boundOffset_ = slices_.skipping() ? static_cast<int>(sliceVertices.size()) : 0;
+    size_t boundBytes = slices_.skipping() ? boundVertices.size() * sizeof(glm::vec3) : 0;
+    sliceBytes += boundBytes;
     gl::BindBuffer(GL_ARRAY_BUFFER, sliceBuffer_);
     if (sliceBytes > sliceBufferCapacity_ || sliceBufferCapacity_ == 0) {
         sliceBufferCapacity_ = std::max({sliceBytes, 2 * sliceBufferCapacity_, size_t(1024)});
         gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sliceBufferCapacity_), nullptr, GL_DYNAMIC_DRAW);
     }
-    if (sliceBytes) gl::BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(sliceBytes), sliceVertices.data());
+    if (sliceBytes > boundBytes)
+        gl::BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(sliceBytes - boundBytes), sliceVertices.data());
+    if (boundBytes)
+        gl::BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(sliceBytes - boundBytes),
+                          static_cast<GLsizeiptr>(boundBytes), boundVertices.data());
 }
 
 void SlabRenderer::draw(const Scene& scene) {
@@ -313,7 +324,8 @@ void SlabRenderer::draw(const Scene& scene) {
         // Between a bucket and the next slice: what is left is a whole composite (saturation_mask.h).
         if (saturation_.enabled() && b > 0 && slicesSincePass >= interval) {
             gl::BindVertexArray(sliceArray_);
-            saturation_.mark(target_, projection, slices_.polygons().first(b), slices_.polygons().count(b));
+            const SlicePolygons& bound = slices_.boundPolygons();
+            saturation_.mark(target_, projection, boundOffset_ + bound.first(b), bound.count(b));
             slicesSincePass = 0;
             currentProgram_ = 0;
         }
@@ -388,6 +400,7 @@ void SlabRenderer::countFragments() {
     }
     perPixel_ = perPixel;
     gl::Disable(GL_STENCIL_TEST);
+    countEmptySpace();
     gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl::BindVertexArray(0);
     currentProgram_ = 0;
@@ -398,6 +411,30 @@ void SlabRenderer::countFragments() {
     stats_.sliceFragmentsSkipped = counts[FragmentQueries::SlicesInAll] - counts[FragmentQueries::SlicesShaded];
     stats_.polygonFragmentsShaded = counts[FragmentQueries::PolygonsShaded];
     stats_.polygonFragmentsSkipped = counts[FragmentQueries::PolygonsInAll] - counts[FragmentQueries::PolygonsShaded];
+    stats_.sliceFragmentsInBound = counts[FragmentQueries::BoundCovered];
+    stats_.sliceFragmentsOutsideProxy = counts[FragmentQueries::BoundCovered] - counts[FragmentQueries::ProxyCovered];
+}
+
+// The samples in front of the opaque depth covered by the slices drawn and by
+// the bound's, with a program that discards nothing (proxy_coverage.h).
+void SlabRenderer::countEmptySpace() {
+    if (!coverage_) coverage_ = std::make_unique<ProxyCoverage>();
+    coverage_->use(glm::mat4(view_.projection));
+    gl::Disable(GL_CLIP_DISTANCE0);  // its vertex shader writes none
+    gl::Disable(GL_CLIP_DISTANCE1);
+    currentProgram_ = 0;
+    gl::BindVertexArray(sliceArray_);
+    const SlicePolygons& drawn = slices_.polygons();
+    const SlicePolygons& bound = slices_.boundPolygons();
+    queries_.begin(FragmentQueries::ProxyCovered);
+    if (!drawn.vertices().empty()) gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(drawn.vertices().size()));
+    queries_.end();
+    queries_.begin(FragmentQueries::BoundCovered);
+    if (!bound.vertices().empty())
+        gl::DrawArrays(GL_TRIANGLES, boundOffset_, static_cast<GLsizei>(bound.vertices().size()));
+    queries_.end();
+    gl::Enable(GL_CLIP_DISTANCE0);
+    gl::Enable(GL_CLIP_DISTANCE1);
 }
 
 void SlabRenderer::drawBucket(int bucket) {

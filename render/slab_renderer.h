@@ -30,6 +30,7 @@
 #include "render/intra_slab_order.h"
 #include "render/medium_programs.h"
 #include "render/mesh_buffers.h"
+#include "render/proxy_coverage.h"
 #include "render/render_target.h"
 #include "render/saturation_mask.h"
 #include "render/storage_order.h"
@@ -94,6 +95,7 @@ private:
     void drawSlice(int slice);
     void drawOpaqueMeshes(const Scene& scene);
     void countFragments();
+    void countEmptySpace();
 
     MediumProgramCache programCache_;
     MediumPrograms* programs_ = nullptr;  // this frame's: for its contributing volumes
@@ -106,6 +108,8 @@ private:
     RenderTarget target_;
     GLuint sliceArray_ = 0, sliceBuffer_ = 0, emptyArray_ = 0;
     size_t sliceBufferCapacity_ = 0;
+    int boundOffset_ = 0;  // the bound's slice vertices in sliceBuffer_ (after the boxes' when skipping)
+    std::unique_ptr<ProxyCoverage> coverage_;  // for --stats, made at its first count
 
     FrameView view_;
     FrameSlices slices_;

@@ -61,6 +61,10 @@ struct RenderSettings {
     // skips at most 3% of the fragments and its passes cost more
     // (docs/performance.md).
     bool earlyTermination = false;
+    // Empty-space skipping: the slices cover only the visible bricks, merged
+    // into disjoint boxes (render/brick_boxes.h), instead of the box around
+    // them; the image is the same (docs/performance.md has what it spares).
+    bool emptySpaceSkipping = true;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab

@@ -29,6 +29,7 @@ target_link_libraries(edit_tests PRIVATE dovetail_planning)
 dovetail_test(slab_tests render/slab_layout_test.cpp render/slab_buckets_test.cpp render/bsp_tree_test.cpp
   render/order_bound_test.cpp render/quality_model_test.cpp render/preintegration_table_test.cpp)
 target_link_libraries(slab_tests PRIVATE dovetail_render)
+target_sources(slab_tests PRIVATE render/brick_boxes_test.cpp)  # empty-space skipping (issue 12, item 4)
 
 dovetail_test(geometry_tests geometry/triangle_bvh_test.cpp geometry/distance_transform_test.cpp
   geometry/closest_point_test.cpp geometry/half_edge_mesh_test.cpp geometry/mesh_cross_section_test.cpp)
@@ -53,6 +54,10 @@ target_sources(gl_tests PRIVATE render/renderer_update_test.cpp)
 target_sources(gl_tests PRIVATE render/vertex_bands_test.cpp)
 # Early termination and the fragment counts (issue 12, item 4).
 target_sources(gl_tests PRIVATE render/early_termination_test.cpp)
+# Empty-space skipping: the same image, and what it spares against closed forms (issue 12, item 4).
+dovetail_test(empty_space_tests render/gl_test_support.cpp render/empty_space_test.cpp)
+add_dependencies(empty_space_tests dovetail)
+target_link_libraries(empty_space_tests PRIVATE dovetail_render dovetail_io)
 target_sources(gl_tests PRIVATE render/transfer_capacity_test.cpp)
 # Shaded volumes against closed forms and both references (issue 12, item 5).
 dovetail_test(shading_tests render/gl_test_support.cpp render/volume_shading_test.cpp)
