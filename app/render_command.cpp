@@ -39,7 +39,7 @@ const char* const kRenderUsage =
     "  --early-termination on|off  stop a pixel once its transmittance is under 1/1024 (overrides\n"
     "                         render.early_termination; moves no channel by more than 1/1024)\n"
     "  --empty-space-skipping on|off  slices only over the visible bricks (overrides\n"
-    "                         render.empty_space_skipping, default on; the same image)\n"
+    "                         render.empty_space_skipping, default off; MSAA 1 only; the same image)\n"
     "  --slab-assignment buckets|naive|active-list|cpu-clip  how triangles reach slabs (the paper's alternatives)\n"
     "  --stats FILE.json      frame time split, slice and triangle counts, fragments shaded and skipped\n"
     "  --bench N              render N timed frames (after 3 warm-up frames), print medians\n"

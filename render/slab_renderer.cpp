@@ -180,7 +180,11 @@ void SlabRenderer::renderOnce(const Scene& scene) {
     view_ = makeFrameView(scene, settings.width, settings.height);
     programs_ = &programCache_.forScene(scene, volumes_, settings.preintegration);
     stats_.mediumProgramsBuilt = programCache_.built();
-    slices_.build(scene, view_, settings.slices, settings.preintegration, settings.emptySpaceSkipping);
+    // Skipping only without MSAA: with it, a pixel a box's edge crosses is
+    // shaded at the centroid of each polygon's samples, not once, which moves
+    // it (docs/design.md, "Empty-space skipping").
+    slices_.build(scene, view_, settings.slices, settings.preintegration,
+                  settings.emptySpaceSkipping && settings.msaa == 1);
     stats_.proxyBoxes = slices_.boxCount();
     stats_.sliceTriangles = slices_.polygons().vertices().size() / 3;
     SlabOrdering& ordering = this->ordering(settings);

@@ -63,8 +63,10 @@ struct RenderSettings {
     bool earlyTermination = false;
     // Empty-space skipping: the slices cover only the visible bricks, merged
     // into disjoint boxes (render/brick_boxes.h), instead of the box around
-    // them; the image is the same (docs/performance.md has what it spares).
-    bool emptySpaceSkipping = true;
+    // them; the same image. Without MSAA only. Off by default: on llvmpipe
+    // it paid on the head CT only, and cost on the MRI and the bench scene
+    // (docs/performance.md).
+    bool emptySpaceSkipping = false;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab

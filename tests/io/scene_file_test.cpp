@@ -283,10 +283,10 @@ TEST(SceneFile, EarlyTerminationIsABooleanOffByDefault) {
               "scene.json: render.early_termination: expected true or false");
 }
 
-TEST(SceneFile, EmptySpaceSkippingIsABooleanOnByDefault) {
-    EXPECT_TRUE(parseSceneText("{" + kCamera + "}", "scene.json", ".").render.emptySpaceSkipping);
-    EXPECT_FALSE(parseSceneText("{" + kCamera + R"(, "render": {"empty_space_skipping": false}})", "scene.json", ".")
-                     .render.emptySpaceSkipping);
+TEST(SceneFile, EmptySpaceSkippingIsABooleanOffByDefault) {
+    EXPECT_FALSE(parseSceneText("{" + kCamera + "}", "scene.json", ".").render.emptySpaceSkipping);
+    EXPECT_TRUE(parseSceneText("{" + kCamera + R"(, "render": {"empty_space_skipping": true}})", "scene.json", ".")
+                    .render.emptySpaceSkipping);
     EXPECT_EQ(errorOf("{" + kCamera + R"(, "render": {"empty_space_skipping": 1}})"),
               "scene.json: render.empty_space_skipping: expected true or false");
 }
