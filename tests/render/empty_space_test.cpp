@@ -249,10 +249,41 @@ TEST(EmptySpaceSkipping, ChangesNoPixelOfTheSampleScenes) {
             EXPECT_LE(double(moved), outlineSamples) << what;
             double shadedChange = std::abs(double(on.stats.sliceFragmentsShaded) - double(off.stats.sliceFragmentsShaded));
             EXPECT_LE(shadedChange, outlineSamples) << what;
-            if (!preintegration) EXPECT_GT(on.stats.emptySpaceSkippedShare(), 0.05) << what;
+            if (!preintegration) {
+                EXPECT_GT(on.stats.emptySpaceSkippedShare(), 0.05) << what;
+            }
             std::cerr << what << ": " << on.stats.proxyBoxes << " boxes, skipped share "
                       << on.stats.emptySpaceSkippedShare() << ", " << moved << " pixels moved by over 1e-4, largest "
                       << largestDifference(on.image, off.image) << "\n";
         }
     }
+}
+
+// The boxes around a hole meet in T-junctions inside the medium, seen
+// obliquely: every sample there must be shaded once, as without skipping (a
+// long edge against two short ones, snapped apart, would cover some twice
+// and some never). The medium stops 3 voxels short of the volume's faces
+// (0.5 there: empty by the transfer function, yet in visible bricks), so the
+// outline of the bound's cut, where snapping may move a sample either way,
+// has no medium. Two cuts' coinciding corners come from different box edges
+// and may differ in their last bit, so a shared edge may still move a sample
+// lying within about 1e-7 pixel of it: a handful in these 6.9 million (one
+// seen); the slivers of unshared T-junctions move more, and move the image.
+TEST(EmptySpaceSkipping, ShadesEverySampleOnceWhereBoxesMeet) {
+    Scene scene = headOnScene(400, 256, false);
+    scene.camera.eye = {143, 121, 187};
+    scene.camera.center = {32, 32, 32};
+    scene.camera.fovDegrees = 32;
+    scene.volumes.push_back(fieldVolume([](int x, int y, int z) {
+        auto inside = [&](int low, int high) { return x >= low && x <= high && y >= low && y <= high && z >= low && z <= high; };
+        if (inside(16, 31)) return 0.0;
+        if (inside(15, 32) || !inside(3, 60)) return 0.5;
+        return 1.0;
+    }));
+    Frame on = renderWithSkipping(scene, true);
+    Frame off = renderWithSkipping(scene, false);
+    EXPECT_GT(on.stats.proxyBoxes, 1);
+    EXPECT_GT(on.stats.sliceFragmentsOutsideProxy, 0u);
+    EXPECT_LE(std::abs(double(on.stats.sliceFragmentsShaded) - double(off.stats.sliceFragmentsShaded)), 4.0);
+    EXPECT_LE(largestDifference(on.image, off.image), 1e-4);
 }
