@@ -61,6 +61,12 @@ struct RenderSettings {
     // skips at most 3% of the fragments and its passes cost more
     // (docs/performance.md).
     bool earlyTermination = false;
+    // Empty-space skipping: the slices cover only the visible bricks, merged
+    // into disjoint boxes (render/brick_boxes.h), instead of the box around
+    // them; the same image. Without MSAA only. Off by default: on llvmpipe
+    // it paid on the head CT only, and cost on the MRI and the bench scene
+    // (docs/performance.md).
+    bool emptySpaceSkipping = false;
     double adaptiveTolerance = 1.0 / 255.0;
     SlabAssignment slabAssignment = SlabAssignment::Buckets;
     int fragmentBudget = 8;  // per-pixel order: list nodes per pixel, for one slab
