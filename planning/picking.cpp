@@ -19,8 +19,8 @@ struct ScenePicker::Impl {
     TriangleBvh bvh;
 
     Impl(const Scene& s, PickOptions o)
-        // No ray is cut off early: the stop ends it.
-        : scene(s), options(o), integration(s.volumes, o.stepFraction, 0.0) {
+        // No ray is cut off early: the stop ends it. Opacity only: no shaded colours.
+        : scene(s), options(o), integration(s.volumes, o.stepFraction, 0.0, false) {
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
             const Mesh& mesh = scene.meshes[m];
             if (!drawn(mesh) || !options.meshes) continue;

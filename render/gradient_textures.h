@@ -1,12 +1,8 @@
 #pragma once
-// Each shaded volume's gradient on the GPU, precomputed: the central
-// difference at every voxel centre (scalar per voxel along the index axes,
-// the edge voxels repeated beyond the volume, as the voxel texture clamps),
-// an RGB16F 3D texture read with the same trilinear filter. Interpolating
-// the voxel centres' differences is exactly the central difference of the
-// interpolated scalar one voxel apart (the filter's weights are the same at
-// p and p +- 1 voxel), so this is the model of scene/volume_shading.h read
-// with one texture fetch instead of six.
+// Each shaded volume's normals on the GPU (scene/shading_normals.h): the
+// very bytes the CPU references interpolate, as an RGBA8 3D texture read
+// with the trilinear filter, clamped at the edge like the voxels. One fetch
+// a sample, on llvmpipe's fast path for 8-bit unsigned normalised formats.
 #include <vector>
 
 #include "render/gl_functions.h"

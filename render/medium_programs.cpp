@@ -16,7 +16,7 @@ MediumPrograms::MediumPrograms(const Scene& scene, const std::vector<size_t>& vo
                                const std::vector<int>& capacities, bool preintegrated) {
     bool shaded = false;
     for (size_t v : volumes) shaded = shaded || scene.volumes[v].shading.enabled;
-    if (preintegrated || (shaded && kGradientFromTexture)) {  // a table (or gradient) per slot, on the units after every volume's
+    if (preintegrated || shaded) {  // a table (or normals) per slot, on the units after every volume's
         GLint units = 0;
         gl::GetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
         if (static_cast<GLint>(scene.volumes.size() + volumes.size()) > units)

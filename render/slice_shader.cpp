@@ -44,7 +44,7 @@ float opticalDepth(float a) {
         const bool shadedSlot = i < shaded.size() && shaded[i];
         if (shadedSlot) text += shadingFunction(static_cast<int>(i));
         int base = static_cast<int>(i) * points;
-        text += "void accumulate" + v + "(vec3 coordinate, inout float extinction, inout vec3 emission) {\n"
+        text += "void accumulate" + v + "(vec3 coordinate, " + std::string(shadedSlot ? "vec3 eyePoint, " : "") + "inout float extinction, inout vec3 emission) {\n"
                 "    float inside = float(all(greaterThanEqual(coordinate, vec3(0.0))) &&\n"
                 "                         all(lessThanEqual(coordinate, vec3(1.0))));\n"
                 "    // An explicit level of detail spares llvmpipe derivatives (no mipmaps).\n"
@@ -57,11 +57,12 @@ float opticalDepth(float a) {
                     "].x) * transferSegment[" + k + "].y, 0.0, 1.0);\n";
         }
         text += "    float sigma = inside * opticalDepth(rgba.a) / unitDistance[" + v + "] * extinctionScale[" + v + "];\n"
-                + std::string(shadedSlot ? "    if (sigma > 0.0) rgba.rgb = shade" + v + "(coordinate, rgba.rgb);\n" : "") +
+                + std::string(shadedSlot ? "    if (sigma > 0.0) rgba.rgb = shade" + v + "(coordinate, rgba.rgb, eyePoint);\n" : "") +
                 "    extinction += sigma;\n"
                 "    emission += sigma * rgba.rgb;\n}\n";
-        calls += forSlices ? " accumulate" + v + "(textureCoordinate[" + v + "], extinction, emission);"
-                           : " accumulate" + v + "((textureFromEye[" + v + "] * vec4(point, 1.0)).xyz, extinction, emission);";
+        const std::string eyeArgument = shadedSlot ? (forSlices ? "eyePosition, " : "point, ") : "";
+        calls += forSlices ? " accumulate" + v + "(textureCoordinate[" + v + "], " + eyeArgument + "extinction, emission);"
+                           : " accumulate" + v + "((textureFromEye[" + v + "] * vec4(point, 1.0)).xyz, " + eyeArgument + "extinction, emission);";
     }
     if (forSlices) {
         text += "#define ACCUMULATE_VOLUMES" + calls + "\n";

@@ -75,7 +75,7 @@ void VolumeSampling::setTransferFunctions(const Scene& scene, const VolumeTextur
         std::copy(u.deltas.begin(), u.deltas.end(), deltas.begin() + i * stride_);
     }
     if (preintegrated_) tables_.upload(scene, volumes_, textures);  // a transfer function changed: its table too
-    if (kGradientFromTexture && !gradients_.uploaded() &&
+    if (!gradients_.uploaded() &&
         std::find(shaded_.begin(), shaded_.end(), true) != shaded_.end())
         gradients_.upload(scene, volumes_, shaded_);
     for (const Attached& attached : programs_) {
@@ -113,7 +113,7 @@ void VolumeSampling::setFrame(const Scene& scene, const FrameView& view, const V
             setUniform(attached.uniforms.extinctionScale[i], static_cast<float>(extinctionScale(scene.volumes[volumes_[i]])));
             setUniform(attached.uniforms.textureFromEye[i], textureFromEye_[i]);
         }
-        attached.shading.setFrame(scene, volumes_, view, textureFromEye_);
+        attached.shading.setFrame(scene, volumes_, view);
     }
 }
 

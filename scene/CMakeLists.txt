@@ -13,6 +13,7 @@ add_library(dovetail_scene
   render_settings.cpp
   scene_objects.cpp
   transfer_presets.cpp
-  volume_shading.cpp)
+  volume_shading.cpp
+  shading_normals.cpp)
 target_include_directories(dovetail_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dovetail_scene PUBLIC glm::glm)

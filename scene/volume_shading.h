@@ -3,16 +3,18 @@
 // light, as the polygons are lit), one model for the GL path
 // (render/volume_shading.h) and both CPU references:
 //
-//   gradient g: central differences of the scalar one voxel apart along each
-//               index axis (scalar per voxel), trilinear samples clamped at the edge
-//   normal n  = -G / |G|, G the gradient in world (or eye) coordinates:
-//               dense matter inside a surface faces outward, toward a viewer outside
+//   per voxel   the outward normal v and weight w of scene/shading_normals.h,
+//               stored as bytes (central differences, in the local mm axes)
+//   at a point  N, W: the trilinear samples of v and w (voxel centres,
+//               clamped at the edge), the same bytes on the CPU and the GPU
+//   normal n  = M N / |M N|, M the inverse transpose of the placement
+//               (local to world or eye); 0 where N = 0
 //   light l   = the direction toward the eye (so the half vector is l too)
 //   lit       = rgb * (ambient + diffuse * max(n.l, 0)) + specular * max(n.l, 0)^shininess
-//               one-sided: matter whose gradient faces away from the eye gets ambient only
-//   emission  = min(mix(rgb, lit, w), 1), w = min(|g| / floor, 1): where the
-//               scalar hardly changes (|g| below floor, gradientFloor) the
-//               normal is noise, so the shading fades to the unshaded emission.
+//               one-sided: matter whose normal faces away from the eye gets ambient only
+//   emission  = min(mix(rgb, lit, W), 1): where the scalar hardly changes
+//               (|g| below gradientFloor) the normal is noise, so the
+//               shading fades to the unshaded emission.
 // Only the emitted colour is shaded; opacity and extinction are unchanged.
 #include <glm/glm.hpp>
 
@@ -27,18 +29,15 @@ struct VolumeShading {
     bool operator==(const VolumeShading&) const = default;
 };
 
-// |g| (scalar per voxel) below which the shading fades out: a thousandth of
-// the span of the transfer function's points (1 when it has fewer than two).
+// |g| (scalar per voxel) below which the shading fades out: this share of the
+// span of the voxels' scalars (1 when they are all equal). Of the data, not
+// of the transfer function, so that editing one leaves the normals as stored.
+constexpr double kGradientFloorShare = 1e-3;
 double gradientFloor(const Volume& volume);
 
-// The central-difference gradient at a continuous index (scalar per voxel,
-// along the index axes), each sample clamped to the volume's bounds.
-glm::dvec3 indexGradient(const Volume& volume, const glm::dvec3& index);
-
-// The shaded colour of `rgb` for a gradient `indexGradientValue` (index axes)
-// whose world direction is `worldGradient` (the same gradient through the
-// inverse transpose of index-to-world), seen along `towardEye` (unit).
-glm::dvec3 shadeEmission(const VolumeShading& shading, const glm::dvec3& rgb, double gradientMagnitude,
-                         double floor, const glm::dvec3& worldGradient, const glm::dvec3& towardEye);
+// The shaded colour of `rgb` at weight `weight` (W) for a normal
+// `worldNormal` (M N: any length, 0 for none), seen along `towardEye` (unit).
+glm::dvec3 shadeEmission(const VolumeShading& shading, const glm::dvec3& rgb, double weight,
+                         const glm::dvec3& worldNormal, const glm::dvec3& towardEye);
 
 }  // namespace dovetail

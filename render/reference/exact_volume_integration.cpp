@@ -12,13 +12,13 @@ namespace dovetail {
 // fraction of the smallest voxel apart, refined where the transfer
 // function is steep over the data (integrateStep).
 ExactVolumeIntegration::ExactVolumeIntegration(const std::vector<Volume>& volumes, double stepFraction,
-                                               double transmittanceCutoff)
+                                               double transmittanceCutoff, bool shadedColours)
     : volumes_(volumes), transmittanceCutoff_(transmittanceCutoff) {
     double voxel = std::numeric_limits<double>::max();
     for (const Volume& volume : volumes) {
         worldToIndex_.push_back(glm::inverse(volume.indexToWorld()));
-        gradientToWorld_.push_back(glm::transpose(glm::dmat3(worldToIndex_.back())));
-        gradientFloor_.push_back(gradientFloor(volume));
+        normalToWorld_.push_back(glm::transpose(glm::inverse(glm::dmat3(volume.transform))));
+        normals_.push_back(volume.shading.enabled && shadedColours ? shadingNormals(volume) : ShadingNormals{});
         anyShaded_ = anyShaded_ || volume.shading.enabled;
         glm::dmat3 axes(volume.indexToWorld());
         for (int a = 0; a < 3; ++a) voxel = std::min(voxel, glm::length(axes[a]));
@@ -97,10 +97,9 @@ ExactVolumeIntegration::MediumSample ExactVolumeIntegration::sampleAt(const Volu
 glm::dvec3 ExactVolumeIntegration::emittedColor(const VolumeOnRay& ray, size_t i, const glm::dvec3& index,
                                                 const glm::dvec3& rgb) const {
     const Volume& volume = volumes_[i];
-    if (!volume.shading.enabled) return rgb;
-    glm::dvec3 gradient = indexGradient(volume, index);
-    return shadeEmission(volume.shading, rgb, glm::length(gradient), gradientFloor_[i], gradientToWorld_[i] * gradient,
-                         ray.towardEye);
+    if (!volume.shading.enabled || normals_[i].rgba.empty()) return rgb;
+    glm::dvec4 normal = sampleShadingNormal(normals_[i], index);
+    return shadeEmission(volume.shading, rgb, normal.w, normalToWorld_[i] * glm::dvec3(normal), ray.towardEye);
 }
 
 // Exact: cut at every volume's entry and exit (where the medium jumps),

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/scene.h"
+#include "scene/shading_normals.h"
 
 namespace dovetail {
 
@@ -25,8 +26,11 @@ class ExactVolumeIntegration {
 public:
     // `stepFraction`: the step, as a fraction of the smallest voxel (halving
     // it halves every step and tolerance). Rays stop once the transmittance is
-    // under `transmittanceCutoff`. Keeps a reference to `volumes`.
-    ExactVolumeIntegration(const std::vector<Volume>& volumes, double stepFraction, double transmittanceCutoff);
+    // under `transmittanceCutoff`. Keeps a reference to `volumes`. Without
+    // `shadedColours` the shaded volumes' colours are left unshaded (for
+    // picking, which reads only the opacity: it spares the normals' set-up).
+    ExactVolumeIntegration(const std::vector<Volume>& volumes, double stepFraction, double transmittanceCutoff,
+                           bool shadedColours = true);
 
     // Volume i along the ray (unit direction, world), within [tNear, tFar].
     VolumeOnRay onRay(size_t i, const glm::dvec3& origin, const glm::dvec3& direction, double tNear,
@@ -76,11 +80,12 @@ private:
     static constexpr int kDeepestHalving = 12;
     double exactStep_ = 1, opticalDepthStep_ = 1e-3;
     std::vector<double> scalarStep_;
-    // Shading: each volume's gradient from index axes to world (the inverse
-    // transpose of index-to-world) and fade-out floor; whether any is shaded
-    // (then a step is also halved while the emission curves, integrateStep).
-    std::vector<glm::dmat3> gradientToWorld_;
-    std::vector<double> gradientFloor_;
+    // Shading: each shaded volume's stored normals (empty for the others) and
+    // their way from local axes to world (the inverse transpose of the
+    // placement); whether any is shaded (then a step is also halved while the
+    // emission curves, integrateStep).
+    std::vector<ShadingNormals> normals_;
+    std::vector<glm::dmat3> normalToWorld_;
     bool anyShaded_ = false;
 };
 
