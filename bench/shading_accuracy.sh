@@ -6,7 +6,7 @@
 # step fraction (1/8 voxel) and at half of it, compared. Prints markdown rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-DOVETAIL=build/app/dovetail
+DOVETAIL=${DOVETAIL:-build/app/dovetail}
 SCENES=${SCENES:-"sample_data/scenes/prosthesis_fit_shaded.json sample_data/scenes/scalpel_rehearsal_shaded.json"}
 SLICES=${SLICES:-64,128,256,512}
 SIZE=${SIZE:-256}

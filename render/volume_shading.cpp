@@ -18,10 +18,11 @@ uniform bool headlightOrthographic;
 // `stored`: the normal texture's sample; its bytes decode as (b - 128) / 127.
 vec3 headlightShade(vec3 rgb, vec4 stored, mat3 toEye, vec4 terms, vec3 eyePoint) {
     vec3 normal = toEye * (stored.xyz * (255.0 / 127.0) - 128.0 / 127.0);
-    float normalLength = length(normal);
-    vec3 towardEye = headlightOrthographic ? vec3(0.0, 0.0, 1.0) : normalize(-eyePoint);
-    // No normal (N = 0): facing 0, as the reference has it.
-    float facing = normalLength > 0.0 ? max(dot(normal, towardEye), 0.0) / normalLength : 0.0;
+    vec3 towardEye = headlightOrthographic ? vec3(0.0, 0.0, 1.0) : -eyePoint;
+    // n.l with both normalised by one inverse square root. No normal (N = 0):
+    // facing 0, as the reference has it.
+    float lengths = dot(normal, normal) * dot(towardEye, towardEye);
+    float facing = lengths > 0.0 ? max(dot(normal, towardEye), 0.0) * inversesqrt(lengths) : 0.0;
     vec3 lit = rgb * (terms.x + terms.y * facing) + terms.z * pow(facing, terms.w);
     return min(mix(rgb, lit, stored.w), vec3(1.0));
 }
