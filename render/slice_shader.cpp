@@ -68,24 +68,28 @@ float opticalDepth(float a) {
                 "].x + valueToScalar[" + v + "].y;\n" + weights +
                 "    sigma" + v + " = inside * opticalDepth(" + opacity + ") / unitDistance[" + v + "] * extinctionScale[" + v + "];\n"
                 "}\n"
-                "vec3 color" + v + "(vec3 coordinate) {\n"
+                "vec3 color" + v + "(vec3 coordinate" + std::string(shadedSlot ? ", vec3 eyePoint" : "") + ") {\n"
                 "    vec3 rgb = " + color + ";\n" +
-                std::string(shadedSlot ? "    if (sigma" + v + " > 0.0) rgb = shade" + v + "(coordinate, rgb);\n" : "") +
+                std::string(shadedSlot ? "    if (sigma" + v + " > 0.0) rgb = shade" + v + "(coordinate, rgb, eyePoint);\n" : "") +
                 "    return rgb;\n}\n"
-                "void accumulate" + v + "(vec3 coordinate, inout float extinction, inout vec3 emission) {\n"
+                "void accumulate" + v + "(vec3 coordinate, " + std::string(shadedSlot ? "vec3 eyePoint, " : "") +
+                "inout float extinction, inout vec3 emission) {\n"
                 "    sample" + v + "(coordinate);\n"
                 "    extinction += sigma" + v + ";\n"
-                "    emission += sigma" + v + " * color" + v + "(coordinate);\n}\n";
-        std::string coordinate = "textureCoordinate[" + v + "]";
+                "    emission += sigma" + v + " * color" + v + "(coordinate" + std::string(shadedSlot ? ", eyePoint" : "") + ");\n}\n";
+        // The shading's eye point: the slice's interpolated position, or the polygon fragment's.
+        std::string coordinate = "textureCoordinate[" + v + "]", sliceEye = shadedSlot ? ", eyePosition" : "";
         sampleCalls += " sample" + v + "(" + coordinate + ");";
         extinctionSum += (i ? " + sigma" : "sigma") + v;
-        colorSum += (i ? " + sigma" : "sigma") + v + " * color" + v + "(" + coordinate + ")";
-        calls += " accumulate" + v + "((textureFromEye[" + v + "] * vec4(point, 1.0)).xyz, extinction, emission);";
+        colorSum += (i ? " + sigma" : "sigma") + v + " * color" + v + "(" + coordinate + sliceEye + ")";
+        calls += " accumulate" + v + "((textureFromEye[" + v + "] * vec4(point, 1.0)).xyz, " +
+                 std::string(shadedSlot ? "point, " : "") + "extinction, emission);";
     }
     if (forSlices) {
         // One volume: its emission over its extinction is its colour.
         if (pointCounts.empty()) sampleCalls = "", extinctionSum = "0.0", colorSum = "vec3(0.0)";
-        else if (pointCounts.size() == 1) colorSum = "color0(textureCoordinate[0])";
+        else if (pointCounts.size() == 1)
+            colorSum = std::string("color0(textureCoordinate[0]") + (!shaded.empty() && shaded[0] ? ", eyePosition)" : ")");
         else colorSum = "(" + colorSum + ") / extinction";
         text += "#define SAMPLE_VOLUMES" + sampleCalls + "\n#define VOLUME_EXTINCTION (" + extinctionSum +
                 ")\n#define VOLUME_COLOR (" + colorSum + ")\n";
