@@ -20,6 +20,7 @@
 #include "io/plan_file.h"
 #include "io/scene_file.h"
 #include "io/session_file.h"
+#include "io/session_scene.h"
 #include "render/error_metrics.h"
 #include "render/gl_context.h"
 #include "render/reference/reference_renderer.h"
@@ -48,7 +49,8 @@ const char* const kReplayUsage =
     "                         replay (the session's render events keep their other keys)\n"
     "  --backend NAME         auto, osmesa or egl (default auto)\n"
     "  --save-plan PLAN.json  the state at the end as a plan\n"
-    "  --force                replay on a scene file whose SHA-256 is not the recorded one (warns)\n"
+    "  --force                replay on a scene file whose SHA-256 is not the recorded one (warns; only\n"
+    "                         sessions of format 1: later ones carry their starting scene)\n"
     "Bad input exits 2 and writes nothing: DIR is filled under a temporary name and renamed at the end.\n";
 
 namespace {
@@ -306,20 +308,14 @@ int runReplayCommand(const std::vector<std::string>& arguments) {
     try {
         SessionFile session = readSessionFile(options.session);
         for (const std::string& warning : session.warnings) std::cerr << "dovetail replay: warning: " << warning << "\n";
-        std::string scenePath = (fs::path(session.directory) / session.header.scene).string();
-        if (!fs::exists(scenePath))
-            throw InputError(options.session, "line 1: scene", "the scene file " + scenePath + " does not exist");
-        std::string hash = fileSha256(scenePath);
-        if (hash != session.header.sceneSha256) {
-            std::string message = "the scene file " + scenePath + " is not the one recorded (SHA-256 " + hash +
-                                  ", recorded " + session.header.sceneSha256 + ")";
-            if (!options.force) throw InputError(options.session, "line 1: scene_sha256", message + "; --force replays it anyway");
-            std::cerr << "dovetail replay: warning: " << options.session << ": " << message << "\n";
-        }
-        Scene scene = loadSceneFile(scenePath);
+        // The scene as recording started: the header's copy, or the file it names.
+        std::vector<std::string> warnings;
+        Scene scene = sessionStartScene(session, options.force, warnings);
+        for (const std::string& warning : warnings) std::cerr << "dovetail replay: warning: " << warning << "\n";
         std::vector<std::string> clashes = nameClashes(scene);
         if (!clashes.empty())
-            throw InputError(scenePath, "name", clashes.front() + ": a session names objects, so names must be unique");
+            throw InputError(sessionScenePath(session), "name",
+                             clashes.front() + ": a session names objects, so names must be unique");
         std::set<std::string> pinned = applyOverrides(line, scene.render);
         Document document(std::move(scene));
         SessionPlayer player(document, std::move(session), pinned);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "edit/scene_commands.h"
 #include "io/input_error.h"
@@ -29,7 +31,8 @@ SessionRecorder::Clock SessionRecorder::steadyClock() {
 
 SessionRecorder::SessionRecorder(Document& document, const std::string& sessionPath, const std::string& scenePath,
                                  Clock clock, bool writeCurrentState,
-                                 const std::vector<SessionEvent>& leadingEvents)
+                                 const std::vector<SessionEvent>& leadingEvents, const nlohmann::json& startScene,
+                                 const std::string& startSceneSha256)
     : document_(document), path_(sessionPath), clock_(std::move(clock)) {
     std::vector<std::string> clashes = nameClashes(document.scene());
     if (!clashes.empty()) {
@@ -39,8 +42,22 @@ SessionRecorder::SessionRecorder(Document& document, const std::string& sessionP
     }
     SessionHeader header;
     header.scene = sceneFromSession(sessionPath, scenePath);
-    header.sceneSha256 = fileSha256(scenePath);
     header.recorded = isoTimeNow();
+    if (startScene.is_null()) {
+        // The scene's bytes now, hashed and embedded from one read: a Ctrl+S
+        // over the file later changes neither.
+        std::ifstream in(scenePath, std::ios::binary);
+        if (!in) throw InputError(scenePath, "", "cannot read the scene file to record it");
+        std::stringstream bytes;
+        bytes << in.rdbuf();
+        header.sceneSha256 = textSha256(bytes.str());
+        header.sceneJson = nlohmann::json::parse(bytes.str(), nullptr, false);
+        if (header.sceneJson.is_discarded() || !header.sceneJson.is_object())
+            throw InputError(scenePath, "", "not a JSON object: cannot record its scene");
+    } else {
+        header.sceneSha256 = startSceneSha256;
+        header.sceneJson = startScene;
+    }
     file_ = std::fopen(sessionPath.c_str(), "wb");
     if (!file_) throw InputError(sessionPath, "", "cannot write the session file");
     writeLine(sessionHeaderLine(header));

@@ -32,10 +32,14 @@ public:
     // of its objects clash (events name objects), or the session file when
     // it cannot be written. `leadingEvents` (a replayed session continued,
     // docs/session-format.md) are written first as they are; the current
-    // state then follows at the clock's time.
+    // state then follows at the clock's time. The header embeds the scene
+    // file's JSON as read now (replay starts from it, whatever is saved over
+    // the file meanwhile), or `startScene` with its hash when given (a
+    // continued session keeps the scene its events started from).
     SessionRecorder(Document& document, const std::string& sessionPath, const std::string& scenePath,
                     Clock clock = steadyClock(), bool writeCurrentState = false,
-                    const std::vector<SessionEvent>& leadingEvents = {});
+                    const std::vector<SessionEvent>& leadingEvents = {}, const nlohmann::json& startScene = nullptr,
+                    const std::string& startSceneSha256 = "");
     ~SessionRecorder();
     SessionRecorder(const SessionRecorder&) = delete;
     SessionRecorder& operator=(const SessionRecorder&) = delete;

@@ -8,6 +8,7 @@ add_library(dovetail_io
   planning_setups_file.cpp
   plan_objects_json.cpp
   session_file.cpp
+  session_scene.cpp
   mesh_file.cpp
   text_mesh_files.cpp
   stl_file.cpp

@@ -22,8 +22,8 @@ SessionHeader readHeader(const nlohmann::json& value, const std::string& label) 
     if (!value.is_object()) fail("", "expected the session header, an object with \"dovetail_session\"");
     if (!value.contains("dovetail_session")) fail("", "expected the session header (\"dovetail_session\": 1)");
     const nlohmann::json& version = value["dovetail_session"];
-    if (!version.is_number_integer() || version.get<int64_t>() != kSessionFormatVersion)
-        fail("dovetail_session", "expected " + std::to_string(kSessionFormatVersion) + " (this version reads only that)");
+    if (!version.is_number_integer() || version.get<int64_t>() < 1 || version.get<int64_t>() > kSessionFormatVersion)
+        fail("dovetail_session", "expected 1 to " + std::to_string(kSessionFormatVersion) + " (this version reads only those)");
     SessionHeader header;
     for (auto [key, target] : {std::pair{"scene", &header.scene}, std::pair{"scene_sha256", &header.sceneSha256}}) {
         if (!value.contains(key) || !value[key].is_string() || value[key].get<std::string>().empty())
@@ -33,6 +33,11 @@ SessionHeader readHeader(const nlohmann::json& value, const std::string& label) 
     if (value.contains("recorded")) {
         if (!value["recorded"].is_string()) fail("recorded", "expected a string (an ISO 8601 time)");
         header.recorded = value["recorded"].get<std::string>();
+    }
+    if (value.contains("scene_json")) {
+        // Its content is the scene reader's to check, when the session is replayed.
+        if (!value["scene_json"].is_object()) fail("scene_json", "expected an object (the scene as recording started)");
+        header.sceneJson = value["scene_json"];
     }
     return header;
 }
@@ -110,6 +115,7 @@ std::string sessionHeaderLine(const SessionHeader& header) {
     value["scene"] = header.scene;
     value["scene_sha256"] = header.sceneSha256;
     if (!header.recorded.empty()) value["recorded"] = header.recorded;
+    if (!header.sceneJson.is_null()) value["scene_json"] = header.sceneJson;
     return value.dump() + "\n";
 }
 
@@ -125,11 +131,15 @@ std::string sessionEventLine(double t, const nlohmann::json& change) {
 std::string fileSha256(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot read the file to hash it");
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return textSha256(bytes.str());
+}
+
+std::string textSha256(const std::string& bytes) {
     EVP_MD_CTX* context = EVP_MD_CTX_new();
     EVP_DigestInit_ex(context, EVP_sha256(), nullptr);
-    char buffer[1 << 16];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
-        EVP_DigestUpdate(context, buffer, static_cast<size_t>(in.gcount()));
+    EVP_DigestUpdate(context, bytes.data(), bytes.size());
     unsigned char digest[EVP_MAX_MD_SIZE];
     unsigned int length = 0;
     EVP_DigestFinal_ex(context, digest, &length);

@@ -10,12 +10,18 @@
 
 namespace dovetail {
 
-constexpr int kSessionFormatVersion = 1;
+// 2: the header carries the starting scene ("scene_json"); 1 is still read.
+constexpr int kSessionFormatVersion = 2;
 
 struct SessionHeader {
     std::string scene;        // the scene file, relative to the session file's folder
     std::string sceneSha256;  // of the scene file's bytes, lower-case hex
     std::string recorded;     // ISO 8601 UTC, informational
+    // The scene file's JSON as it was when recording started (version 2), so
+    // the session replays from there whatever is saved over the file later;
+    // null in version 1 sessions. Its file names resolve from the folder of
+    // `scene`, as the original's did.
+    nlohmann::json sceneJson;
 };
 
 struct SessionEvent {
@@ -45,6 +51,8 @@ std::string sessionEventLine(double t, const nlohmann::json& change);
 
 // The file's SHA-256, lower-case hex. Throws InputError when unreadable.
 std::string fileSha256(const std::string& path);
+// The same of bytes in memory.
+std::string textSha256(const std::string& bytes);
 // Now, as "2026-12-14T01:30:00Z".
 std::string isoTimeNow();
 

@@ -10,8 +10,10 @@ std::unique_ptr<SessionRecorder> startSessionRecording(Document& document, const
     if (!timeline) return std::make_unique<SessionRecorder>(document, sessionPath, scenePath, std::move(clock), true);
     const double start = timeline->time();
     SessionRecorder::Clock continued = [start, clock = std::move(clock)] { return start + clock(); };
+    // The continued events start where the replayed ones did: from its scene copy, when it has one.
+    const SessionHeader& replayed = timeline->session().header;
     return std::make_unique<SessionRecorder>(document, sessionPath, timeline->scenePath(), std::move(continued), true,
-                                             timeline->appliedEvents());
+                                             timeline->appliedEvents(), replayed.sceneJson, replayed.sceneSha256);
 }
 
 }  // namespace dovetail

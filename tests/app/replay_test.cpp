@@ -419,3 +419,78 @@ TEST_F(Replay, ASessionRecordedAfterAPlanWasOpenedAndEditedReplaysFromItsOwnStat
 }
 
 }  // namespace
+
+// The viewer's Ctrl+S while recording: the plan saved over the very scene
+// file the session names. The replay still starts from the scene as
+// recording began (the header's copy, its mesh file found from the scene's
+// folder, not the session's): the state before any event is the original
+// scene's, and the end is the live document's (state and frame).
+TEST_F(Replay, ASessionSurvivesThePlanSavedOverItsSceneWhileRecording) {
+    // A mesh by file, named relative to the scene: the copy must resolve it as the scene did.
+    writeText(folder_ / "scenes" / "tip.obj", "v 2 2 4\nv 6 2 4\nv 2 6 4\nf 1 2 3\n");
+    nlohmann::json sceneJson = nlohmann::json::parse(kScene);
+    sceneJson["meshes"].push_back({{"name", "tip"}, {"file", "tip.obj"}, {"color", {0.3, 0.3, 1, 0.8}}});
+    const std::string scenePath = (folder_ / "scenes" / "scene.json").string();
+    writeText(scenePath, sceneJson.dump(2));
+    const fs::path sessionPath = folder_ / "sessions" / "saved_over.jsonl";
+    dovetail::Document document(dovetail::loadSceneFile(scenePath));
+    const dovetail::Scene& scene = document.scene();
+    const fs::path original = folder_ / "original.json";
+    dovetail::savePlanFile(scene, original.string());
+    double now = 0.0;
+    {
+        dovetail::SessionRecorder recorder(document, sessionPath.string(), scenePath, [&now] { return now; });
+        now = 0.25;
+        document.execute(std::make_unique<dovetail::SetMeshPose>(
+            scene.meshes[1].id, dovetail::composeTransform({5, 9, 4}, {0, 0, 30}, {1, 1, 1})));
+        now = 0.5;
+        document.execute(std::make_unique<dovetail::SetMeshAppearance>(
+            scene.meshes[0].id, dovetail::MeshAppearance{{0.9f, 0.2f, 0.6f, 0.45f}, true}));
+        dovetail::savePlanFile(scene, scenePath);  // Ctrl+S: the plan over the scene file
+        now = 0.75;
+        dovetail::Camera camera = scene.camera;
+        camera.eye = {-20, 15, 50};
+        document.execute(std::make_unique<dovetail::SetCamera>(camera));
+    }
+    const fs::path live = folder_ / "live.json";
+    dovetail::savePlanFile(scene, live.string());
+    // Meaningful only if the file on disk no longer holds the start.
+    ASSERT_NE(readBytes(scenePath), readBytes(original));
+
+    const fs::path start = folder_ / "start.json", end = folder_ / "end.json";
+    Result atStart = runDovetail("replay " + sessionPath.string() + " -o " + (folder_ / "start").string() +
+                                 " --until 0 --save-plan " + start.string());
+    ASSERT_EQ(atStart.code, 0) << atStart.output;
+    EXPECT_EQ(readBytes(start), readBytes(original));
+    Result atEnd = runDovetail("replay " + sessionPath.string() + " -o " + (folder_ / "out").string() +
+                               " --every-event --save-plan " + end.string());
+    ASSERT_EQ(atEnd.code, 0) << atEnd.output;
+    EXPECT_EQ(readBytes(end), readBytes(live));
+    Result render = runDovetail("render " + live.string() + " -o " + (folder_ / "live.png").string());
+    ASSERT_EQ(render.code, 0) << render.output;
+    std::vector<fs::path> frames = framesIn(folder_ / "out");
+    ASSERT_EQ(frames.size(), 3u);
+    EXPECT_TRUE(readBytes(frames.back()) == readBytes(folder_ / "live.png"));
+    // The first frame is the original scene with the first event only: the
+    // pin moved, the plate still green (the saved file has it pink).
+    EXPECT_FALSE(readBytes(frames[0]) == readBytes(frames[1]));
+}
+
+// A header whose embedded scene is broken: exit 2 naming the session file,
+// the header line and the field, and nothing written.
+TEST_F(Replay, ABrokenEmbeddedSceneExitsTwoNamingTheSessionAndTheField) {
+    const std::string hash = dovetail::fileSha256((folder_ / "scenes" / "scene.json").string());
+    const fs::path s = folder_ / "sessions" / "s.jsonl";
+    struct Case {
+        std::string sceneJson, expected;
+    };
+    for (const Case& c : {Case{"[1, 2]", ": line 1: scene_json: expected an object"},
+                          Case{R"({"meshes": [{"name": "m", "file": "missing.obj"}]})", ": line 1: scene_json: meshes[0]"}}) {
+        writeText(s, R"({"dovetail_session": 2, "scene": "../scenes/scene.json", "scene_sha256": ")" + hash +
+                         R"(", "scene_json": )" + c.sceneJson + "}\n" + kEvents[0] + "\n");
+        Result r = runDovetail("replay " + s.string() + " -o " + (folder_ / "out").string());
+        EXPECT_EQ(r.code, 2) << r.output;
+        EXPECT_NE(r.output.find(s.string() + c.expected), std::string::npos) << r.output;
+        expectNothingWritten();
+    }
+}

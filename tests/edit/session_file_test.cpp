@@ -92,8 +92,10 @@ TEST(SessionFile, TheHeaderIsChecked) {
     EXPECT_EQ(errorOf(""), "s.jsonl: line 1: empty file: expected the session header");
     EXPECT_EQ(errorOf(R"({"t": 1, "render": {}})" "\n"),
               "s.jsonl: line 1: expected the session header (\"dovetail_session\": 1)");
-    EXPECT_EQ(errorOf(R"({"dovetail_session": 2, "scene": "a", "scene_sha256": "b"})" "\n"),
-              "s.jsonl: line 1: dovetail_session: expected 1 (this version reads only that)");
+    EXPECT_EQ(errorOf(R"({"dovetail_session": 3, "scene": "a", "scene_sha256": "b"})" "\n"),
+              "s.jsonl: line 1: dovetail_session: expected 1 to 2 (this version reads only those)");
+    EXPECT_EQ(errorOf(R"({"dovetail_session": 2, "scene": "a", "scene_sha256": "b", "scene_json": 3})" "\n"),
+              "s.jsonl: line 1: scene_json: expected an object (the scene as recording started)");
     EXPECT_EQ(errorOf(R"({"dovetail_session": 1, "scene_sha256": "b"})" "\n"),
               "s.jsonl: line 1: scene: expected a non-empty string");
     // A header cut short is not a truncated event: nothing can be replayed.
