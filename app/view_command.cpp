@@ -9,6 +9,7 @@
 #include "scene/render_settings.h"
 #include "io/input_error.h"
 #include "io/session_file.h"
+#include "io/session_scene.h"
 #include "app/quality_budget.h"
 #include "io/scene_file.h"
 #include "render/gl_context.h"
@@ -46,18 +47,24 @@ namespace fs = std::filesystem;
 std::string replayedScene(const std::string& sessionPath, const std::string& givenScene, bool force) {
     SessionFile session = readSessionFile(sessionPath);
     for (const std::string& warning : session.warnings) std::cerr << "dovetail view: warning: " << warning << "\n";
-    std::string scenePath = (fs::path(session.directory) / session.header.scene).string();
-    if (!fs::exists(scenePath))
-        throw InputError(sessionPath, "line 1: scene", "the scene file " + scenePath + " does not exist");
-    if (!givenScene.empty() && !(fs::exists(givenScene) && fs::equivalent(givenScene, scenePath)))
+    std::string scenePath = sessionScenePath(session);
+    const bool carriesScene = !session.header.sceneJson.is_null();
+    if (!givenScene.empty() && !(fs::exists(givenScene) && fs::exists(scenePath) && fs::equivalent(givenScene, scenePath)))
         throw InputError(sessionPath, "line 1: scene",
                          "the session replays " + scenePath + ", not " + givenScene + " (leave the scene out)");
-    std::string hash = fileSha256(scenePath);
-    if (hash != session.header.sceneSha256) {
-        std::string message = "the scene file " + scenePath + " is not the one recorded (SHA-256 " + hash +
-                              ", recorded " + session.header.sceneSha256 + ")";
-        if (!force) throw InputError(sessionPath, "line 1: scene_sha256", message + "; --force replays it anyway");
-        std::cerr << "dovetail view: warning: " << sessionPath << ": " << message << "\n";
+    // With its own copy (format 2) the window replays from that, whatever
+    // the file holds now (a broken copy is the window's message: reading it
+    // here would read the volumes twice); else the file must be the one recorded.
+    if (!carriesScene) {
+        if (!fs::exists(scenePath))
+            throw InputError(sessionPath, "line 1: scene", "the scene file " + scenePath + " does not exist");
+        std::string hash = fileSha256(scenePath);
+        if (hash != session.header.sceneSha256) {
+            std::string message = "the scene file " + scenePath + " is not the one recorded (SHA-256 " + hash +
+                                  ", recorded " + session.header.sceneSha256 + ")";
+            if (!force) throw InputError(sessionPath, "line 1: scene_sha256", message + "; --force replays it anyway");
+            std::cerr << "dovetail view: warning: " << sessionPath << ": " << message << "\n";
+        }
     }
     return givenScene.empty() ? scenePath : givenScene;
 }

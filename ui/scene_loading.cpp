@@ -6,11 +6,11 @@
 namespace dovetail {
 namespace {
 
-LoadedScene load(const std::string& path) {
+LoadedScene load(const std::string& path, const std::function<Scene()>& read) {
     LoadedScene loaded;
     loaded.path = path;
     try {
-        loaded.scene = loadSceneFile(path);
+        loaded.scene = read ? read() : loadSceneFile(path);
     } catch (const InputError& error) {
         loaded.error = error.what();
     } catch (const std::exception& error) {  // out of memory, a library's own failure
@@ -21,11 +21,11 @@ LoadedScene load(const std::string& path) {
 
 }  // namespace
 
-void SceneLoading::start(const std::string& path) {
+void SceneLoading::start(const std::string& path, std::function<Scene()> read) {
     if (future_.valid()) future_.wait();
     path_ = path;
     started_ = std::chrono::steady_clock::now();
-    future_ = std::async(std::launch::async, load, path);
+    future_ = std::async(std::launch::async, load, path, std::move(read));
 }
 
 double SceneLoading::secondsRunning() const {

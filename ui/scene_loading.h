@@ -2,6 +2,7 @@
 // Reading a scene file off the UI thread, so the window opens at once and
 // shows progress while the readers run (tests/ui/viewer_logic_test.cpp).
 #include <chrono>
+#include <functional>
 #include <future>
 #include <optional>
 #include <string>
@@ -19,8 +20,9 @@ struct LoadedScene {
 class SceneLoading {
 public:
     // Starts reading `path` on a thread of its own (one load at a time: a
-    // second start waits for the first to finish).
-    void start(const std::string& path);
+    // second start waits for the first to finish). `read`, when given,
+    // reads the scene in place of the file (a session's copy of its start).
+    void start(const std::string& path, std::function<Scene()> read = {});
     bool running() const { return future_.valid(); }
     const std::string& path() const { return path_; }
     double secondsRunning() const;

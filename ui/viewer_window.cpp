@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,6 +21,8 @@
 #include "io/image_file.h"
 #include "io/input_error.h"
 #include "io/scene_values.h"
+#include "io/session_file.h"
+#include "io/session_scene.h"
 #include "io/whole_file.h"
 #include "render/context/glfw_context.h"
 #include "render/context_limits.h"
@@ -86,7 +89,7 @@ public:
     int run();
 
 private:
-    void startLoading(const std::string& path);
+    void startLoading(const std::string& path, std::function<Scene()> read = {});
     void finishLoading(LoadedScene loaded);
     void frame();
     void keys(const FrameInput& input);
@@ -186,11 +189,11 @@ ViewerWindow::~ViewerWindow() {
     ImGui::DestroyContext();
 }
 
-void ViewerWindow::startLoading(const std::string& path) {
+void ViewerWindow::startLoading(const std::string& path, std::function<Scene()> read) {
     workspace_.reset();
     haveFrame_ = false;
     files_.setPath(path);
-    loading_.start(path);
+    loading_.start(path, std::move(read));
 }
 
 void ViewerWindow::finishLoading(LoadedScene loaded) {
@@ -252,7 +255,17 @@ ScreenView ViewerWindow::screenView() const {
 }
 
 int ViewerWindow::run() {
-    startLoading(options_.scenePath);
+    if (options_.replayPath.empty()) {
+        startLoading(options_.scenePath);
+    } else {
+        // A session replays from the scene it started from: its header's copy
+        // when it has one (the file may have been saved over since), else the
+        // file, already checked against its hash (app/view_command.cpp).
+        startLoading(options_.scenePath, [session = options_.replayPath] {
+            std::vector<std::string> checked;
+            return sessionStartScene(readSessionFile(session), true, checked);
+        });
+    }
     while (!done_) {
         // Redraw only on change: sleep until input unless something is under way.
         const bool busy = loading_.running() || clearances_.pending() || interacting() || pendingFull_ ||

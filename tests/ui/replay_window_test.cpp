@@ -196,6 +196,38 @@ TEST_F(ReplayWindowTest, PlayedToItsEndTheWindowShowsReplaysLastFrame) {
     expectWindowShows(played, shot, replayed.lastFrame);
 }
 
+// A session carrying its starting scene (format 2) whose scene file was then
+// saved over (Ctrl+S while recording): the window replays from the copy,
+// not from the file; its last frame is `dovetail replay`'s (which reads the
+// copy too), and the file's other colours would show in every pixel of the plate.
+TEST_F(ReplayWindowTest, ASceneSavedOverSinceRecordingReplaysFromTheSessionsCopy) {
+    std::vector<nlohmann::json> recorded = lines(session);
+    SessionHeader header{"scene.json", fileSha256(scene), "", nlohmann::json::parse(kScene)};
+    std::string text = sessionHeaderLine(header);
+    for (size_t i = 1; i < recorded.size(); ++i) text += recorded[i].dump() + "\n";
+    std::ofstream(session) << text;
+    nlohmann::json savedOver = nlohmann::json::parse(kScene);
+    savedOver["meshes"][0]["color"] = {0.1, 0.3, 1.0, 0.9};
+    savedOver["volumes"][0]["transfer_function"]["points"] = {{0, 0.9, 0.1, 0.1, 0.03}, {1, 0.9, 0.1, 0.1, 0.03}};
+    std::ofstream(scene) << savedOver.dump(2);
+    const std::string shot = folder + "/window.pfm";
+    ViewerProcess viewer(scene, folder + "/state.json", shot, {"--replay", session});
+    ASSERT_FALSE(viewer.window().empty()) << viewer.log();
+    ASSERT_FALSE(viewer.state().empty()) << viewer.log();
+    viewer.key("bracketright bracketright");  // 4x
+    viewer.key("space");
+    nlohmann::json played;
+    for (int tries = 0; tries < 20; ++tries) {
+        played = viewer.state();
+        ASSERT_FALSE(played.empty()) << viewer.log();
+        if (!played["session"]["replay"]["playing"]) break;
+    }
+    EXPECT_EQ(played["session"]["replay"]["applied"], 43);
+    Replayed replayed = replayHeadless(session, folder, "frames");
+    expectStateIs(played, replayed.plan);
+    expectWindowShows(played, shot, replayed.lastFrame);
+}
+
 TEST_F(ReplayWindowTest, TakenOverMidwayAndRecordedTheNewSessionReplaysToTheWindow) {
     ViewerProcess viewer(scene, folder + "/state.json", "", {"--replay", session});
     ASSERT_FALSE(viewer.window().empty()) << viewer.log();
