@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "io/image_file.h"
@@ -333,8 +334,14 @@ namespace {
 
 // A scene that cannot be read: the window stays open and says why, naming the
 // file and the field; the program goes on until the user quits.
-// `view --record`: what the user does in the window (a drag, a standard view)
-// is a session that `dovetail replay` brings to the window's final state.
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// `view --record`: what the user does in the window (a drag, Ctrl+S, a
+// standard view) is a session that `dovetail replay` brings to the window's
+// final state.
 TEST_F(WindowTest, RecordedWindowSessionReplaysToTheWindowsState) {
     const std::string plan = writeScene(folder, kPlanScene);
     const std::string session = folder + "/recorded.jsonl";
@@ -344,6 +351,12 @@ TEST_F(WindowTest, RecordedWindowSessionReplaysToTheWindowsState) {
     ASSERT_FALSE(opened.empty()) << viewer.log();
     Pixel grip = arrowGrip(opened);
     viewer.drag(grip.x, grip.y, grip.x + kDragPixels, grip.y);
+    // Ctrl+S while recording: the plan over the very file the session starts
+    // from (a new user's trial; format 1 sessions were then refused).
+    const std::string before = readText(plan);
+    viewer.key("ctrl+s");
+    ASSERT_FALSE(viewer.state()["modified"]) << viewer.log();
+    ASSERT_NE(readText(plan), before) << "the save changed nothing: the test would prove nothing";
     viewer.key("3");  // a standard view: a camera event
     nlohmann::json final = viewer.state();
     ASSERT_FALSE(final.empty()) << viewer.log();
@@ -355,7 +368,8 @@ TEST_F(WindowTest, RecordedWindowSessionReplaysToTheWindowsState) {
     std::vector<nlohmann::json> lines;
     for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
     ASSERT_GE(lines.size(), 3u);
-    EXPECT_EQ(lines[0]["dovetail_session"], 1);
+    EXPECT_EQ(lines[0]["dovetail_session"], 2);
+    EXPECT_TRUE(lines[0]["scene_json"].is_object()) << "the scene as recording started";
     EXPECT_EQ(lines[0]["scene"], "plan.json");
     bool moved = false, viewed = false;
     for (size_t i = 1; i < lines.size(); ++i) {
