@@ -12,6 +12,7 @@
 #include "edit/session_player.h"
 #include "io/scene_file.h"
 #include "io/session_file.h"
+#include "io/session_scene.h"
 #include "ui/replay_timeline.h"
 #include "ui/session_recording.h"
 
@@ -184,6 +185,36 @@ TEST_F(ReplayTimelineTest, ARecordingAfterATakeoverReplaysToTheSameState) {
     EXPECT_TRUE(replayed(continued, std::numeric_limits<double>::infinity()) == document.scene());
     // Not merely the original session's end state.
     EXPECT_FALSE(replayed(sessionPath, 2.5) == document.scene());
+}
+
+// A session carrying its scene (format 2) whose file was saved over since:
+// Record after a replay continues from the session's copy, not the file, so
+// the continued session replays (from its own copy) to the window's state.
+TEST_F(ReplayTimelineTest, AContinuedSessionKeepsTheScenesCopyOfTheSessionItContinues) {
+    const nlohmann::json copy = nlohmann::json::parse(kScene);
+    const std::string copyHash = fileSha256(scenePath);
+    std::ofstream(sessionPath) << sessionHeaderLine({"scene.json", copyHash, "", copy}) << kEvents;
+    nlohmann::json savedOver = copy;
+    savedOver["meshes"][0]["color"] = {0.1, 0.2, 0.9, 0.3};
+    std::ofstream(scenePath) << savedOver.dump(2);
+    std::vector<std::string> warnings;
+    Document document(sessionStartScene(readSessionFile(sessionPath), false, warnings));
+    ReplayTimeline timeline(document, readSessionFile(sessionPath), scenePath);
+    timeline.seek(1.0);
+    const std::string continued = (folder / "continued.jsonl").string();
+    double seconds = 0.0;
+    {
+        auto recorder = startSessionRecording(document, continued, scenePath, &timeline, [&seconds] { return seconds; });
+        seconds = 0.5;
+        document.execute(std::make_unique<SetVolumeOpacityScale>(document.scene().volumes[0].id, 0.75));
+    }
+    SessionFile session = readSessionFile(continued);
+    EXPECT_EQ(session.header.sceneJson, copy);
+    EXPECT_EQ(session.header.sceneSha256, copyHash);
+    Document again(sessionStartScene(session, false, warnings));
+    SessionPlayer player(again, session);
+    player.advanceTo(std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(again.scene() == document.scene());
 }
 
 }  // namespace
