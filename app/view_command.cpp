@@ -35,7 +35,8 @@ const char* const kViewUsage =
     "usage: dovetail view [SCENE.json] --replay S.jsonl [--force] [options above]\n"
     "  --replay S.jsonl    play a session on its scene: Play / Pause (Space), step ('.' ','), scrub, speed ('[' ']');\n"
     "                      any edit takes over; Record in the panel continues the session from there\n"
-    "  --force             replay on a scene file whose SHA-256 is not the recorded one (warns)\n";
+    "  --force             replay on a scene file whose SHA-256 is not the recorded one (warns; sessions of\n"
+    "                      format 1 only: later ones carry the scene they started from)\n";
 
 namespace {
 
