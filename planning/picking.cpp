@@ -37,9 +37,12 @@ struct ScenePicker::Impl {
 };
 
 ScenePicker::ScenePicker(const Scene& scene, PickOptions options) {
-    if (!(options.opacityThreshold > 0.0 && options.opacityThreshold < 1.0))
-        throw std::invalid_argument("picking: the opacity threshold must be in (0, 1), not " +
-                                    std::to_string(options.opacityThreshold));
+    if (!(options.surfaceFraction > 0.0 && options.surfaceFraction < 1.0))
+        throw std::invalid_argument("picking: the surface fraction must be in (0, 1), not " +
+                                    std::to_string(options.surfaceFraction));
+    if (!(options.airOpacity >= 0.0 && options.airOpacity < 1.0))
+        throw std::invalid_argument("picking: the air opacity must be in [0, 1), not " +
+                                    std::to_string(options.airOpacity));
     if (scene.volumes.size() > kMaxVolumes)
         throw std::invalid_argument("picking: a scene holds at most " + std::to_string(kMaxVolumes) + " volumes");
     impl_ = new Impl(scene, options);
@@ -62,17 +65,29 @@ Pick ScenePicker::pick(const Ray& ray) const {
     VolumeOnRay volumes[kMaxVolumes];
     impl.integration.onRay(ray.origin, ray.direction, 0.0, meshDistance, volumes);
     ExactVolumeIntegration::Stop stop;
-    stop.transmittance = 1.0 - impl.options.opacityThreshold;
-    glm::dvec3 color(0.0);
-    double transmittance = 1.0;
     double end = meshDistance;
     if (!nearest) {  // integrate to where the last volume ends
         end = 0.0;
         for (size_t i = 0; i < impl.scene.volumes.size(); ++i)
             if (volumes[i].tEnter <= volumes[i].tExit) end = std::max(end, volumes[i].tExit);
     }
-    if (impl.options.volumes && !impl.scene.volumes.empty() && end > 0.0)
-        impl.integration.integrate(volumes, 0.0, end, color, transmittance, &stop);
+    if (impl.options.volumes && !impl.scene.volumes.empty() && end > 0.0) {
+        // The ray's total: a mesh hit ends it opaque (it is picked whatever its
+        // alpha); without one, what the volumes accumulate through.
+        double total = 1.0;
+        if (!nearest) {
+            glm::dvec3 color(0.0);
+            double transmittance = 1.0;
+            impl.integration.integrate(volumes, 0.0, end, color, transmittance);
+            total = 1.0 - transmittance;
+        }
+        if (nearest || (total > 0.0 && total >= impl.options.airOpacity)) {
+            stop.transmittance = 1.0 - impl.options.surfaceFraction * total;
+            glm::dvec3 color(0.0);
+            double transmittance = 1.0;
+            impl.integration.integrate(volumes, 0.0, end, color, transmittance, &stop);
+        }
+    }
     if (stop.t) {
         pick.kind = PickedKind::Volume;
         pick.distance = *stop.t;

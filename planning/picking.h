@@ -4,9 +4,13 @@
 //   - a mesh: the first triangle of a drawn mesh hit (meshes in world space by
 //     their transforms, the BVH and watertight test of geometry/), any opacity;
 //   - a volume: the first point where the volumes' accumulated opacity along
-//     the ray, 1 - transmittance, reaches a threshold, composited from the
-//     voxels and transfer functions by the exact reference's integration
-//     (render/reference/exact_volume_integration.h), from the eye on.
+//     the ray, 1 - transmittance, reaches a fraction of what the whole ray
+//     accumulates (up to the mesh hit, counted opaque, or through every
+//     volume), composited from the voxels and transfer functions by the exact
+//     reference's integration (render/reference/exact_volume_integration.h),
+//     from the eye on. Relative, so that a translucent preset (bone whose
+//     opacity never reaches 0.5 along the ray) is picked on the surface seen,
+//     whatever the preset; a ray accumulating less than a floor is air.
 // The nearer of the two wins. Hidden meshes and volumes (and volumes whose
 // opacity is scaled to 0) are not picked, as they are not drawn.
 #include <cstdint>
@@ -18,7 +22,13 @@
 namespace dovetail {
 
 struct PickOptions {
-    double opacityThreshold = 0.5;  // in (0, 1): the volume's surface for picking
+    // In (0, 1): the share of the ray's total opacity reached at the volume's
+    // surface. A quarter: on the head CT's translucent bone it lands 0.5-3 mm
+    // past the bone's first 200 HU (half: 2-11 mm, scalp and the far wall pull
+    // it deep; a tenth: before the bone, in the scalp). docs/design.md, picking.
+    double surfaceFraction = 0.25;
+    // In [0, 1): a ray through the volumes accumulating less is air, refused.
+    double airOpacity = 0.01;
     double stepFraction = 0.125;    // the integration's step (ReferenceOptions::stepFraction)
     // What may be picked (the rest is looked through): a landmark's fixed side
     // lies on the patient (volumes only), its moving side on one mesh.
@@ -42,7 +52,7 @@ struct Pick {
 class ScenePicker {
 public:
     // Keeps a reference to `scene`; build again after it changes. Throws
-    // std::invalid_argument for a threshold outside (0, 1).
+    // std::invalid_argument for a fraction outside (0, 1) or a floor outside [0, 1).
     ScenePicker(const Scene& scene, PickOptions options = {});
     ~ScenePicker();
     ScenePicker(const ScenePicker&) = delete;

@@ -162,7 +162,7 @@ target_link_libraries(corrupt_input_tests PRIVATE dovetail_io ${OpenCV_LIBS})
 # Planning tools (issue 13) against closed forms: registration, picking, measurements, clearance, the scalpel path.
 dovetail_test(planning_tests planning/registration_test.cpp planning/picking_test.cpp planning/plan_objects_test.cpp
   planning/planning_cli_test.cpp planning/clearance_test.cpp planning/scalpel_path_test.cpp planning/slice_image_test.cpp
-  planning/path_view_test.cpp planning/clearance_view_test.cpp)
+  planning/path_view_test.cpp planning/clearance_view_test.cpp planning/picking_anatomy_test.cpp)
 target_link_libraries(planning_tests PRIVATE dovetail_planning dovetail_edit dovetail_io nlohmann_json::nlohmann_json)
 add_dependencies(planning_tests dovetail)
 target_sources(edit_tests PRIVATE edit/plan_commands_test.cpp)

@@ -1,8 +1,10 @@
 // Picking against analytic scenes: a sphere mesh (a ray at its pole vertex,
-// rays at random points of it), box volumes (a homogeneous medium: the 0.5
-// crossing at entry + ln 2 / sigma; a step transfer function: at the face).
+// rays at random points of it), box volumes (a homogeneous medium: where the
+// opacity reaches a share of the ray's total, in closed form; a step transfer
+// function: at the face), faint media picked, air refused.
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -102,28 +104,49 @@ TEST(Picking, RaysAtASphereHitItsNearSideOnTheFacets) {
 
 double one(int, int, int) { return 1.0; }
 
-TEST(Picking, AHomogeneousVolumeIsPickedWhereItsOpacityReachesTheThreshold) {
-    // Opacity 0.2 per mm: sigma = -ln 0.8 per mm, and the transmittance from
-    // the face, exp(-sigma s), reaches 1 - threshold at s = -ln(1 - threshold) / sigma.
+TEST(Picking, AHomogeneousVolumeIsPickedWhereItsOpacityReachesAShareOfTheRaysTotal) {
+    // Opacity `alpha` per mm: sigma = -ln(1 - alpha) per mm. Through the box's
+    // 16 mm the ray accumulates total = 1 - exp(-16 sigma); from the face the
+    // opacity 1 - exp(-sigma s) reaches fraction * total at
+    // s = -ln(1 - fraction * total) / sigma.
     Scene scene;
-    // 16 mm deep: optical depth 3.6, so the transmittance falls below 0.1.
-    scene.volumes.push_back(boxVolume({8, 8, 16}, {100, 0, 0}, one, ramp(0.0, 1.0, 0.2)));
-    const double sigma = -std::log(0.8);
-    // Bounds reach half a voxel beyond the centres: z from -0.5 mm.
-    const Ray ray{{103.25, 4.5, -50.0}, {0, 0, 1}};
-    for (double threshold : {0.5, 0.9}) {
-        PickOptions options;
-        options.opacityThreshold = threshold;
-        Pick pick = ScenePicker(scene, options).pick(ray);
-        ASSERT_EQ(pick.kind, PickedKind::Volume);
-        EXPECT_EQ(pick.object, 3u);
-        // A homogeneous medium is composited exactly (Beer-Lambert in each
-        // half step): only rounding, ~1e-14 mm.
-        EXPECT_NEAR(pick.distance, 49.5 - std::log(1.0 - threshold) / sigma, 1e-9) << threshold;
-        EXPECT_NEAR(pick.world.z, -0.5 - std::log(1.0 - threshold) / sigma, 1e-9);
+    // 0.2 per mm is dense (total 0.97); 0.01 per mm is faint (total 0.15,
+    // never reaching 0.5: the old absolute threshold refused it).
+    for (double alpha : {0.2, 0.01}) {
+        scene.volumes = {boxVolume({8, 8, 16}, {100, 0, 0}, one, ramp(0.0, 1.0, alpha))};
+        const double sigma = -std::log(1.0 - alpha);
+        const double total = 1.0 - std::exp(-16.0 * sigma);
+        // Bounds reach half a voxel beyond the centres: z from -0.5 mm.
+        const Ray ray{{103.25, 4.5, -50.0}, {0, 0, 1}};
+        for (double fraction : {0.25, 0.5}) {
+            PickOptions options;
+            options.surfaceFraction = fraction;
+            Pick pick = ScenePicker(scene, options).pick(ray);
+            ASSERT_EQ(pick.kind, PickedKind::Volume) << alpha;
+            EXPECT_EQ(pick.object, 3u);
+            const double depth = -std::log(1.0 - fraction * total) / sigma;
+            // A homogeneous medium is composited exactly (Beer-Lambert in each
+            // half step), both times: only rounding, ~1e-14 mm.
+            EXPECT_NEAR(pick.distance, 49.5 + depth, 1e-9) << alpha << " " << fraction;
+            EXPECT_NEAR(pick.world.z, -0.5 + depth, 1e-9);
+        }
+        // Outside the box: nothing.
+        EXPECT_EQ(ScenePicker(scene).pick({{90, 4.5, -50}, {0, 0, 1}}).kind, PickedKind::Nothing);
     }
-    // Outside the box: nothing.
-    EXPECT_EQ(ScenePicker(scene).pick({{90, 4.5, -50}, {0, 0, 1}}).kind, PickedKind::Nothing);
+}
+
+TEST(Picking, ARayAccumulatingLessThanTheAirFloorIsRefused) {
+    // 1e-4 per mm over 16 mm: total 1 - (1 - 1e-4)^16 ~ 0.0016, under a floor
+    // of 0.01 (refused) and over one of 0.001 (picked).
+    Scene scene;
+    scene.volumes.push_back(boxVolume({8, 8, 16}, {100, 0, 0}, one, ramp(0.0, 1.0, 1e-4)));
+    const Ray ray{{103.25, 4.5, -50.0}, {0, 0, 1}};
+    EXPECT_EQ(ScenePicker(scene).pick(ray).kind, PickedKind::Nothing);
+    PickOptions options;
+    options.airOpacity = 0.001;
+    EXPECT_EQ(ScenePicker(scene, options).pick(ray).kind, PickedKind::Volume);
+    options.surfaceFraction = 1.0;
+    EXPECT_THROW(ScenePicker(scene, options), std::invalid_argument);
 }
 
 // 1 inside voxels 4..11 on each axis, 0 outside: trilinear sampling crosses
