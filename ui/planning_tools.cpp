@@ -44,7 +44,11 @@ void PlanningTools::drawPanels(ViewerContext& context) {
     followSelection(context);
     landmarks_.draw(context, pick_);
     drawMeasurementPanel(context, pick_);
-    if (!pick_.message().empty()) ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.35f, 1.0f), "%s", pick_.message().c_str());
+    if (!pick_.message().empty()) {  // wrapped at the panel's edge: a long refusal is read whole
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.35f, 1.0f), "%s", pick_.message().c_str());
+        ImGui::PopTextWrapPos();
+    }
 }
 
 void PlanningTools::drawOverlay(ImDrawList* draw, const ViewerContext& context, const ScreenView& view,

@@ -1,9 +1,10 @@
 // Picking on anatomy: the head CT of prosthesis_fit, whose bone preset is
-// translucent (the opacity along a ray over the temple stays under 0.5). A
-// click on bone lands on the bone's outer surface, found on the CT alone (the
-// first point along the ray where the scalar passes the preset's bone ramp);
-// a click on air beside the head is refused.
-#include <algorithm>
+// translucent (over much of the face and the thin bone, the opacity along a
+// ray stays under 0.5, where the old absolute rule refused the click). A click
+// on bone lands on the bone's outer surface, found on the CT alone: the first
+// point along the ray where the scalar passes the preset's bone ramp. A click
+// on air beside the head is refused.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -20,39 +21,40 @@ namespace {
 // rises from it to 0.03 at 350 HU): the bone's outer surface on the CT.
 constexpr double kBoneScalar = 200.0;
 constexpr int kSize = 512;  // the scene's view
-// The rows above the face in that view: the cranium (forehead, temple, vault).
-// Below, the nose and lips' soft tissue and the sinuses' thin bone put
-// translucent rays' picks in the soft tissue seen before the bone (not checked
-// here; docs/design.md, picking).
-constexpr int kCraniumRows = 320;
 
-// The first distance along `ray` where the CT's trilinear value passes
-// `level`, marched in 0.02 mm steps (a fiftieth of the finest voxel), or -1.
-double firstAbove(const Volume& volume, const Ray& ray, double level) {
+struct Surface {
+    double distance = -1.0;  // along the ray; -1: the ray meets no bone
+    glm::dvec3 normal{0.0};  // the CT's gradient there, unit
+};
+
+double sampleWorld(const Volume& volume, const glm::dmat4& toIndex, const glm::dvec3& point, bool& inside) {
+    return volume.sampleIndex(glm::dvec3(toIndex * glm::dvec4(point, 1.0)), inside);
+}
+
+// Marched in 0.02 mm steps (a twenty-fifth of the CT's finest voxel).
+Surface boneSurface(const Volume& volume, const Ray& ray) {
     const glm::dmat4 toIndex = glm::inverse(volume.indexToWorld());
-    bool entered = false;
+    Surface surface;
+    bool entered = false, inside = false;
     for (double t = 0.0; t < 2000.0; t += 0.02) {
-        bool inside = false;
-        const double value = volume.sampleIndex(glm::dvec3(toIndex * glm::dvec4(ray.at(t), 1.0)), inside);
-        if (inside && value >= level) return t;
+        const double value = sampleWorld(volume, toIndex, ray.at(t), inside);
+        if (inside && value >= kBoneScalar) {
+            surface.distance = t;
+            glm::dvec3 gradient;
+            for (int axis = 0; axis < 3; ++axis) {
+                glm::dvec3 step(0.0);
+                step[axis] = 0.5;
+                gradient[axis] = sampleWorld(volume, toIndex, ray.at(t) + step, inside) -
+                                 sampleWorld(volume, toIndex, ray.at(t) - step, inside);
+            }
+            surface.normal = glm::normalize(gradient);
+            return surface;
+        }
         if (entered && !inside) break;
         entered = entered || inside;
     }
-    return -1.0;
+    return surface;
 }
-
-class PickingAnatomy : public ::testing::Test {
-protected:
-    void SetUp() override {
-        if (!std::filesystem::exists(std::string(DOVETAIL_SOURCE) + "/sample_data/generated"))
-            GTEST_SKIP() << "sample_data/generated is missing (./run makes it)";
-        scene = loadSceneFile(std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/prosthesis_fit.json");
-        scene.meshes.clear();  // the patient's side of a landmark: volumes only
-        spacing = glm::length(glm::dvec3(scene.volumes[0].indexToWorld()[2]));
-    }
-    Scene scene;
-    double spacing = 0;  // mm between slices, the CT's coarsest axis
-};
 
 // What the ray accumulates through the CT, as the picker integrates it.
 double totalOpacity(const Scene& scene, const Ray& ray) {
@@ -66,42 +68,59 @@ double totalOpacity(const Scene& scene, const Ray& ray) {
     return 1.0 - transmittance;
 }
 
-// Over a grid of the view, every pixel whose ray meets bone. The translucent
-// ones of the cranium (total under 0.5: the old absolute 0.5 rule refused
-// them, the temple's among them) all land within two voxels (1.5 mm slices) of the surface; of
-// the rest, most do (grazing rays through the face's thin bone and sinuses
-// meet the 200 HU level far from where the opacity gathers).
+class PickingAnatomy : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!std::filesystem::exists(std::string(DOVETAIL_SOURCE) + "/sample_data/generated"))
+            GTEST_SKIP() << "sample_data/generated is missing (./run makes it)";
+        scene = loadSceneFile(std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/prosthesis_fit.json");
+        scene.meshes.clear();  // the patient's side of a landmark: volumes only
+        spacing = glm::length(glm::dvec3(scene.volumes[0].indexToWorld()[2]));
+    }
+    Scene scene;
+    double spacing = 0;  // mm between slices, the CT's coarsest axis (1.5 mm)
+};
+
+// Every pixel of a 16-pixel grid over the view whose ray meets bone (the head
+// holder's too). The pick's depth under the surface is measured across it
+// (along the normal: a grazing ray enters the bone's opacity far along the
+// ray but near the surface) and must lie within one voxel above and two below
+// it. Measured: 299 of 315 rays (94.9%), 62 of 70 translucent ones (total
+// under 0.5: the old absolute 0.5 rule refused all 70); the rest are picked in
+// soft tissue seen before the bone (the face) or in bone behind a graze. The
+// shares asked are those, less a margin (a ray or two of the grid, not a
+// bound from the maths). docs/design.md, picking.
 TEST_F(PickingAnatomy, AClickOnBoneLandsWithinTwoVoxelsOfItsOuterSurface) {
     ScenePicker picker(scene);
-    int bone = 0, translucent = 0, translucentWithin = 0, within = 0;
+    int bone = 0, within = 0, translucent = 0, translucentWithin = 0;
     for (int py = 8; py < kSize; py += 16)
         for (int px = 8; px < kSize; px += 16) {
             const Ray ray = pixelRay(scene.camera, kSize, kSize, px + 0.5, py + 0.5);
-            const double surface = firstAbove(scene.volumes[0], ray, kBoneScalar);
-            if (surface < 0) continue;
-            ++bone;
+            const Surface surface = boneSurface(scene.volumes[0], ray);
+            if (surface.distance < 0) continue;
             const Pick pick = picker.pick(ray);
-            ASSERT_EQ(pick.kind, PickedKind::Volume) << px << ", " << py;
-            const double offset = pick.distance - surface;
-            const bool near = offset > -spacing && offset < 2.0 * spacing;
-            if (py < kCraniumRows && totalOpacity(scene, ray) < 0.5) {
+            const double depth = (pick.distance - surface.distance) * std::abs(glm::dot(surface.normal, ray.direction));
+            const bool near = pick.kind == PickedKind::Volume && depth > -spacing && depth < 2.0 * spacing;
+            ++bone;
+            within += near;
+            if (totalOpacity(scene, ray) < 0.5) {
                 ++translucent;
                 translucentWithin += near;
-                EXPECT_TRUE(near) << "translucent pixel " << px << ", " << py << ": " << offset << " mm";
             }
-            if (near) ++within;
-            else std::cerr << "pixel " << px << ", " << py << ": " << offset << " mm from the surface\n";
         }
-    std::cerr << bone << " bone pixels, " << within << " within two voxels (" << spacing << " mm); translucent "
-              << translucent << ", " << translucentWithin << " within\n";
-    ASSERT_GT(translucent, 10);
-    EXPECT_GE(within, bone * 3 / 4);
+    std::cerr << bone << " bone rays, " << within << " within; translucent " << translucent << ", "
+              << translucentWithin << " within\n";
+    ASSERT_GT(translucent, 50);  // the clicks the old rule refused are among them
+    EXPECT_GE(within, 0.9 * bone);
+    EXPECT_GE(translucentWithin, 0.85 * translucent);
 }
 
 TEST_F(PickingAnatomy, AClickOnAirBesideTheHeadIsRefused) {
     ScenePicker picker(scene);
-    for (double px : {8.5, 100.5})
-        EXPECT_EQ(picker.pick(pixelRay(scene.camera, kSize, kSize, px, 256.5)).kind, PickedKind::Nothing) << px;
+    // Left of the face and above the skull (no medium along them: total 0).
+    for (glm::dvec2 pixel : {glm::dvec2(100.5, 256.5), glm::dvec2(8.5, 8.5), glm::dvec2(300.5, 100.5)})
+        EXPECT_EQ(picker.pick(pixelRay(scene.camera, kSize, kSize, pixel.x, pixel.y)).kind, PickedKind::Nothing)
+            << pixel.x << ", " << pixel.y;
 }
 
 }  // namespace

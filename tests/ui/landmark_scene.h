@@ -3,9 +3,10 @@
 // point is known in closed form. Seen from above by an orthographic camera
 // (0.5 mm a pixel, world x to the image's right, y up):
 //   - "patient": a homogeneous box volume over [0, 64]^3, opacity 0.2 a mm,
-//     so a ray straight down reaches accumulated opacity 0.5 at
-//     s = ln 2 / sigma, sigma = -ln 0.8, under its top face z = 64
-//     (planning/picking.h; tests/planning/picking_test.cpp checks it to 1e-9);
+//     so a ray straight down accumulates total = 1 - 0.8^64 through it and
+//     reaches a quarter of that (the picker's surface share) at
+//     s = -ln(1 - total / 4) / sigma, sigma = -ln 0.8, under its top face
+//     z = 64 (planning/picking.h; tests/planning/picking_test.cpp checks it to 1e-9);
 //   - "implant": a 64 mm box mesh, turned 90 degrees about z and placed at
 //     (132, 32, 32): its top face is the plane z = 64 too.
 // The implant's point (x - 32, y - 32, 32) (its own frame) corresponds to the
@@ -16,6 +17,8 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "planning/picking.h"
 
 namespace dovetail::test {
 
@@ -31,7 +34,10 @@ inline const char* const kLandmarkScene = R"({
 constexpr int kLandmarkView = 400;  // pixels each way
 
 // How far under the top face a ray is picked on the patient (see above).
-inline double pickDepth() { return std::log(2.0) / -std::log(0.8); }
+inline double pickDepth() {
+    const double sigma = -std::log(0.8), total = 1.0 - std::pow(0.8, 64.0);
+    return -std::log(1.0 - PickOptions().surfaceFraction * total) / sigma;
+}
 
 // The implant's initial pose, and the pose registering it gives.
 inline glm::dmat4 implantPose() {
