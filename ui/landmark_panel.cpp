@@ -31,8 +31,10 @@ void pairRow(ViewerContext& context, PickMode& pick, const LandmarkRow& row, siz
         context.execute(std::make_unique<RenameLandmark>(pair.name, name));
     ImGui::SameLine();
     const bool remove = ImGui::SmallButton("delete");
+    ImGui::PushTextWrapPos(0.0f);  // the residuals wrap at the panel's edge
     if (row.fitResidual) ImGui::TextDisabled("residual %.3f mm after the fit, %.2f now", *row.fitResidual, row.distanceNow);
     else ImGui::TextDisabled("%.2f mm apart now", row.distanceNow);
+    ImGui::PopTextWrapPos();
     const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CharsScientific;
     LandmarkPair typed = pair;
     // "pick again": one side placed again by a click in the view (a mis-click mended).
@@ -69,7 +71,9 @@ void LandmarkPanel::draw(ViewerContext& context, PickMode& pick) {
     if (!ImGui::CollapsingHeader("Landmarks", ImGuiTreeNodeFlags_DefaultOpen)) return;
     const Mesh* mesh = findMesh(scene, context.selectedMesh);
     if (!mesh) {
+        ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("select a mesh under Meshes to register it");
+        ImGui::PopTextWrapPos();
         return;
     }
     shown_ = true;

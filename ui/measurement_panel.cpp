@@ -43,7 +43,11 @@ void drawMeasurementPanel(ViewerContext& context, PickMode& pick) {
         ImGui::TextUnformatted(value);
         ImGui::PopID();
     }
-    if (measurements.empty()) ImGui::TextDisabled("none: D or A, then click the points in the view");
+    if (measurements.empty()) {  // wrapped at the panel's edge, as the prompt above
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("none: D or A, then click the points in the view");
+        ImGui::PopTextWrapPos();
+    }
     ImGui::PopID();
 }
 

@@ -80,7 +80,7 @@ PickOutcome PickMode::replace(const Scene& scene, const ScreenView& view, const 
     outcome.pick = ScenePicker(scene, options()).pick(view.ray(pixel));
     const bool patientSide = replacing_->side == LandmarkSide::Patient;
     if (outcome.pick.kind == PickedKind::Nothing) {
-        outcome.message = message_ = patientSide ? "no volume under the cursor (its opacity stays under the threshold)"
+        outcome.message = message_ = patientSide ? "no volume under the cursor (only air: the ray gathers almost no opacity)"
                                                  : "'" + mesh->name + "' is not under the cursor";
         return outcome;
     }
@@ -139,7 +139,7 @@ PickOutcome PickMode::click(const Scene& scene, const ScreenView& view, const gl
     if (outcome.pick.kind == PickedKind::Nothing) {
         const bool patientSide = tool_ == PickTool::Landmark && pending_.empty();
         outcome.message = tool_ != PickTool::Landmark ? "nothing under the cursor to place a point on"
-                          : patientSide               ? "no volume under the cursor (its opacity stays under the threshold)"
+                          : patientSide               ? "no volume under the cursor (only air: the ray gathers almost no opacity)"
                                                       : "'" + mesh->name + "' is not under the cursor";
         message_ = outcome.message;
         return outcome;

@@ -187,7 +187,7 @@ TEST(Picking, TheNearerOfMeshAndVolumeWinsAndHiddenObjectsAreNotPicked) {
     EXPECT_EQ(ScenePicker(scene).pick(ray).kind, PickedKind::Mesh);
     scene.meshes[0].visible = false;
     EXPECT_EQ(ScenePicker(scene).pick(ray).kind, PickedKind::Nothing);
-    // A faint volume (opacity under the threshold all through) lets the mesh be picked.
+    // A faint volume in front (its opacity under a quarter all through: the mesh counts opaque) lets the mesh be picked.
     scene.meshes[0].visible = true;
     scene.volumes[0].opacityScale = 0.01;
     EXPECT_EQ(ScenePicker(scene).pick(ray).kind, PickedKind::Mesh);
