@@ -72,7 +72,7 @@ double parameterOnSegment(const glm::dvec3& a, const glm::dvec3& b, const glm::d
 void SlicePolygons::build(const SlabLayout& layout, const BoxCorners& eyeCorners, bool visible) {
     vertices_.clear();
     first_.assign(1, 0);
-    std::vector<glm::dvec3> polygon;
+    std::vector<glm::dvec3>& polygon = polygon_;
     for (int k = 0; k < layout.sliceCount; ++k) {
         double z = -layout.sliceDepth(k);
         if (visible) cutBox(z, eyeCorners, polygon);
@@ -87,7 +87,8 @@ void SlicePolygons::build(const SlabLayout& layout, const std::vector<BoxCorners
     first_.assign(1, 0);
     const size_t boxes = eyeBoxes.size();
     // Each box's eye-z range, so that a slice visits only the boxes it cuts.
-    std::vector<glm::dvec2> ranges(boxes);
+    std::vector<glm::dvec2>& ranges = ranges_;
+    ranges.resize(boxes);
     for (size_t i = 0; i < boxes; ++i) {
         ranges[i] = glm::dvec2(eyeBoxes[i][0].z);
         for (const glm::dvec3& corner : eyeBoxes[i])
@@ -99,9 +100,9 @@ void SlicePolygons::build(const SlabLayout& layout, const std::vector<BoxCorners
     for (const glm::dvec2& range : ranges) top = std::max(top, range.y);
     cuts_.resize(boxes);
     cutOfBox_.assign(boxes, 0);
-    std::vector<glm::dvec3> joined;
-    std::vector<std::pair<double, glm::dvec3>> inserted;
-    std::vector<unsigned char> split;  // per corner of a cut: its edge to the next corner got corners
+    std::vector<glm::dvec3>& joined = joined_;
+    std::vector<std::pair<double, glm::dvec3>>& inserted = inserted_;
+    std::vector<unsigned char>& split = split_;  // per corner of a cut: its edge to the next corner got corners
     for (int k = 0; k < layout.sliceCount; ++k) {
         double z = -layout.sliceDepth(k);
         for (size_t i = 0; i < boxes; ++i) {

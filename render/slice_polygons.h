@@ -2,6 +2,7 @@
 // Proxy geometry: the polygon where each slice plane cuts the proxy box, or
 // the polygons where it cuts each of several disjoint boxes (brick_boxes.h).
 #include <array>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -40,6 +41,11 @@ private:
     // Per slice of the boxes' build, kept for their capacity.
     std::vector<std::vector<glm::dvec3>> cuts_;
     std::vector<int> cutOfBox_;
+    // Scratch, members so that a steady frame allocates nothing (allocation_test).
+    std::vector<glm::dvec3> polygon_, joined_;
+    std::vector<glm::dvec2> ranges_;
+    std::vector<std::pair<double, glm::dvec3>> inserted_;
+    std::vector<unsigned char> split_;
 };
 
 }  // namespace dovetail

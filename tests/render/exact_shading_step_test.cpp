@@ -6,30 +6,28 @@
 //
 // The case isolates that rule: a slab of constant opacity whose transfer
 // function has one colour throughout (so neither the extinction rule nor the
-// scalar rule ever halves), and whose scalar is a tent along z,
-// s = 1 - |z - apex| per voxel, so that the normal -grad s / |grad s| is +z
-// in front of the apex (facing the headlight: lit) and -z behind it (ambient
-// only): the emitted colour jumps at the apex, a plane through voxel centres
-// and on a boundary of the reference's first steps.
+// scalar rule ever halves), and whose scalar is a tent along z with its apex
+// between two voxel centres, s = 1 - |z - 4.5| per voxel (10 voxels deep).
+// Every stored normal (scene/shading_normals.h) is then +z in front of the
+// apex (facing the headlight: lit) or -z behind it (ambient only), each at
+// full weight (|g| = 0.5 per voxel, far above the floor and the saturation);
+// the trilinear normal between the two centres beside the apex, 2z - 9 along
+// z, changes sign at z = 4.5, so the normalised normal, and the emitted
+// colour, jump there (the shaded model interpolates normals, not colours).
 //
-// Closed form along each ray (orthographic, down -z, 9 mm of medium of
-// extinction sigma, the apex 4.5 mm in): front = lit over the first half,
-// back = rgb ambient over the second. Where the central difference (one voxel
-// either side) is within floor = 1e-3 of zero, |g| = u per voxel at u voxels
-// from the apex, the shading fades linearly to the unshaded colour
-// (scene/volume_shading.h): a ramp of r = floor voxels on either side,
-// included below to first order (the second, sigma r, is 2e-4 of it).
+// Closed form along each ray (orthographic, down -z, 10 mm of medium of
+// extinction sigma, the jump 5 mm in): front = lit over the first half,
+// back = rgb ambient over the second.
 //
 // The bound, from the halving rule: a step of length L whose end sample lies
-// on the jump composites its back half with the mean of the two colours;
+// on the jump (or next to it) composites its back half with the mean of the two colours;
 // it is halved until sigma |dC| L / 2 <= tol (tol = stepFraction x 1e-3, the
 // midpoint against the trapezoid), which leaves an error of
 // T sigma |dC| L / 4 <= T tol / 2 on each side of the jump: T tol in all,
-// with T = exp(-sigma 4.5 mm) the transmittance at the jump. Twice that is
-// allowed for the leaves across the ramp's kinks (each halved by the same
-// rule). Without the emission rule the step of a quarter voxel errs by
-// T sigma L (|dC_front| + |dC_back|) / 4, 4.9e-3 in red, 50 times the bound;
-// stopped after 3 halvings, by 6e-4.
+// with T = exp(-sigma 5 mm) the transmittance at the jump. Twice that is
+// allowed, as the jump may fall inside a leaf rather than at its end (the
+// midpoint then sees one colour, the trapezoid both). Without the emission rule the reference errs by
+// 1.35e-3 here (tried), 14 times the bound.
 #include <cmath>
 #include <cstdio>
 
@@ -42,10 +40,9 @@ using namespace dovetail;
 
 namespace {
 
-constexpr int kSide = 8, kDepth = 9;  // voxels of 1 mm; the apex at index 4, 4.5 mm in
-constexpr int kApex = 4;
+constexpr int kSide = 8, kDepth = 10;  // voxels of 1 mm; the apex between indices 4 and 5, 5 mm in
+constexpr double kApex = 4.5;
 constexpr double kAlpha = 0.18;      // opacity of 1 mm: sigma = 0.198 per mm
-constexpr double kFloor = 1e-3;      // gradientFloor: a thousandth of the points' span [0, 1]
 const glm::dvec3 kColor(0.8, 0.5, 0.3);
 const glm::dvec3 kBackground(0.05, 0.05, 0.05);
 // Lit (n.l = 1) darker than the unshaded colour in every channel, so the
@@ -86,14 +83,11 @@ struct ClosedForm {
 
 ClosedForm closedForm() {
     const double sigma = extinctionFromOpacity(kAlpha, 1.0);
-    const double half = kDepth / 2.0;  // mm on each side of the apex
+    const double half = kDepth / 2.0;  // mm on each side of the jump
     const double t = std::exp(-sigma * half);
     const glm::dvec3 lit = kColor * (kTerms.ambient + kTerms.diffuse) + kTerms.specular;
     const glm::dvec3 back = kColor * kTerms.ambient;
     glm::dvec3 color = lit * (1 - t) + t * back * (1 - t) + t * t * kBackground;
-    // The ramps: the mean of the two colours over r mm instead of the shaded one.
-    const double r = kFloor;
-    color += t * sigma * r * 0.5 * ((kColor - lit) + (kColor - back));
     return {color, t};
 }
 
