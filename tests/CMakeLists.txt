@@ -60,7 +60,7 @@ target_sources(gl_tests PRIVATE render/early_termination_test.cpp render/counted
 # The second hunt for hard cases: every order against both references.
 target_sources(gl_tests PRIVATE render/hard_case_exact_test.cpp)
 # Empty-space skipping: the same image, and what it spares against closed forms (issue 12, item 4).
-dovetail_test(empty_space_tests render/gl_test_support.cpp render/empty_space_test.cpp)
+dovetail_test(empty_space_tests render/gl_test_support.cpp render/counted_frame.cpp render/empty_space_test.cpp)
 add_dependencies(empty_space_tests dovetail)
 target_link_libraries(empty_space_tests PRIVATE dovetail_render dovetail_io)
 target_sources(gl_tests PRIVATE render/transfer_capacity_test.cpp)

@@ -1,6 +1,6 @@
 #pragma once
 // One frame rendered with its fragments counted (SlabRenderer::setCountFragments),
-// for the early-termination tests, and the largest channel difference of two images.
+// for the early-termination and empty-space tests, and the largest channel difference of two images.
 #include "render/frame_stats.h"
 #include "scene/image.h"
 #include "scene/scene.h"

@@ -14,6 +14,7 @@
 
 #include "io/scene_file.h"
 #include "render/slab_renderer.h"
+#include "tests/render/counted_frame.h"
 #include "tests/render/gl_test_support.h"
 
 using namespace dovetail;
@@ -21,29 +22,7 @@ using namespace dovetail::testing;
 
 namespace {
 
-struct Frame {
-    Image image;
-    FrameStats stats;
-};
-
-Frame renderCounted(const Scene& scene) {
-    render(Scene{});  // makes the shared context current
-    SlabRenderer renderer;
-    renderer.setScene(scene);
-    renderer.setCountFragments(true);
-    renderer.render(scene);
-    Frame frame;
-    renderer.readImage(frame.image);
-    frame.stats = renderer.stats();
-    return frame;
-}
-
-double largestDifference(const Image& a, const Image& b) {
-    double largest = 0.0;
-    for (size_t i = 0; i < a.pixels.size(); ++i)
-        for (int c = 0; c < 3; ++c) largest = std::max(largest, double(std::abs(a.pixels[i][c] - b.pixels[i][c])));
-    return largest;
-}
+using Frame = CountedFrame;
 
 // A 64^3 volume of 1 mm voxels over [0, 64]^3 mm (4^3 bricks of 16) whose
 // voxel (x, y, z) holds value(x, y, z); the transfer function is empty up to
