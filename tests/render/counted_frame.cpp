@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 
+#include "io/scene_file.h"
 #include "render/slab_renderer.h"
 #include "tests/render/gl_test_support.h"
 
@@ -25,6 +28,20 @@ double largestDifference(const Image& a, const Image& b) {
     for (size_t i = 0; i < a.pixels.size(); ++i)
         for (int c = 0; c < 3; ++c) largest = std::max(largest, double(std::abs(a.pixels[i][c] - b.pixels[i][c])));
     return largest;
+}
+
+std::vector<std::pair<std::string, Scene>> loadSampleScenes() {
+    namespace fs = std::filesystem;
+    std::vector<std::pair<std::string, Scene>> scenes;
+    for (const char* name : {"prosthesis_fit", "scalpel_rehearsal", "bench_paper"}) {
+        const std::string path = std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/" + name + ".json";
+        if (std::string(name) != "bench_paper" && !fs::exists(std::string(DOVETAIL_SOURCE) + "/sample_data/generated")) {
+            std::cerr << "skipped " << name << ": sample_data/generated is missing (./run makes it)\n";
+            continue;
+        }
+        scenes.emplace_back(name, loadSceneFile(path));
+    }
+    return scenes;
 }
 
 }  // namespace dovetail::testing

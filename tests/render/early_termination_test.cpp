@@ -7,14 +7,11 @@
 // weight at most T, well under the 1e-5 added.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "io/scene_file.h"
 #include "render/gl_context.h"
 #include "render/saturation_mask.h"
 #include "render/slab_renderer.h"
@@ -126,14 +123,7 @@ TEST(EarlyTermination, ChangesNothingWhereNoPixelSaturates) {
 // The clinical scenes (a head CT with a cranial plate, an MRI with vessels
 // and a scalpel) and the bench scene, in storage and bsp order.
 TEST(EarlyTermination, MovesNoPixelOfTheSampleScenesByMoreThanItsBound) {
-    namespace fs = std::filesystem;
-    for (const char* name : {"prosthesis_fit", "scalpel_rehearsal", "bench_paper"}) {
-        const std::string path = std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/" + name + ".json";
-        if (std::string(name) != "bench_paper" && !fs::exists(std::string(DOVETAIL_SOURCE) + "/sample_data/generated")) {
-            std::cerr << "skipped " << name << ": sample_data/generated is missing (./run makes it)\n";
-            continue;
-        }
-        Scene scene = loadSceneFile(path);
+    for (auto& [name, scene] : loadSampleScenes()) {
         scene.render.width = scene.render.height = 160;
         scene.render.slices = 128;
         for (IntraSlabOrder order : {IntraSlabOrder::None, IntraSlabOrder::Bsp}) {

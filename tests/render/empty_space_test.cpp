@@ -6,13 +6,11 @@
 // bricks, against closed forms.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "io/scene_file.h"
 #include "render/slab_renderer.h"
 #include "tests/render/counted_frame.h"
 #include "tests/render/gl_test_support.h"
@@ -200,14 +198,7 @@ TEST(EmptySpaceSkipping, SkipsAHoleInsideTheBoundExactly) {
 // perimeter / 256 samples a slice (the outline of a cut is under 4 image sides)
 // may gain or lose that slice, and only those pixels may move by more.
 TEST(EmptySpaceSkipping, ChangesNoPixelOfTheSampleScenes) {
-    namespace fs = std::filesystem;
-    for (const char* name : {"prosthesis_fit", "scalpel_rehearsal", "bench_paper"}) {
-        const std::string path = std::string(DOVETAIL_SOURCE) + "/sample_data/scenes/" + name + ".json";
-        if (std::string(name) != "bench_paper" && !fs::exists(std::string(DOVETAIL_SOURCE) + "/sample_data/generated")) {
-            std::cerr << "skipped " << name << ": sample_data/generated is missing (./run makes it)\n";
-            continue;
-        }
-        Scene scene = loadSceneFile(path);
+    for (auto& [name, scene] : loadSampleScenes()) {
         const int side = 128, slices = 96;
         scene.render.width = scene.render.height = side;
         scene.render.slices = slices;
